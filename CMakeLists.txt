@@ -1,0 +1,28 @@
+cmake_minimum_required(VERSION 3.22)
+project(FormationDesigner VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(FD_BUILD_GUI "Build the Qt designer (ui/ and formation-designer)" OFF)
+option(FD_BUILD_TESTS "Build the tests" ON)
+option(FD_BUILD_BENCH "Build the benchmarks" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+enable_testing()
+add_subdirectory(core)
+if(FD_BUILD_GUI)
+  add_subdirectory(ui)
+endif()
+add_subdirectory(app)
+if(FD_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+if(FD_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,9 @@
+add_executable(formation-cli cli_main.cpp)
+target_link_libraries(formation-cli PRIVATE formation_core)
+install(TARGETS formation-cli RUNTIME DESTINATION bin)
+
+if(FD_BUILD_GUI)
+  add_executable(formation-designer designer_main.cpp)
+  target_link_libraries(formation-designer PRIVATE formation_ui)
+  install(TARGETS formation-designer RUNTIME DESTINATION bin)
+endif()

@@ -1,0 +1,186 @@
+// formation-cli: run and analyse scenario files headless.
+//   formation-cli simulate FILE [--steps N] [--unquantized] [--csv OUT]
+//   formation-cli analyze  FILE [--steps N]
+//   formation-cli generate --robots N [--seed S] [--degree D]
+// Exit 0 on success, 2 with one line on stderr for any invalid input or
+// numerical fault, 1 when an output cannot be written.
+
+#include "formation/analysis.h"
+#include "formation/error.h"
+#include "formation/generate.h"
+#include "formation/history.h"
+#include "formation/scenario_io.h"
+#include "formation/simulator.h"
+
+#include <charconv>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace formation;
+
+constexpr const char* kUsage =
+    "usage: formation-cli simulate FILE [--steps N] [--unquantized] [--csv OUT]\n"
+    "       formation-cli analyze FILE [--steps N]\n"
+    "       formation-cli generate --robots N [--seed S] [--degree D]\n";
+
+struct UsageError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+struct Args {
+    std::string command;
+    std::string file;
+    std::optional<long long> steps;
+    bool unquantized = false;
+    std::optional<std::string> csv;
+    std::optional<long long> robots, seed, degree;
+};
+
+long long parseInt(const std::string& flag, const std::string& text, long long lo, long long hi) {
+    long long v = 0;
+    const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+    if (r.ec != std::errc() || r.ptr != text.data() + text.size())
+        throw UsageError(flag + ": expected an integer, got '" + text + "'");
+    if (v < lo || v > hi)
+        throw UsageError(flag + ": must be in " + std::to_string(lo) + ".." + std::to_string(hi) + ", got " + text);
+    return v;
+}
+
+Args parseArgs(int argc, char** argv) {
+    Args a;
+    if (argc < 2) throw UsageError("missing command");
+    a.command = argv[1];
+    if (a.command == "-h" || a.command == "--help") return a;
+    if (a.command != "simulate" && a.command != "analyze" && a.command != "generate")
+        throw UsageError("unknown command '" + a.command + "'");
+    for (int i = 2; i < argc; ++i) {
+        const std::string arg = argv[i];
+        auto value = [&]() -> std::string {
+            if (i + 1 >= argc) throw UsageError(arg + " needs a value");
+            return argv[++i];
+        };
+        if (arg == "--steps" && a.command != "generate") a.steps = parseInt(arg, value(), 1, Limits::kMaxSteps);
+        else if (arg == "--unquantized" && a.command == "simulate") a.unquantized = true;
+        else if (arg == "--csv" && a.command == "simulate") a.csv = value();
+        else if (arg == "--robots" && a.command == "generate") a.robots = parseInt(arg, value(), 1, Limits::kMaxRobots);
+        else if (arg == "--seed" && a.command == "generate") a.seed = parseInt(arg, value(), 0, 1LL << 62);
+        else if (arg == "--degree" && a.command == "generate") a.degree = parseInt(arg, value(), 1, 1000);
+        else if (!arg.empty() && arg[0] == '-' && arg != "-") throw UsageError("unknown option '" + arg + "'");
+        else if (a.file.empty() && a.command != "generate") a.file = arg;
+        else throw UsageError("unexpected argument '" + arg + "'");
+    }
+    if (a.command != "generate" && a.file.empty()) throw UsageError("missing scenario FILE");
+    if (a.command == "generate" && !a.robots) throw UsageError("generate needs --robots N");
+    return a;
+}
+
+std::string fmt(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.6g", v);
+    return buf;
+}
+
+int runSimulate(const Args& a, const Scenario& sc) {
+    const int steps = a.steps ? static_cast<int>(*a.steps) : sc.steps;
+    FiguresObserver figures(sc.formation);
+    std::vector<SimulationObserver*> observers{&figures};
+    std::ofstream file;
+    std::optional<CsvWriter> csv;
+    const bool csvToStdout = a.csv && *a.csv == "-";
+    if (a.csv) {
+        if (!csvToStdout) {
+            file.open(*a.csv, std::ios::binary | std::ios::trunc);
+            if (!file) {
+                std::cerr << "error: " << *a.csv << ": cannot open for writing\n";
+                return 1;
+            }
+        }
+        csv.emplace(csvToStdout ? std::cout : file, a.unquantized);
+        observers.push_back(&*csv);
+    }
+    SimulationOptions so;
+    so.steps = steps;
+    simulate(sc, so, observers);
+    if (file.is_open()) {
+        file.close();
+        if (!file) {
+            std::cerr << "error: " << *a.csv << ": writing failed (disk full?)\n";
+            return 1;
+        }
+    }
+    const RunFigures& f = figures.figures();
+    std::ostream& out = csvToStdout ? std::cerr : std::cout;
+    out << (sc.name.empty() ? a.file : sc.name) << "\n"
+        << "  robots " << sc.robotCount() << ", steps " << steps << ", law "
+        << (sc.controller.law == Law::Proposed ? "proposed (9)" : "existing (5)")
+        << (sc.avoidance.enabled ? ", collision avoidance (11) on" : "") << "\n"
+        << "  performance index max ||x - x*|| = " << fmt(f.performanceIndex) << " at t = " << f.performanceIndexTime
+        << "\n"
+        << "  min distance " << fmt(f.minDistance) << " (robots " << f.minDistancePair[0] + 1 << " and "
+        << f.minDistancePair[1] + 1 << " at t = " << f.minDistanceTime << ")\n"
+        << "  final formation error " << fmt(f.finalFormationError) << "\n"
+        << "  saturation " << (f.saturated ? "active from t = " + std::to_string(f.firstSaturationTime) : "never active")
+        << "\n";
+    if (a.csv && !csvToStdout)
+        out << "  wrote " << *a.csv << (a.unquantized ? " (unquantized twin)" : "") << "\n";
+    return 0;
+}
+
+int runAnalyze(const Args& a, const Scenario& sc) {
+    AnalysisOptions opt;
+    if (a.steps) opt.steps = static_cast<int>(*a.steps);
+    std::cout << reportToJson(analyze(sc, opt));
+    return 0;
+}
+
+int run(int argc, char** argv) {
+    Args a;
+    try {
+        a = parseArgs(argc, argv);
+    } catch (const UsageError& e) {
+        std::cerr << "error: " << e.what() << "\n" << kUsage;
+        return 2;
+    }
+    if (a.command == "-h" || a.command == "--help") {
+        std::cout << kUsage;
+        return 0;
+    }
+    if (a.command == "generate") {
+        GenerateOptions g;
+        g.robots = static_cast<int>(*a.robots);
+        if (a.seed) g.seed = static_cast<unsigned long long>(*a.seed);
+        if (a.degree) g.degree = static_cast<int>(*a.degree);
+        std::cout << toJson(generateScenario(g));
+        return std::cout ? 0 : 1;
+    }
+    try {
+        const LoadedScenario loaded = loadScenarioFile(a.file);
+        for (const std::string& w : loaded.warnings) std::cerr << "warning: " << w << "\n";
+        return a.command == "simulate" ? runSimulate(a, loaded.scenario) : runAnalyze(a, loaded.scenario);
+    } catch (const InputError& e) {
+        const std::string what = e.what();
+        std::cerr << "error: " << (what.rfind(a.file, 0) == 0 ? what : a.file + ": " + what) << "\n";
+    } catch (const NumericalError& e) {
+        std::cerr << "error: " << a.file << ": " << e.what() << "\n";
+    }
+    return 2;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    try {
+        return run(argc, argv);
+    } catch (const std::bad_alloc&) {
+        std::cerr << "error: out of memory\n";
+    } catch (const std::exception& e) {
+        std::cerr << "error: internal: " << e.what() << "\n";
+    }
+    return 1;
+}

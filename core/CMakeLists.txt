@@ -1,0 +1,24 @@
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
+
+add_library(formation_core STATIC
+  src/robot_model.cpp
+  src/scenario.cpp
+  src/scenario_io.cpp
+  src/expression.cpp
+  src/controller.cpp
+  src/simulator.cpp
+  src/history.cpp
+  src/analysis.cpp
+  src/theorem1.cpp
+  src/report_json.cpp
+  src/generate.cpp
+)
+target_include_directories(formation_core PUBLIC include)
+target_link_libraries(formation_core
+  PUBLIC Eigen3::Eigen
+  PRIVATE Boost::boost nlohmann_json::nlohmann_json PkgConfig::MUPARSER)
+set_target_properties(formation_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,0 +1,42 @@
+#pragma once
+// The one exception type of the core for bad input. It carries where the
+// problem is (a JSON path such as "robots[3].theta", or an expression name)
+// and what is wrong; what() is "path: message".
+
+#include <stdexcept>
+#include <string>
+
+namespace formation {
+
+class InputError : public std::runtime_error {
+public:
+    InputError(std::string path, std::string message)
+        : std::runtime_error(path.empty() ? message : path + ": " + message),
+          path_(std::move(path)), message_(std::move(message)) {}
+
+    const std::string& path() const { return path_; }
+    const std::string& message() const { return message_; }
+
+private:
+    std::string path_;
+    std::string message_;
+};
+
+/// A numerical fault found while running (a state that became non-finite).
+class NumericalError : public std::runtime_error {
+public:
+    NumericalError(int t, std::string message)
+        : std::runtime_error(message), t_(t) {}
+    int time() const { return t_; }
+
+private:
+    int t_;
+};
+
+/// Thrown by long computations whose cancel flag was raised.
+class Cancelled : public std::runtime_error {
+public:
+    Cancelled() : std::runtime_error("cancelled") {}
+};
+
+} // namespace formation

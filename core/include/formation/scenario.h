@@ -1,0 +1,98 @@
+#pragma once
+// The plain data of a design: robots, desired formation, communication graph,
+// leader velocity d_1(t), controller and avoidance parameters, horizon.
+// Indices are 0-based here; every user-facing number (files, CLI, GUI) is 1-based.
+
+#include "formation/types.h"
+
+#include <string>
+#include <vector>
+
+namespace formation {
+
+/// Documented limits that keep any input bounded in time and memory.
+struct Limits {
+    static constexpr int kMaxRobots = 100000;
+    static constexpr int kMaxSteps = 1000000;
+    static constexpr long long kMaxEdges = 2000000;
+    static constexpr long long kMaxRobotSteps = 2000000000LL;  ///< n * steps
+    static constexpr double kMaxMagnitude = 1e9;               ///< |coordinates|, gains
+};
+
+struct RobotPose {
+    double x = 0.0;
+    double y = 0.0;
+    double theta = 0.0;  ///< heading in radians
+    friend bool operator==(const RobotPose&, const RobotPose&) = default;
+};
+
+/// Directed edge (j, i): robot `to` (= i) observes robot `from` (= j), i.e. j is in N_i.
+struct Edge {
+    int from = 0;
+    int to = 0;
+    friend bool operator==(const Edge&, const Edge&) = default;
+};
+
+enum class Law {
+    Proposed,  ///< K'_i0, eq. (9)
+    Existing   ///< K_i0, eq. (5), for the followers
+};
+
+struct ControllerParams {
+    Law law = Law::Proposed;
+    double kappa = 0.05;  ///< kappa of (9)
+    double k = 0.05;      ///< k of (5)
+    double vbar = 0.15;   ///< v-bar of sat in (6)
+    double step = 0.05;   ///< s, the step of q in (8)
+    friend bool operator==(const ControllerParams&, const ControllerParams&) = default;
+};
+
+struct AvoidanceParams {
+    bool enabled = false;
+    double kappaPhi = 0.01;  ///< kappa_phi of (10)
+    double radius = 0.3;     ///< r of N'_i(x) in (10)
+    friend bool operator==(const AvoidanceParams&, const AvoidanceParams&) = default;
+};
+
+struct LeaderVelocity {
+    std::string x = "0";  ///< expression in t for d_11(t)
+    std::string y = "0";  ///< expression in t for d_12(t)
+    friend bool operator==(const LeaderVelocity&, const LeaderVelocity&) = default;
+};
+
+struct Scenario {
+    std::string name;
+    std::vector<RobotPose> robots;  ///< robots[0] is robot 1, the leader
+    std::vector<Vec2> formation;    ///< desired positions p_i; r_ij = p_i - p_j
+    std::vector<Edge> edges;        ///< 0-based (from = j, to = i)
+    LeaderVelocity leaderVelocity;
+    ControllerParams controller;
+    AvoidanceParams avoidance;
+    int steps = 120;  ///< horizon N: t = 0..N
+
+    int robotCount() const { return static_cast<int>(robots.size()); }
+    friend bool operator==(const Scenario&, const Scenario&) = default;
+};
+
+/// A problem found by validate(): `path` is the JSON path of the field.
+struct Diagnostic {
+    enum class Severity { Warning, Error };
+    Severity severity = Severity::Error;
+    std::string path;
+    std::string message;
+    std::string text() const { return path.empty() ? message : path + ": " + message; }
+};
+
+/// Checks everything the simulation and analysis rely on (sizes, ranges,
+/// finiteness, edges, expressions over the horizon). Duplicate edges are
+/// warnings; everything else is an error. Returns all problems, errors first.
+std::vector<Diagnostic> validate(const Scenario& scenario);
+
+/// Throws InputError for the first error of validate(); returns the warnings.
+std::vector<Diagnostic> requireValid(const Scenario& scenario);
+
+/// The example the paper's Fig. 7 uses (5-robot V, graph 1->2, 1->3, 2->4,
+/// 3->5, 5->4, kappa = 0.05, s = 0.05, v-bar = 0.15, 120 steps).
+Scenario paperExample();
+
+} // namespace formation

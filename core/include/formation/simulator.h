@@ -1,0 +1,43 @@
+#pragma once
+// Runs the quantized system (1)+(6)-(9) and, from the same start, the
+// unquantized twin x*(t) side by side, and streams each t to observers.
+// It keeps no history of its own.
+
+#include "formation/controller.h"
+
+#include <atomic>
+#include <vector>
+
+namespace formation {
+
+/// What observers see at time t. `inputs` / `twinInputs` are null at t = N
+/// (the last state has no inputs).
+struct Frame {
+    int t = 0;
+    int steps = 0;
+    const LoopState* state = nullptr;
+    const StepInputs* inputs = nullptr;
+    const LoopState* twin = nullptr;         ///< null when the twin is off
+    const StepInputs* twinInputs = nullptr;
+};
+
+class SimulationObserver {
+public:
+    virtual ~SimulationObserver() = default;
+    /// Called for t = 0..N in order. The pointers are valid during the call only.
+    virtual void onFrame(const Frame& frame) = 0;
+};
+
+struct SimulationOptions {
+    int steps = -1;            ///< N; -1 means scenario.steps
+    bool twin = true;          ///< also run the unquantized twin
+    const std::atomic<bool>* cancel = nullptr;  ///< raise to stop (throws Cancelled)
+};
+
+/// Runs the scenario for t = 0..N. Throws InputError for an invalid scenario
+/// or expression (before any frame), NumericalError at the first t whose
+/// state is not finite, Cancelled when cancelled.
+void simulate(const Scenario& scenario, const SimulationOptions& options,
+              std::vector<SimulationObserver*> observers);
+
+} // namespace formation

@@ -1,0 +1,95 @@
+#include "formation/expression.h"
+
+#include "formation/error.h"
+
+#include <muParser.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace formation {
+
+struct Expression::Impl {
+    std::string name;
+    std::string text;
+    double t = 0.0;
+    mu::Parser parser;
+};
+
+Expression::Expression(std::string name, const std::string& text) : impl_(std::make_unique<Impl>()) {
+    impl_->name = std::move(name);
+    impl_->text = text;
+    if (text.find_first_not_of(" \t\r\n") == std::string::npos)
+        throw InputError(impl_->name, "expression is empty");
+    if (text.size() > 10000)
+        throw InputError(impl_->name, "expression is longer than 10000 characters");
+    try {
+        impl_->parser.DefineVar("t", &impl_->t);
+        impl_->parser.SetExpr(text);
+        impl_->parser.Eval();  // forces the parse: syntax and unknown names fail here
+        if (impl_->parser.GetNumResults() != 1)
+            throw InputError(impl_->name, "expression '" + text + "' gives " +
+                                              std::to_string(impl_->parser.GetNumResults()) +
+                                              " values, expected one");
+    } catch (const mu::Parser::exception_type& e) {
+        std::ostringstream msg;
+        msg << e.GetMsg();
+        if (e.GetPos() >= 0) msg << " at position " << e.GetPos() + 1;
+        msg << " in '" << text << "'";
+        throw InputError(impl_->name, msg.str());
+    }
+}
+
+Expression::~Expression() = default;
+Expression::Expression(Expression&&) noexcept = default;
+Expression& Expression::operator=(Expression&&) noexcept = default;
+
+double Expression::operator()(double t) const {
+    impl_->t = t;
+    try {
+        return impl_->parser.Eval();
+    } catch (const mu::Parser::exception_type&) {
+        return std::nan("");
+    }
+}
+
+const std::string& Expression::name() const { return impl_->name; }
+
+namespace {
+std::string formatT(int t) { return std::to_string(t); }
+
+void requireFinite(const Expression& e, const std::string& text, int count, std::vector<double>& out) {
+    out.resize(static_cast<std::size_t>(count));
+    for (int t = 0; t < count; ++t) {
+        const double v = e(static_cast<double>(t));
+        if (!std::isfinite(v))
+            throw InputError(e.name(), "expression '" + text + "' is not finite at t = " + formatT(t) +
+                                           " (value " + std::to_string(v) + ")");
+        out[static_cast<std::size_t>(t)] = v;
+    }
+}
+} // namespace
+
+std::string checkExpression(const std::string& name, const std::string& text, int steps) {
+    try {
+        Expression e(name, text);
+        std::vector<double> values;
+        requireFinite(e, text, std::max(steps, 1), values);
+        return {};
+    } catch (const InputError& err) {
+        return err.what();
+    }
+}
+
+std::vector<Vec2> sampleLeaderVelocity(const LeaderVelocity& velocity, int count) {
+    Expression ex("leader_velocity.x", velocity.x);
+    Expression ey("leader_velocity.y", velocity.y);
+    std::vector<double> vx, vy;
+    requireFinite(ex, velocity.x, count, vx);
+    requireFinite(ey, velocity.y, count, vy);
+    std::vector<Vec2> d(static_cast<std::size_t>(count));
+    for (std::size_t t = 0; t < d.size(); ++t) d[t] = {vx[t], vy[t]};
+    return d;
+}
+
+} // namespace formation

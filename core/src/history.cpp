@@ -1,0 +1,196 @@
+#include "formation/history.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <unordered_map>
+
+namespace formation {
+
+void History::onFrame(const Frame& f) {
+    const LoopState& s = *f.state;
+    if (f.t == 0) {
+        n_ = s.size();
+        steps_ = f.steps;
+        const std::size_t states = static_cast<std::size_t>(f.steps + 1) * n_;
+        const std::size_t ins = static_cast<std::size_t>(f.steps) * n_;
+        x_.clear(); y_.clear(); th_.clear(); tx_.clear(); ty_.clear();
+        u1_.clear(); u2_.clear(); u3_.clear(); vx_.clear(); vy_.clear(); sat_.clear(); tvx_.clear(); tvy_.clear();
+        x_.reserve(states); y_.reserve(states); th_.reserve(states);
+        u1_.reserve(ins); u2_.reserve(ins); u3_.reserve(ins); vx_.reserve(ins); vy_.reserve(ins); sat_.reserve(ins);
+        if (f.twin) { tx_.reserve(states); ty_.reserve(states); tvx_.reserve(ins); tvy_.reserve(ins); }
+    }
+    x_.insert(x_.end(), s.x.begin(), s.x.end());
+    y_.insert(y_.end(), s.y.begin(), s.y.end());
+    th_.insert(th_.end(), s.theta.begin(), s.theta.end());
+    if (f.twin) {
+        tx_.insert(tx_.end(), f.twin->x.begin(), f.twin->x.end());
+        ty_.insert(ty_.end(), f.twin->y.begin(), f.twin->y.end());
+    }
+    if (f.inputs) {
+        const StepInputs& in = *f.inputs;
+        u1_.insert(u1_.end(), in.u1.begin(), in.u1.end());
+        u2_.insert(u2_.end(), in.u2.begin(), in.u2.end());
+        u3_.insert(u3_.end(), in.u3.begin(), in.u3.end());
+        vx_.insert(vx_.end(), in.vx.begin(), in.vx.end());
+        vy_.insert(vy_.end(), in.vy.begin(), in.vy.end());
+        sat_.insert(sat_.end(), in.sat.begin(), in.sat.end());
+    }
+    if (f.twinInputs) {
+        tvx_.insert(tvx_.end(), f.twinInputs->vx.begin(), f.twinInputs->vx.end());
+        tvy_.insert(tvy_.end(), f.twinInputs->vy.begin(), f.twinInputs->vy.end());
+    }
+}
+
+Input History::input(int t, int i) const {
+    const std::size_t k = idx(t, i);
+    return {u1_[k], u2_[k], u3_[k]};
+}
+
+double History::twinDeviation(int t) const {
+    double m = 0.0;
+    for (int i = 0; i < n_; ++i) {
+        const std::size_t k = idx(t, i);
+        m = std::max({m, std::fabs(x_[k] - tx_[k]), std::fabs(y_[k] - ty_[k])});
+    }
+    return m;
+}
+
+double History::minDistance(int t) const { return closestPair(&x_[idx(t, 0)], &y_[idx(t, 0)], n_); }
+
+double closestPair(const double* x, const double* y, int n, int* first, int* second) {
+    double best2 = std::numeric_limits<double>::infinity();
+    int bi = 0, bj = 0;
+    auto consider = [&](int i, int j) {
+        const double dx = x[i] - x[j], dy = y[i] - y[j];
+        const double d2 = dx * dx + dy * dy;
+        if (d2 < best2) { best2 = d2; bi = std::min(i, j); bj = std::max(i, j); }
+    };
+    if (n < 2) return best2;
+    if (n <= 64) {
+        for (int i = 0; i < n; ++i)
+            for (int j = i + 1; j < n; ++j) consider(i, j);
+    } else {
+        double minX = x[0], maxX = x[0], minY = y[0], maxY = y[0];
+        for (int i = 1; i < n; ++i) {
+            minX = std::min(minX, x[i]); maxX = std::max(maxX, x[i]);
+            minY = std::min(minY, y[i]); maxY = std::max(maxY, y[i]);
+        }
+        // A pair closer than the cell size h lies in neighbouring cells, so the
+        // grid answer is exact once it finds a pair within h; otherwise grow h.
+        double h = std::max(maxX - minX, maxY - minY) / std::sqrt(static_cast<double>(n));
+        if (!(h > 0.0) || !std::isfinite(h)) h = 1.0;
+        for (;;) {
+            std::unordered_map<long long, std::vector<int>> cells;
+            cells.reserve(static_cast<std::size_t>(n));
+            auto key = [&](long long cx, long long cy) { return cx * 4000037LL + cy; };
+            std::vector<long long> cxs(n), cys(n);
+            for (int i = 0; i < n; ++i) {
+                cxs[i] = static_cast<long long>(std::floor((x[i] - minX) / h));
+                cys[i] = static_cast<long long>(std::floor((y[i] - minY) / h));
+                cells[key(cxs[i], cys[i])].push_back(i);
+            }
+            for (int i = 0; i < n; ++i)
+                for (long long dx = -1; dx <= 1; ++dx)
+                    for (long long dy = -1; dy <= 1; ++dy) {
+                        auto it = cells.find(key(cxs[i] + dx, cys[i] + dy));
+                        if (it == cells.end()) continue;
+                        for (int j : it->second)
+                            if (j > i) consider(i, j);
+                    }
+            if (best2 <= h * h) break;
+            h *= 4.0;
+        }
+    }
+    if (first) *first = bi;
+    if (second) *second = bj;
+    return std::sqrt(best2);
+}
+
+void FiguresObserver::onFrame(const Frame& f) {
+    const LoopState& s = *f.state;
+    const int n = s.size();
+    if (f.t == 0) {
+        figures_ = RunFigures{};
+        figures_.minDistance = std::numeric_limits<double>::infinity();
+    }
+    if (f.twin) {
+        double dev = 0.0;
+        for (int i = 0; i < n; ++i)
+            dev = std::max({dev, std::fabs(s.x[i] - f.twin->x[i]), std::fabs(s.y[i] - f.twin->y[i])});
+        if (dev > figures_.performanceIndex) {
+            figures_.performanceIndex = dev;
+            figures_.performanceIndexTime = f.t;
+        }
+    }
+    for (const StepInputs* in : {f.inputs, f.twinInputs}) {
+        if (!in || figures_.saturated) continue;
+        if (std::any_of(in->sat.begin(), in->sat.end(), [](std::uint8_t v) { return v != 0; })) {
+            figures_.saturated = true;
+            figures_.firstSaturationTime = f.t;
+        }
+    }
+    int a = 0, b = 0;
+    const double d = closestPair(s.x.data(), s.y.data(), n, &a, &b);
+    if (d < figures_.minDistance) {
+        figures_.minDistance = d;
+        figures_.minDistanceTime = f.t;
+        figures_.minDistancePair[0] = a;
+        figures_.minDistancePair[1] = b;
+    }
+    if (f.t == f.steps) {
+        double e = 0.0;
+        const Vec2 p1 = formation_[0];
+        for (int i = 1; i < n; ++i) {
+            const Vec2 pi = formation_[i];
+            e = std::max({e, std::fabs(s.x[i] - s.x[0] - (pi.x - p1.x)), std::fabs(s.y[i] - s.y[0] - (pi.y - p1.y))});
+        }
+        figures_.finalFormationError = e;
+    }
+}
+
+CsvWriter::CsvWriter(std::ostream& out, bool twin) : out_(out), twin_(twin) {}
+
+namespace {
+void appendNumber(std::string& b, double v) {
+    char buf[32];
+    auto r = std::to_chars(buf, buf + sizeof buf, v);
+    b.append(buf, r.ptr);
+}
+void appendInt(std::string& b, long long v) {
+    char buf[24];
+    auto r = std::to_chars(buf, buf + sizeof buf, v);
+    b.append(buf, r.ptr);
+}
+} // namespace
+
+void CsvWriter::onFrame(const Frame& f) {
+    if (f.t == 0) out_ << "t,robot,x,y,theta,u1,u2,u3\n";
+    const LoopState& s = twin_ ? *f.twin : *f.state;
+    const StepInputs* in = twin_ ? f.twinInputs : f.inputs;
+    const int n = s.size();
+    for (int i = 0; i < n; ++i) {
+        appendInt(buffer_, f.t); buffer_ += ',';
+        appendInt(buffer_, i + 1); buffer_ += ',';
+        appendNumber(buffer_, s.x[i]); buffer_ += ',';
+        appendNumber(buffer_, s.y[i]); buffer_ += ',';
+        appendNumber(buffer_, s.theta[i]); buffer_ += ',';
+        if (in) {
+            appendNumber(buffer_, in->u1[i]); buffer_ += ',';
+            appendNumber(buffer_, in->u2[i]); buffer_ += ',';
+            appendInt(buffer_, in->u3[i]);
+        } else {
+            buffer_ += ",,";
+        }
+        buffer_ += '\n';
+        if (buffer_.size() > (1u << 16)) { out_.write(buffer_.data(), static_cast<std::streamsize>(buffer_.size())); buffer_.clear(); }
+    }
+    if (f.t == f.steps) {
+        out_.write(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
+        buffer_.clear();
+        out_.flush();
+    }
+}
+
+} // namespace formation

@@ -1,0 +1,44 @@
+#include "formation/analysis.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+
+namespace formation {
+
+namespace {
+nlohmann::ordered_json numberOrNull(std::optional<double> v) {
+    if (!v || !std::isfinite(*v)) return nullptr;
+    return *v;
+}
+nlohmann::ordered_json finiteOrNull(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nullptr; }
+} // namespace
+
+std::string reportToJson(const Report& r) {
+    nlohmann::ordered_json j;
+    j["c1"] = r.c1.holds;
+    auto unreachable = nlohmann::ordered_json::array();
+    for (int i : r.c1.unreachable) unreachable.push_back(i + 1);
+    j["unreachable"] = unreachable;
+    j["c2"] = r.c2.holds;
+    j["kappa_max"] = numberOrNull(r.c2.kappaMax);
+    auto eig = nlohmann::ordered_json::array();
+    for (auto l : r.c2.eigenvalues) eig.push_back({l.real(), l.imag()});
+    j["eigenvalues"] = eig;
+    j["epsilon"] = r.c2.epsilon;
+    j["d1_bar"] = r.d1Bar;
+    j["lemma1_bound"] = numberOrNull(r.lemma1Bound);
+    j["quantization_error_bound"] = r.quantizationErrorBound;
+    j["theorem1_sum"] = r.theorem1.finite ? nlohmann::ordered_json(r.theorem1.sum) : nullptr;
+    j["theorem1_bound"] = numberOrNull(r.theorem1Bound);
+    if (!r.theorem1.finite) j["theorem1_reason"] = r.theorem1.reason;
+    if (r.simulated) {
+        j["performance_index"] = r.run.performanceIndex;
+        j["saturated"] = r.run.saturated;
+        j["min_distance"] = finiteOrNull(r.run.minDistance);
+        j["final_formation_error"] = r.run.finalFormationError;
+    }
+    return j.dump(1) + "\n";
+}
+
+} // namespace formation

@@ -1,0 +1,271 @@
+#include "formation/scenario_io.h"
+
+#include "formation/error.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace formation {
+
+using nlohmann::json;
+
+namespace {
+
+std::string typeName(const json& v) {
+    if (v.is_number_integer() || v.is_number_unsigned()) return "an integer";
+    if (v.is_number()) return "a number";
+    return std::string("a") + (v.is_object() || v.is_array() ? "n " : " ") + v.type_name();
+}
+
+/// Reads one object, remembering which keys were consumed so that the rest
+/// can be reported as unknown.
+class Reader {
+public:
+    Reader(const json& obj, std::string path, std::vector<std::string>& warnings)
+        : obj_(obj), path_(std::move(path)), warnings_(warnings) {
+        if (!obj_.is_object())
+            throw InputError(path_.empty() ? std::string() : path_,
+                             "expected an object, got " + typeName(obj_));
+    }
+    ~Reader() = default;
+
+    std::string at(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+
+    bool has(const std::string& key) const { return obj_.contains(key); }
+
+    const json& get(const std::string& key) {
+        used_.insert(key);
+        auto it = obj_.find(key);
+        if (it == obj_.end()) throw InputError(at(key), "missing key");
+        return *it;
+    }
+
+    double number(const std::string& key) { return asNumber(get(key), at(key)); }
+    std::string string(const std::string& key) {
+        const json& v = get(key);
+        if (!v.is_string()) throw InputError(at(key), "expected a string, got " + typeName(v));
+        return v.get<std::string>();
+    }
+    bool boolean(const std::string& key) {
+        const json& v = get(key);
+        if (!v.is_boolean()) throw InputError(at(key), "expected true or false, got " + typeName(v));
+        return v.get<bool>();
+    }
+    long long integer(const std::string& key) { return asInteger(get(key), at(key)); }
+
+    void warnUnknown() const {
+        for (auto it = obj_.begin(); it != obj_.end(); ++it)
+            if (!used_.count(it.key())) warnings_.push_back(at(it.key()) + ": unknown key (ignored)");
+    }
+
+    static double asNumber(const json& v, const std::string& path) {
+        if (!v.is_number()) throw InputError(path, "expected a number, got " + typeName(v));
+        const double d = v.get<double>();
+        if (!std::isfinite(d)) throw InputError(path, "must be a finite number");
+        return d;
+    }
+    static long long asInteger(const json& v, const std::string& path) {
+        if (v.is_number_integer()) return v.get<long long>();
+        if (v.is_number_unsigned()) {
+            const auto u = v.get<unsigned long long>();
+            if (u > static_cast<unsigned long long>(1LL << 62)) throw InputError(path, "integer is too large");
+            return static_cast<long long>(u);
+        }
+        if (v.is_number_float()) {
+            const double d = v.get<double>();
+            if (std::isfinite(d) && d == std::floor(d) && std::fabs(d) < 4e18) return static_cast<long long>(d);
+            throw InputError(path, "expected an integer, got " + v.dump());
+        }
+        throw InputError(path, "expected an integer, got " + typeName(v));
+    }
+
+private:
+    const json& obj_;
+    std::string path_;
+    std::vector<std::string>& warnings_;
+    std::set<std::string> used_;
+};
+
+const json& requireArray(const json& v, const std::string& path) {
+    if (!v.is_array()) throw InputError(path, "expected an array, got " + typeName(v));
+    return v;
+}
+
+std::string item(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
+
+Vec2 pair(const json& v, const std::string& path) {
+    requireArray(v, path);
+    if (v.size() != 2) throw InputError(path, "expected [x, y] (2 numbers), got " + std::to_string(v.size()) + " values");
+    return {Reader::asNumber(v[0], item(path, 0)), Reader::asNumber(v[1], item(path, 1))};
+}
+
+Scenario readScenario(const json& root, std::vector<std::string>& warnings) {
+    if (!root.is_object())
+        throw InputError("", "not a scenario: the top level is " + typeName(root) + ", expected an object");
+    Reader top(root, "", warnings);
+    if (!top.has("format"))
+        throw InputError("format", std::string("missing key: not a scenario file (expected \"") + kFormatTag + "\")");
+    const std::string format = top.string("format");
+    if (format != kFormatTag)
+        throw InputError("format", "not a scenario file: \"" + format + "\" (expected \"" + kFormatTag + "\")");
+    const long long version = top.integer("version");
+    if (version > kFormatVersion)
+        throw InputError("version", "version " + std::to_string(version) +
+                                        " is newer than this program reads (" + std::to_string(kFormatVersion) +
+                                        "); update Formation Designer");
+    if (version < 1) throw InputError("version", "must be 1, got " + std::to_string(version));
+
+    Scenario sc;
+    if (top.has("name")) sc.name = top.string("name");
+    else top.get("name");  // "missing key"
+
+    const json& robots = requireArray(top.get("robots"), "robots");
+    if (robots.empty()) throw InputError("robots", "needs at least one robot (robot 1 is the leader)");
+    if (robots.size() > static_cast<std::size_t>(Limits::kMaxRobots))
+        throw InputError("robots", std::to_string(robots.size()) + " robots exceed the limit of " +
+                                       std::to_string(Limits::kMaxRobots));
+    sc.robots.reserve(robots.size());
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+        Reader r(robots[i], item("robots", i), warnings);
+        RobotPose p;
+        p.x = r.number("x");
+        p.y = r.number("y");
+        p.theta = r.number("theta");
+        r.warnUnknown();
+        sc.robots.push_back(p);
+    }
+
+    const json& formation = requireArray(top.get("formation"), "formation");
+    if (formation.size() != robots.size())
+        throw InputError("formation", "has " + std::to_string(formation.size()) + " entries but there are " +
+                                          std::to_string(robots.size()) + " robots");
+    for (std::size_t i = 0; i < formation.size(); ++i) sc.formation.push_back(pair(formation[i], item("formation", i)));
+
+    const json& edges = requireArray(top.get("edges"), "edges");
+    if (edges.size() > static_cast<std::size_t>(Limits::kMaxEdges))
+        throw InputError("edges", std::to_string(edges.size()) + " edges exceed the limit of " +
+                                      std::to_string(Limits::kMaxEdges));
+    const long long n = static_cast<long long>(robots.size());
+    for (std::size_t e = 0; e < edges.size(); ++e) {
+        const std::string path = item("edges", e);
+        const json& ed = requireArray(edges[e], path);
+        if (ed.size() != 2)
+            throw InputError(path, "expected [j, i] (robot i observes robot j), got " + std::to_string(ed.size()) +
+                                       " values");
+        const long long j = Reader::asInteger(ed[0], item(path, 0));
+        const long long i = Reader::asInteger(ed[1], item(path, 1));
+        for (long long v : {j, i})
+            if (v < 1 || v > n)
+                throw InputError(path, "robot " + std::to_string(v) + " does not exist (robots are 1.." +
+                                           std::to_string(n) + ")");
+        if (i == j) throw InputError(path, "self-loop on robot " + std::to_string(i) + " is not allowed");
+        sc.edges.push_back({static_cast<int>(j - 1), static_cast<int>(i - 1)});
+    }
+
+    {
+        Reader lv(top.get("leader_velocity"), "leader_velocity", warnings);
+        sc.leaderVelocity.x = lv.string("x");
+        sc.leaderVelocity.y = lv.string("y");
+        lv.warnUnknown();
+    }
+    {
+        Reader c(top.get("controller"), "controller", warnings);
+        const std::string law = c.string("law");
+        if (law == "proposed") sc.controller.law = Law::Proposed;
+        else if (law == "existing") sc.controller.law = Law::Existing;
+        else throw InputError("controller.law", "unknown law \"" + law + "\" (expected \"proposed\" or \"existing\")");
+        sc.controller.kappa = c.number("kappa");
+        sc.controller.k = c.number("k");
+        sc.controller.vbar = c.number("vbar");
+        sc.controller.step = c.number("step");
+        c.warnUnknown();
+    }
+    {
+        Reader a(top.get("collision_avoidance"), "collision_avoidance", warnings);
+        sc.avoidance.enabled = a.boolean("enabled");
+        sc.avoidance.kappaPhi = a.number("kappa_phi");
+        sc.avoidance.radius = a.number("radius");
+        a.warnUnknown();
+    }
+    {
+        Reader s(top.get("simulation"), "simulation", warnings);
+        const long long steps = s.integer("steps");
+        if (steps < 1 || steps > Limits::kMaxSteps)
+            throw InputError("simulation.steps", "must be an integer in 1.." + std::to_string(Limits::kMaxSteps) +
+                                                     ", got " + std::to_string(steps));
+        sc.steps = static_cast<int>(steps);
+        s.warnUnknown();
+    }
+    top.warnUnknown();
+    return sc;
+}
+
+} // namespace
+
+LoadedScenario parseScenario(const std::string& text) {
+    json root;
+    try {
+        root = json::parse(text);
+    } catch (const json::parse_error& e) {
+        std::string what = e.what();
+        const auto pos = what.find("] ");
+        if (what.rfind("[json.exception", 0) == 0 && pos != std::string::npos) what = what.substr(pos + 2);
+        throw InputError("", "malformed JSON: " + what);
+    }
+    LoadedScenario out;
+    out.scenario = readScenario(root, out.warnings);
+    for (const Diagnostic& d : requireValid(out.scenario)) out.warnings.push_back(d.text());
+    return out;
+}
+
+LoadedScenario loadScenarioFile(const std::string& fileName) {
+    std::ifstream in(fileName, std::ios::binary);
+    if (!in) throw InputError(fileName, "cannot open the file for reading");
+    in.seekg(0, std::ios::end);
+    const auto size = in.tellg();
+    constexpr std::streamoff kMaxBytes = 512LL * 1024 * 1024;
+    if (size < 0) throw InputError(fileName, "cannot read the file (is it a directory?)");
+    if (size > kMaxBytes) throw InputError(fileName, "file is larger than 512 MiB");
+    in.seekg(0);
+    std::string text(static_cast<std::size_t>(size), '\0');
+    if (!in.read(text.data(), size)) throw InputError(fileName, "cannot read the file");
+    try {
+        LoadedScenario s = parseScenario(text);
+        for (std::string& w : s.warnings) w = fileName + ": " + w;
+        return s;
+    } catch (const InputError& e) {
+        throw InputError(e.path().empty() ? fileName : fileName + ": " + e.path(), e.message());
+    }
+}
+
+std::string toJson(const Scenario& sc) {
+    nlohmann::ordered_json j;
+    j["format"] = kFormatTag;
+    j["version"] = kFormatVersion;
+    j["name"] = sc.name;
+    auto robots = nlohmann::ordered_json::array();
+    for (const RobotPose& r : sc.robots) robots.push_back({{"x", r.x}, {"y", r.y}, {"theta", r.theta}});
+    j["robots"] = robots;
+    auto formation = nlohmann::ordered_json::array();
+    for (const Vec2& p : sc.formation) formation.push_back({p.x, p.y});
+    j["formation"] = formation;
+    auto edges = nlohmann::ordered_json::array();
+    for (const Edge& e : sc.edges) edges.push_back({e.from + 1, e.to + 1});
+    j["edges"] = edges;
+    j["leader_velocity"] = {{"x", sc.leaderVelocity.x}, {"y", sc.leaderVelocity.y}};
+    j["controller"] = {{"law", sc.controller.law == Law::Proposed ? "proposed" : "existing"},
+                       {"kappa", sc.controller.kappa},
+                       {"k", sc.controller.k},
+                       {"vbar", sc.controller.vbar},
+                       {"step", sc.controller.step}};
+    j["collision_avoidance"] = {
+        {"enabled", sc.avoidance.enabled}, {"kappa_phi", sc.avoidance.kappaPhi}, {"radius", sc.avoidance.radius}};
+    j["simulation"] = {{"steps", sc.steps}};
+    return j.dump(2) + "\n";
+}
+
+} // namespace formation

@@ -1,0 +1,74 @@
+#include "formation/simulator.h"
+
+#include "formation/error.h"
+#include "formation/expression.h"
+
+#include <cmath>
+
+namespace formation {
+
+namespace {
+
+/// First robot whose state is not finite, or -1.
+int firstNonFinite(const LoopState& s) {
+    const int n = s.size();
+    double acc = 0.0;
+    for (int i = 0; i < n; ++i) acc += s.x[i] + s.y[i] + s.ex[i] + s.ey[i];
+    if (std::isfinite(acc)) return -1;
+    for (int i = 0; i < n; ++i)
+        if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]) || !std::isfinite(s.ex[i]) || !std::isfinite(s.ey[i]))
+            return i;
+    return 0;  // the sum overflowed although every term is finite
+}
+
+void checkFinite(const LoopState& s, int t, const char* which) {
+    const int bad = firstNonFinite(s);
+    if (bad >= 0)
+        throw NumericalError(t, std::string("the ") + which + " state of robot " + std::to_string(bad + 1) +
+                                    " is not finite at t = " + std::to_string(t) +
+                                    " (the gains or velocities are too large for this scenario)");
+}
+
+} // namespace
+
+void simulate(const Scenario& scenario, const SimulationOptions& options,
+              std::vector<SimulationObserver*> observers) {
+    requireValid(scenario);
+    const int steps = options.steps < 0 ? scenario.steps : options.steps;
+    if (steps < 0 || steps > Limits::kMaxSteps)
+        throw InputError("steps", "must be in 0.." + std::to_string(Limits::kMaxSteps));
+    const FormationController controller(scenario);
+    const std::vector<Vec2> d1 = sampleLeaderVelocity(scenario.leaderVelocity, steps);
+
+    LoopState state(scenario.robots);
+    LoopState twin(options.twin ? scenario.robots : std::vector<RobotPose>{});
+    StepInputs inputs, twinInputs;
+    inputs.resize(scenario.robotCount());
+    twinInputs.resize(options.twin ? scenario.robotCount() : 0);
+
+    Frame frame;
+    frame.steps = steps;
+    frame.state = &state;
+    frame.twin = options.twin ? &twin : nullptr;
+    for (int t = 0; t <= steps; ++t) {
+        if (options.cancel && options.cancel->load(std::memory_order_relaxed)) throw Cancelled();
+        frame.t = t;
+        const bool last = t == steps;
+        if (!last) {
+            controller.computeInputs(state, d1[t], true, inputs);
+            if (options.twin) controller.computeInputs(twin, d1[t], false, twinInputs);
+        }
+        frame.inputs = last ? nullptr : &inputs;
+        frame.twinInputs = (last || !options.twin) ? nullptr : &twinInputs;
+        for (SimulationObserver* o : observers) o->onFrame(frame);
+        if (last) break;
+        FormationController::advance(state, inputs);
+        checkFinite(state, t + 1, "quantized");
+        if (options.twin) {
+            FormationController::advance(twin, twinInputs);
+            checkFinite(twin, t + 1, "unquantized twin");
+        }
+    }
+}
+
+} // namespace formation

@@ -1,0 +1,1 @@
+# Designer library (formation_ui) — see issue 3.
