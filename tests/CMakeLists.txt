@@ -1,3 +1,8 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 add_subdirectory(core)
+add_subdirectory(golden)
+add_subdirectory(perf)
+if(FD_BUILD_GUI)
+  add_subdirectory(sim)
+endif()

@@ -1,0 +1,117 @@
+#include "panels/checkspanel.h"
+
+#include <QGridLayout>
+#include <QLabel>
+#include <QProgressBar>
+#include <QScrollArea>
+#include <QVBoxLayout>
+
+namespace fd {
+
+namespace {
+
+QString dotHtml(CheckItem::State s) {
+    const char* color = s == CheckItem::State::Pass ? "#1a9641" : s == CheckItem::State::Fail ? "#d7191c" : "#999999";
+    const char* mark = s == CheckItem::State::Pass ? "✔" : s == CheckItem::State::Fail ? "✖" : "?";
+    return QStringLiteral("<span style='color:%1; font-size:large'>%2</span>").arg(color, mark);
+}
+
+} // namespace
+
+ChecksPanel::ChecksPanel(SimulationModel* model, QWidget* parent) : QWidget(parent), model_(model) {
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(6, 6, 6, 6);
+    status_ = new QLabel(tr("No result yet"), this);
+    status_->setWordWrap(true);
+    progress_ = new QProgressBar(this);
+    progress_->setRange(0, 100);
+    progress_->setMaximumHeight(10);
+    progress_->setTextVisible(false);
+    progress_->hide();
+    rows_ = new QWidget;
+    rowsLayout_ = new QVBoxLayout(rows_);
+    rowsLayout_->setContentsMargins(0, 0, 0, 0);
+    rowsLayout_->addStretch(1);
+    auto* scroll = new QScrollArea(this);
+    scroll->setWidget(rows_);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    layout->addWidget(status_);
+    layout->addWidget(progress_);
+    layout->addWidget(scroll, 1);
+
+    connect(model_, &SimulationModel::resultChanged, this, &ChecksPanel::showResult);
+    connect(model_, &SimulationModel::staleChanged, this, &ChecksPanel::showStatus);
+    connect(model_, &SimulationModel::progress, this, [this](int pct, const QString& what) {
+        progress_->setValue(pct);
+        progress_->setVisible(model_->isStale());
+        if (model_->isStale()) status_->setText(tr("Computing… %1").arg(what));
+    });
+    if (model_->result()) showResult(model_->result());
+}
+
+CheckItem::State ChecksPanel::state(CheckId id) const {
+    for (const CheckItem& it : items_)
+        if (it.id == id) return it.state;
+    return CheckItem::State::Unknown;
+}
+
+QString ChecksPanel::text(CheckId id) const {
+    for (const CheckItem& it : items_)
+        if (it.id == id) return it.text;
+    return {};
+}
+
+void ChecksPanel::showStatus() {
+    const SimResultPtr r = model_->result();
+    progress_->setVisible(model_->isStale());
+    if (model_->isStale()) {
+        status_->setText(tr("Computing…"));
+    } else if (r) {
+        status_->setText(tr("%1 robots, N = %2, computed in %3 ms")
+                             .arg(r->scenario.robotCount()).arg(r->report.steps).arg(r->elapsedMs, 0, 'f', 0));
+    }
+}
+
+void ChecksPanel::showResult(const SimResultPtr& result) {
+    items_ = result ? buildChecks(*result) : QVector<CheckItem>{};
+    // Replace the rows (a handful of labels: cheap).
+    while (rowsLayout_->count() > 1) {
+        QLayoutItem* li = rowsLayout_->takeAt(0);
+        delete li->widget();
+        delete li;
+    }
+    QVector<int> highlight;
+    int at = 0;
+    for (const CheckItem& it : items_) {
+        auto* row = new QWidget(rows_);
+        auto* grid = new QGridLayout(row);
+        grid->setContentsMargins(2, 2, 2, 2);
+        grid->setHorizontalSpacing(6);
+        grid->setVerticalSpacing(0);
+        auto* dot = new QLabel(dotHtml(it.state), row);
+        dot->setAlignment(Qt::AlignTop | Qt::AlignHCenter);
+        dot->setFixedWidth(18);
+        auto* title = new QLabel(QStringLiteral("<b>%1</b>").arg(it.title.toHtmlEscaped()), row);
+        auto* text = new QLabel(it.text, row);
+        text->setWordWrap(true);
+        text->setTextInteractionFlags(Qt::TextSelectableByMouse);
+        grid->addWidget(dot, 0, 0, 2, 1);
+        grid->addWidget(title, 0, 1);
+        grid->addWidget(text, 1, 1);
+        if (!it.details.isEmpty()) {
+            auto* details = new QLabel(it.details, row);
+            details->setStyleSheet(QStringLiteral("color: #555; font-size: small"));
+            grid->addWidget(details, 2, 1);
+        }
+        grid->setColumnStretch(1, 1);
+        row->setToolTip(it.tooltip);
+        row->setObjectName(QStringLiteral("check%1").arg(static_cast<int>(it.id)));
+        rowsLayout_->insertWidget(at++, row);
+        if (it.state == CheckItem::State::Fail) highlight += it.robots;
+    }
+    showStatus();
+    emit highlightRobots(highlight);
+}
+
+} // namespace fd

@@ -1,0 +1,45 @@
+#pragma once
+// The live checks dock: (C1), (C2), Lemma 1, Lemma 2, Theorem 1, the
+// saturation assumption and collisions, each green/red with a one-line
+// explanation and a tooltip quoting the formula. It mirrors the model's
+// latest result, and shows progress while a newer one is computed.
+
+#include "sim/checks.h"
+#include "sim/simulationmodel.h"
+
+#include <QWidget>
+
+class QLabel;
+class QProgressBar;
+class QVBoxLayout;
+
+namespace fd {
+
+class ChecksPanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit ChecksPanel(SimulationModel* model, QWidget* parent = nullptr);
+
+    const QVector<CheckItem>& items() const { return items_; }
+    /// State of one check (Unknown when it is not shown).
+    CheckItem::State state(CheckId id) const;
+    /// The one-line text of one check ("" when not shown).
+    QString text(CheckId id) const;
+
+signals:
+    /// Robots the checks point at (unreachable followers, colliding pair), 0-based.
+    void highlightRobots(const QVector<int>& robots);
+
+private:
+    void showResult(const SimResultPtr& result);
+    void showStatus();
+
+    SimulationModel* model_;
+    QVector<CheckItem> items_;
+    QLabel* status_;
+    QProgressBar* progress_;
+    QWidget* rows_;
+    QVBoxLayout* rowsLayout_;
+};
+
+} // namespace fd

@@ -1,0 +1,212 @@
+#include "sim/checks.h"
+
+#include <QStringList>
+
+#include <cmath>
+
+namespace fd {
+
+QString formatNumber(double v, int precision) {
+    if (!std::isfinite(v)) return QStringLiteral("—");
+    return QString::number(v, 'g', precision);
+}
+
+namespace {
+
+using State = CheckItem::State;
+const QString kNoRun = QStringLiteral("no simulation: ");
+
+QString robotList(const std::vector<int>& robots) {
+    QStringList names;
+    for (int i : robots) names << QString::number(i + 1);
+    return names.join(QStringLiteral(", "));
+}
+
+QString complexText(std::complex<double> l) {
+    if (std::abs(l.imag()) < 1e-12) return formatNumber(l.real(), 5);
+    return QStringLiteral("%1 %2 %3i").arg(formatNumber(l.real(), 5), l.imag() < 0 ? "−" : "+",
+                                            formatNumber(std::abs(l.imag()), 5));
+}
+
+CheckItem c1Item(const formation::Report& r) {
+    CheckItem it{CheckId::C1, r.c1.holds ? State::Pass : State::Fail, QStringLiteral("(C1) graph"), {}, {}, {}, {}};
+    if (r.c1.holds) {
+        it.text = QStringLiteral("every follower is reachable from robot 1");
+    } else {
+        const bool one = r.c1.unreachable.size() == 1;
+        it.text = QStringLiteral("robot%1 %2 cannot be reached from robot 1: add an edge to %3")
+                      .arg(one ? "" : "s", robotList(r.c1.unreachable), one ? "it" : "them");
+        for (int i : r.c1.unreachable) it.robots << i;
+    }
+    it.tooltip = QStringLiteral("(C1), Sect. 4.2: on the graph G there exists a directed path from the "
+                                "leader (robot 1) to every other robot (edge j → i: robot i observes robot j).");
+    return it;
+}
+
+CheckItem c2Item(const formation::Scenario& sc, const formation::Report& r) {
+    const formation::C2Result& c = r.c2;
+    CheckItem it{CheckId::C2, State::Unknown, QStringLiteral("(C2) gain κ"), {}, {}, {}, {}};
+    const double kappa = sc.controller.kappa;
+    if (!c.computed) {
+        it.text = QString::fromStdString(c.note);
+    } else if (c.kappaMax) {
+        it.state = c.holds ? State::Pass : State::Fail;
+        it.text = c.holds ? QStringLiteral("κ = %1 < κ_max = %2").arg(formatNumber(kappa), formatNumber(*c.kappaMax))
+                          : QStringLiteral("κ = %1 ≥ κ_max = %2: lower κ below %2")
+                                .arg(formatNumber(kappa), formatNumber(*c.kappaMax));
+    } else {
+        it.state = c.holds ? State::Pass : State::Fail;
+        it.text = QString::fromStdString(c.note);
+    }
+    QStringList lines;
+    for (std::size_t k = 0; k < c.eigenvalues.size() && k < 12; ++k) {
+        QString line = QStringLiteral("λ%1 = %2").arg(k + 1).arg(complexText(c.eigenvalues[k]));
+        if (k < c.epsilon.size()) line += QStringLiteral(",  ε%1 = %2").arg(k + 1).arg(formatNumber(c.epsilon[k], 5));
+        lines << line;
+    }
+    if (c.eigenvalues.size() > 12) lines << QStringLiteral("… %1 eigenvalues in all").arg(c.eigenvalues.size());
+    it.details = lines.join('\n');
+    it.tooltip = QStringLiteral("(C2), eq. (14): κ < κ_max = min{1, ε_1, …, ε_{n−1}},\n"
+                                "eq. (15): ε_i = 2|1−λ_i|² (2(1−Re λ_i) − |1−λ_i|²) / (|1−λ_i|⁴ + 4 Im(λ_i)²),\n"
+                                "λ_i the eigenvalues of D_f A_f.");
+    if (!it.details.isEmpty()) it.tooltip += QStringLiteral("\n\n") + it.details;
+    return it;
+}
+
+CheckItem lemma1Item(const SimResult& res) {
+    const formation::Report& r = res.report;
+    CheckItem it{CheckId::Lemma1, State::Unknown, QStringLiteral("Lemma 1 bound"), {}, {}, {}, {}};
+    it.tooltip = QStringLiteral("Lemma 1, eqs. (12)–(13): without quantization and under (C1), (C2),\n"
+                                "‖x_i(t) − x_1(t) − r_i1‖ ≤ 2 d̄_1 ‖(I_{2(n−1)} − M)^{-1}‖ as t → ∞,\n"
+                                "with M of eq. (12) and d̄_1 = max_t ‖d_1(t)‖ over the horizon.");
+    if (!r.lemma1Bound) {
+        it.state = State::Fail;
+        if (res.scenario.controller.law != formation::Law::Proposed)
+            it.text = QStringLiteral("not finite: Lemma 1 is about the proposed law (9)");
+        else if (res.scenario.robotCount() - 1 > formation::kMaxDenseAnalysisSize)
+            it.text = QStringLiteral("not computed: more than %1 followers").arg(formation::kMaxDenseAnalysisSize);
+        else
+            it.text = QStringLiteral("not finite: I − M of eq. (12) is singular");
+        return it;
+    }
+    const bool guaranteed = r.c1.holds && r.c2.holds;
+    it.state = guaranteed ? State::Pass : State::Fail;
+    QString text = QStringLiteral("‖x_i − x_1 − r_i1‖ → ≤ %1 (d̄_1 = %2)")
+                       .arg(formatNumber(*r.lemma1Bound), formatNumber(r.d1Bar));
+    if (!guaranteed) text = QStringLiteral("not guaranteed, (C1)/(C2) fail; ") + text;
+    if (r.simulated) text += QStringLiteral("; at t = %1: %2").arg(r.steps).arg(formatNumber(r.run.finalFormationError));
+    it.text = text;
+    return it;
+}
+
+CheckItem lemma2Item(const SimResult& res) {
+    const formation::Report& r = res.report;
+    CheckItem it{CheckId::Lemma2, State::Unknown, QStringLiteral("Lemma 2 bound ē"), {}, {}, {}, {}};
+    it.tooltip = QStringLiteral("Lemma 2, eq. (20): ‖e_i(t)‖ ≤ ē = sqrt((s/2)² + (1 − cos(π/8))(4 v̄² + √2 s v̄)),\n"
+                                "e_i(t) = g(θ_i(t), u_i(t)) − v_i(t), the quantization error.");
+    const QString bound = QStringLiteral("ē = %1").arg(formatNumber(r.quantizationErrorBound));
+    if (!r.simulated) {
+        it.text = bound + QStringLiteral(" (") + kNoRun + res.simError + QStringLiteral(")");
+        return it;
+    }
+    const double m = res.series.maxQuantizationError;
+    const bool ok = m <= r.quantizationErrorBound * (1.0 + 1e-12);
+    it.state = ok ? State::Pass : State::Fail;
+    it.text = QStringLiteral("measured max ‖e_i(t)‖ = %1 %2 %3").arg(formatNumber(m), ok ? "≤" : ">", bound);
+    return it;
+}
+
+CheckItem theorem1Item(const SimResult& res) {
+    const formation::Report& r = res.report;
+    CheckItem it{CheckId::Theorem1, State::Fail, QStringLiteral("Theorem 1 bound"), {}, {}, {}, {}};
+    it.tooltip = QStringLiteral("Theorem 1, eqs. (21)–(22): E ≤ (1 + Σ_{ℓ≥0} ‖F*^{ℓ+1} − F*^ℓ‖) · ē,\n"
+                                "E = sup_τ ‖x(τ) − x*(τ)‖ the performance index (19), x* the unquantized twin.");
+    if (!r.theorem1Bound) {
+        it.text = QStringLiteral("not finite: ") + QString::fromStdString(r.theorem1.reason);
+        return it;
+    }
+    QString text = QStringLiteral("E ≤ %1 (Σ = %2)").arg(formatNumber(*r.theorem1Bound), formatNumber(r.theorem1.sum));
+    if (r.simulated) {
+        const bool ok = r.run.performanceIndex <= *r.theorem1Bound;
+        it.state = ok ? State::Pass : State::Fail;
+        text += QStringLiteral("; measured sup ‖x − x*‖ = %1 at t = %2")
+                    .arg(formatNumber(r.run.performanceIndex)).arg(r.run.performanceIndexTime);
+    } else {
+        it.state = State::Pass;
+        text += QStringLiteral(" (") + kNoRun + res.simError + QStringLiteral(")");
+    }
+    it.text = text;
+    return it;
+}
+
+CheckItem saturationItem(const SimResult& res) {
+    const formation::Report& r = res.report;
+    CheckItem it{CheckId::Saturation, State::Unknown, QStringLiteral("Saturation (Sect. 4)"), {}, {}, {}, {}};
+    it.tooltip = QStringLiteral("Sect. 4 assumes sat_v̄ in eq. (6) never acts: every element of its input\n"
+                                "stays within [−v̄, v̄] for all t (and that the avoidance (10)–(11) is off).");
+    if (!r.simulated) {
+        it.text = kNoRun + res.simError;
+        return it;
+    }
+    it.state = r.run.saturated ? State::Fail : State::Pass;
+    it.text = r.run.saturated
+                  ? QStringLiteral("sat_v̄ acted first at t = %1 (v̄ = %2): the bounds assume it does not")
+                        .arg(r.run.firstSaturationTime).arg(formatNumber(res.scenario.controller.vbar))
+                  : QStringLiteral("sat_v̄ never acted (v̄ = %1)").arg(formatNumber(res.scenario.controller.vbar));
+    if (res.scenario.avoidance.enabled) it.text += QStringLiteral("; avoidance (11) is on, the analysis assumes it off");
+    return it;
+}
+
+CheckItem collisionItem(const SimResult& res) {
+    const formation::Report& r = res.report;
+    CheckItem it{CheckId::Collisions, State::Unknown, QStringLiteral("Collisions"), {}, {}, {}, {}};
+    it.tooltip = QStringLiteral("min over t and i ≠ j of ‖x_i(t) − x_j(t)‖₂; a collision is a distance below\n"
+                                "the body width w = %1 m. The avoidance of eqs. (10)–(11) acts within radius r.")
+                     .arg(formatNumber(kRobotBodyWidth));
+    if (!r.simulated) {
+        it.text = kNoRun + res.simError;
+        return it;
+    }
+    if (res.scenario.robotCount() < 2) {
+        it.state = State::Pass;
+        it.text = QStringLiteral("a single robot cannot collide");
+        return it;
+    }
+    const double d = r.run.minDistance;
+    const int a = r.run.minDistancePair[0] + 1, b = r.run.minDistancePair[1] + 1;
+    const QString where = QStringLiteral("robots %1 and %2 at t = %3").arg(a).arg(b).arg(r.run.minDistanceTime);
+    const double radius = res.scenario.avoidance.radius;
+    if (res.series.collisionTimes.empty()) {
+        it.state = State::Pass;
+        it.text = QStringLiteral("min distance %1 m (%2) ≥ w = %3 m; r = %4 m")
+                      .arg(formatNumber(d), where, formatNumber(kRobotBodyWidth), formatNumber(radius));
+    } else {
+        it.state = State::Fail;
+        it.text = QStringLiteral("collision from t = %1: min distance %2 m (%3) < w = %4 m")
+                      .arg(res.series.collisionTimes.front()).arg(formatNumber(d), where, formatNumber(kRobotBodyWidth));
+        it.robots = {a - 1, b - 1};
+    }
+    return it;
+}
+
+} // namespace
+
+QVector<CheckItem> buildChecks(const SimResult& res) {
+    QVector<CheckItem> items;
+    if (!res.ok() || !res.hasReport) {
+        items.push_back({CheckId::Input, State::Fail, QStringLiteral("Scenario"),
+                         res.error.isEmpty() ? QStringLiteral("not analysed") : res.error,
+                         QStringLiteral("The scenario must be valid before it can be analysed."), {}, {}});
+        return items;
+    }
+    const formation::Report& r = res.report;
+    items << c1Item(r) << c2Item(res.scenario, r) << lemma1Item(res) << lemma2Item(res) << theorem1Item(res)
+          << saturationItem(res) << collisionItem(res);
+    if (!res.simError.isEmpty())
+        items.push_front({CheckId::Input, State::Fail, QStringLiteral("Simulation"), res.simError,
+                          QStringLiteral("The simulation stopped: a state became non-finite or the input is bad."),
+                          {}, {}});
+    return items;
+}
+
+} // namespace fd

@@ -1,0 +1,63 @@
+#pragma once
+// The simulation state the views share: the latest result (immutable, shared),
+// the current time t in 0..N, and play/pause/step/reset at a speed in steps
+// per second. setScenario() resets to t = 0 and recomputes in the worker.
+
+#include "sim/simworker.h"
+
+#include <QObject>
+#include <QTimer>
+
+namespace fd {
+
+class SimulationModel : public QObject {
+    Q_OBJECT
+public:
+    explicit SimulationModel(QObject* parent = nullptr);
+
+    SimulationWorker* worker() { return &worker_; }
+    /// The latest finished result (null before the first one).
+    SimResultPtr result() const { return result_; }
+    /// True while a newer scenario than result()'s is being computed.
+    bool isStale() const { return stale_; }
+    int time() const { return t_; }
+    /// N of the current result (0 without a simulated history).
+    int steps() const { return result_ ? result_->steps() : 0; }
+    bool isPlaying() const { return timer_.isActive(); }
+    double speed() const { return speed_; }
+    /// What is wrong with the current result ("" when fine): the input
+    /// error or the simulation's numerical fault.
+    QString errorText() const;
+
+public slots:
+    /// New snapshot of the design: pause, t = 0, recompute off the UI thread.
+    void setScenario(const formation::Scenario& scenario);
+    void setTime(int t);
+    void step();
+    void stepBack();
+    void play();
+    void pause();
+    void togglePlay();
+    void reset();
+    void setSpeed(double stepsPerSecond);
+
+signals:
+    void resultChanged(fd::SimResultPtr result);
+    void timeChanged(int t);
+    void playingChanged(bool playing);
+    void staleChanged(bool stale);
+    void speedChanged(double stepsPerSecond);
+    void progress(int percent, const QString& what);
+
+private:
+    void onFinished(SimResultPtr result);
+
+    SimulationWorker worker_;
+    SimResultPtr result_;
+    QTimer timer_;
+    int t_ = 0;
+    double speed_ = 20.0;
+    bool stale_ = false;
+};
+
+} // namespace fd

@@ -1,0 +1,94 @@
+#include "sim/simworker.h"
+
+#include "sim/simcompute.h"
+
+#include "formation/error.h"
+
+#include <QFutureWatcher>
+#include <QPointer>
+#include <QtConcurrent/QtConcurrentRun>
+
+#include <chrono>
+
+namespace fd {
+
+struct SimulationWorker::Job {
+    std::uint64_t generation = 0;
+    std::shared_ptr<std::atomic<bool>> cancel = std::make_shared<std::atomic<bool>>(false);
+    QFutureWatcher<SimResultPtr>* watcher = nullptr;
+};
+
+SimulationWorker::SimulationWorker(QObject* parent) : QObject(parent) {
+    qRegisterMetaType<fd::SimResultPtr>("fd::SimResultPtr");
+    pool_.setMaxThreadCount(2);
+}
+
+SimulationWorker::~SimulationWorker() {
+    cancel();
+    pool_.waitForDone();
+}
+
+std::uint64_t SimulationWorker::request(const formation::Scenario& scenario) {
+    const bool wasBusy = isBusy();
+    if (current_) current_->cancel->store(true);
+    auto* job = new Job;
+    job->generation = ++generation_;
+    current_ = job;
+    job->watcher = new QFutureWatcher<SimResultPtr>(this);
+    connect(job->watcher, &QFutureWatcherBase::finished, this, [this, job] { onJobDone(job); });
+
+    const std::uint64_t gen = job->generation;
+    auto cancelFlag = job->cancel;
+    QPointer<SimulationWorker> self(this);
+    auto run = [scenario, gen, cancelFlag, self]() -> SimResultPtr {
+        auto last = std::chrono::steady_clock::now();
+        SimProgress progress = [&](int pct, const QString& what) {
+            const auto now = std::chrono::steady_clock::now();
+            if (pct < 100 && now - last < std::chrono::milliseconds(50)) return;
+            last = now;
+            // Queued to the worker's thread; the destructor waits for the pool, so self stays valid.
+            QMetaObject::invokeMethod(self.data(), [self, gen, pct, what] {
+                if (self && self->generation_ == gen) emit self->progress(gen, pct, what);
+            }, Qt::QueuedConnection);
+        };
+        try {
+            return computeSimulation(scenario, gen, cancelFlag.get(), progress);
+        } catch (const formation::Cancelled&) {
+            return nullptr;
+        } catch (const std::exception& e) {  // e.g. bad_alloc: report, never crash
+            auto r = std::make_shared<SimResult>();
+            r->generation = gen;
+            r->scenario = scenario;
+            r->error = QString::fromStdString(e.what()).simplified();
+            return r;
+        }
+    };
+    ++running_;
+    job->watcher->setFuture(QtConcurrent::run(&pool_, run));
+    emit started(gen);
+    if (!wasBusy) emit busyChanged(true);
+    return gen;
+}
+
+void SimulationWorker::cancel() {
+    if (!current_) return;
+    current_->cancel->store(true);
+    current_ = nullptr;
+    emit busyChanged(false);
+}
+
+void SimulationWorker::waitForDone() { pool_.waitForDone(); }
+
+void SimulationWorker::onJobDone(Job* job) {
+    --running_;
+    SimResultPtr result = job->watcher->future().result();
+    job->watcher->deleteLater();
+    const bool latest = job == current_;
+    if (latest) current_ = nullptr;
+    delete job;
+    if (!latest || !result) return;  // superseded or cancelled: dropped
+    emit busyChanged(false);
+    emit finished(result);
+}
+
+} // namespace fd

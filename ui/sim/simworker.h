@@ -1,0 +1,55 @@
+#pragma once
+// Runs computeSimulation() off the UI thread for scenario snapshots tagged
+// with a generation number. A newer request cancels the older computation
+// (the core polls a std::atomic<bool>), and results of older generations are
+// dropped: finished() only ever carries the latest generation.
+
+#include "sim/simresult.h"
+
+#include <QObject>
+#include <QThreadPool>
+
+#include <atomic>
+#include <memory>
+
+template <typename T> class QFutureWatcher;
+
+namespace fd {
+
+class SimulationWorker : public QObject {
+    Q_OBJECT
+public:
+    explicit SimulationWorker(QObject* parent = nullptr);
+    /// Cancels running work and waits for it (a few ms: the core polls cancel every t).
+    ~SimulationWorker() override;
+
+    /// Starts work for a copy of `scenario`; returns its generation.
+    std::uint64_t request(const formation::Scenario& scenario);
+    /// Cancels the current work (no finished() for it).
+    void cancel();
+    bool isBusy() const { return current_ != nullptr; }
+    int runningJobs() const { return running_; }
+    std::uint64_t generation() const { return generation_; }
+    /// Blocks until the thread pool is idle (for tests and --screenshot).
+    void waitForDone();
+
+signals:
+    void started(quint64 generation);
+    void progress(quint64 generation, int percent, const QString& what);
+    /// The result of the latest request (never an older one).
+    void finished(fd::SimResultPtr result);
+    void busyChanged(bool busy);
+
+private:
+    struct Job;
+    void onJobDone(Job* job);
+
+    QThreadPool pool_;
+    std::uint64_t generation_ = 0;
+    Job* current_ = nullptr;
+    int running_ = 0;
+};
+
+} // namespace fd
+
+Q_DECLARE_METATYPE(fd::SimResultPtr)
