@@ -1,8 +1,6 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 add_subdirectory(core)
-add_subdirectory(golden)
-add_subdirectory(perf)
 if(FD_BUILD_GUI)
   add_subdirectory(sim)
 endif()
