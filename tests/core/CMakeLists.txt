@@ -1,3 +1,11 @@
-add_executable(core_tests smoke_test.cpp)
+add_executable(core_tests
+  robot_model_test.cpp
+  controller_test.cpp
+  simulator_test.cpp
+  analysis_test.cpp
+  theorem1_test.cpp
+  scenario_io_test.cpp
+  expression_test.cpp
+)
 target_link_libraries(core_tests PRIVATE formation_core GTest::gtest_main)
-gtest_discover_tests(core_tests)
+gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
