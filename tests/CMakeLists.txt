@@ -1,6 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 add_subdirectory(core)
+add_subdirectory(golden)
 if(FD_BUILD_GUI)
   add_subdirectory(sim)
 endif()
