@@ -10,6 +10,8 @@ add_library(formation_core STATIC
   src/scenario_io.cpp
   src/expression.cpp
   src/controller.cpp
+  src/fast_stepper.cpp
+  src/neighbour_grid.cpp
   src/simulator.cpp
   src/history.cpp
   src/analysis.cpp

@@ -4,7 +4,6 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
-#include <unordered_map>
 
 namespace formation {
 
@@ -60,52 +59,8 @@ double History::twinDeviation(int t) const {
 double History::minDistance(int t) const { return closestPair(&x_[idx(t, 0)], &y_[idx(t, 0)], n_); }
 
 double closestPair(const double* x, const double* y, int n, int* first, int* second) {
-    double best2 = std::numeric_limits<double>::infinity();
-    int bi = 0, bj = 0;
-    auto consider = [&](int i, int j) {
-        const double dx = x[i] - x[j], dy = y[i] - y[j];
-        const double d2 = dx * dx + dy * dy;
-        if (d2 < best2) { best2 = d2; bi = std::min(i, j); bj = std::max(i, j); }
-    };
-    if (n < 2) return best2;
-    if (n <= 64) {
-        for (int i = 0; i < n; ++i)
-            for (int j = i + 1; j < n; ++j) consider(i, j);
-    } else {
-        double minX = x[0], maxX = x[0], minY = y[0], maxY = y[0];
-        for (int i = 1; i < n; ++i) {
-            minX = std::min(minX, x[i]); maxX = std::max(maxX, x[i]);
-            minY = std::min(minY, y[i]); maxY = std::max(maxY, y[i]);
-        }
-        // A pair closer than the cell size h lies in neighbouring cells, so the
-        // grid answer is exact once it finds a pair within h; otherwise grow h.
-        double h = std::max(maxX - minX, maxY - minY) / std::sqrt(static_cast<double>(n));
-        if (!(h > 0.0) || !std::isfinite(h)) h = 1.0;
-        for (;;) {
-            std::unordered_map<long long, std::vector<int>> cells;
-            cells.reserve(static_cast<std::size_t>(n));
-            auto key = [&](long long cx, long long cy) { return cx * 4000037LL + cy; };
-            std::vector<long long> cxs(n), cys(n);
-            for (int i = 0; i < n; ++i) {
-                cxs[i] = static_cast<long long>(std::floor((x[i] - minX) / h));
-                cys[i] = static_cast<long long>(std::floor((y[i] - minY) / h));
-                cells[key(cxs[i], cys[i])].push_back(i);
-            }
-            for (int i = 0; i < n; ++i)
-                for (long long dx = -1; dx <= 1; ++dx)
-                    for (long long dy = -1; dy <= 1; ++dy) {
-                        auto it = cells.find(key(cxs[i] + dx, cys[i] + dy));
-                        if (it == cells.end()) continue;
-                        for (int j : it->second)
-                            if (j > i) consider(i, j);
-                    }
-            if (best2 <= h * h) break;
-            h *= 4.0;
-        }
-    }
-    if (first) *first = bi;
-    if (second) *second = bj;
-    return std::sqrt(best2);
+    NeighbourGrid grid;
+    return closestPair(x, y, n, grid, first, second);
 }
 
 void FiguresObserver::onFrame(const Frame& f) {
@@ -132,7 +87,7 @@ void FiguresObserver::onFrame(const Frame& f) {
         }
     }
     int a = 0, b = 0;
-    const double d = closestPair(s.x.data(), s.y.data(), n, &a, &b);
+    const double d = closestPair(s.x.data(), s.y.data(), n, grid_, &a, &b);
     if (d < figures_.minDistance) {
         figures_.minDistance = d;
         figures_.minDistanceTime = f.t;

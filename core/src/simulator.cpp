@@ -4,6 +4,7 @@
 #include "formation/expression.h"
 
 #include <cmath>
+#include <type_traits>
 
 namespace formation {
 
@@ -31,15 +32,12 @@ void checkFinite(const LoopState& s, int t, const char* which) {
 
 } // namespace
 
-void simulate(const Scenario& scenario, const SimulationOptions& options,
-              std::vector<SimulationObserver*> observers) {
-    requireValid(scenario);
-    const int steps = options.steps < 0 ? scenario.steps : options.steps;
-    if (steps < 0 || steps > Limits::kMaxSteps)
-        throw InputError("steps", "must be in 0.." + std::to_string(Limits::kMaxSteps));
-    const FormationController controller(scenario);
-    const std::vector<Vec2> d1 = sampleLeaderVelocity(scenario.leaderVelocity, steps);
+namespace {
 
+/// The loop of simulate() for either stepper (FormationController or FastStepper).
+template <class Stepper>
+void run(Stepper& stepper, const Scenario& scenario, const SimulationOptions& options, int steps,
+         const std::vector<Vec2>& d1, const std::vector<SimulationObserver*>& observers) {
     LoopState state(scenario.robots);
     LoopState twin(options.twin ? scenario.robots : std::vector<RobotPose>{});
     StepInputs inputs, twinInputs;
@@ -55,19 +53,43 @@ void simulate(const Scenario& scenario, const SimulationOptions& options,
         frame.t = t;
         const bool last = t == steps;
         if (!last) {
-            controller.computeInputs(state, d1[t], true, inputs);
-            if (options.twin) controller.computeInputs(twin, d1[t], false, twinInputs);
+            stepper.computeInputs(state, d1[t], true, inputs);
+            if (options.twin) stepper.computeInputs(twin, d1[t], false, twinInputs);
         }
         frame.inputs = last ? nullptr : &inputs;
         frame.twinInputs = (last || !options.twin) ? nullptr : &twinInputs;
         for (SimulationObserver* o : observers) o->onFrame(frame);
         if (last) break;
-        FormationController::advance(state, inputs);
-        checkFinite(state, t + 1, "quantized");
-        if (options.twin) {
-            FormationController::advance(twin, twinInputs);
-            checkFinite(twin, t + 1, "unquantized twin");
+        if constexpr (std::is_same_v<Stepper, FastStepper>) {
+            if (!FastStepper::advance(state, inputs)) checkFinite(state, t + 1, "quantized");
+            if (options.twin && !FastStepper::advance(twin, twinInputs)) checkFinite(twin, t + 1, "unquantized twin");
+        } else {
+            FormationController::advance(state, inputs);
+            checkFinite(state, t + 1, "quantized");
+            if (options.twin) {
+                FormationController::advance(twin, twinInputs);
+                checkFinite(twin, t + 1, "unquantized twin");
+            }
         }
+    }
+}
+
+} // namespace
+
+void simulate(const Scenario& scenario, const SimulationOptions& options,
+              std::vector<SimulationObserver*> observers) {
+    requireValid(scenario);
+    const int steps = options.steps < 0 ? scenario.steps : options.steps;
+    if (steps < 0 || steps > Limits::kMaxSteps)
+        throw InputError("steps", "must be in 0.." + std::to_string(Limits::kMaxSteps));
+    if (options.reference) {
+        const FormationController controller(scenario);
+        const std::vector<Vec2> d1 = sampleLeaderVelocity(scenario.leaderVelocity, steps);
+        run(controller, scenario, options, steps, d1, observers);
+    } else {
+        FastStepper stepper(scenario);
+        const std::vector<Vec2> d1 = sampleLeaderVelocity(scenario.leaderVelocity, steps);
+        run(stepper, scenario, options, steps, d1, observers);
     }
 }
 

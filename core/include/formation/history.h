@@ -2,6 +2,7 @@
 // Observers that keep what a run produced: the full history (for the GUI and
 // the CSV writer) and the running figures of the analysis.
 
+#include "formation/neighbour_grid.h"
 #include "formation/simulator.h"
 
 #include <ostream>
@@ -65,10 +66,11 @@ public:
 private:
     std::vector<Vec2> formation_;
     RunFigures figures_;
+    NeighbourGrid grid_;  ///< reused by the per-step minimum distance
 };
 
-/// Smallest pairwise distance among the points, with the pair (i < j).
-/// A uniform grid makes it near O(n) for crowded sets. +inf for n < 2.
+/// Smallest pairwise distance among the points, with the pair (i < j; ties to
+/// the lexicographically smallest). Uniform grid, O(n) expected. +inf for n < 2.
 double closestPair(const double* x, const double* y, int n, int* first = nullptr,
                    int* second = nullptr);
 

@@ -4,6 +4,7 @@
 // It keeps no history of its own.
 
 #include "formation/controller.h"
+#include "formation/fast_stepper.h"
 
 #include <atomic>
 #include <vector>
@@ -32,6 +33,9 @@ struct SimulationOptions {
     int steps = -1;            ///< N; -1 means scenario.steps
     bool twin = true;          ///< also run the unquantized twin
     const std::atomic<bool>* cancel = nullptr;  ///< raise to stop (throws Cancelled)
+    /// Use the straightforward FormationController instead of FastStepper
+    /// (same results; for tests and benchmarks).
+    bool reference = false;
 };
 
 /// Runs the scenario for t = 0..N. Throws InputError for an invalid scenario

@@ -1,0 +1,61 @@
+#pragma once
+// The fast path of the closed loop (1), (5)-(11): same contract and the same
+// results as FormationController (the straightforward reference), tuned for
+// large n:
+//  - in-neighbour offsets r_ij precomputed per edge (CSR, structure of arrays);
+//  - cos/sin of theta_i and theta_i + pi/4 cached per robot and refreshed only
+//    when theta_i changes (it changes only by u_i2 = pi/4 steps, eq. (8));
+//  - the row of (8) found by the signs of four dot products instead of atan2,
+//    falling back to the reference expression within 1e-9 of a boundary
+//    (so the row is always the one sectorOfK3(wrap(atan2(v) - theta)) gives);
+//  - ||v||_2 by sqrt with a fallback to hypot near a quantizer step of q;
+//  - the neighbours N'_i(x) of (11) from a uniform grid (O(n) per step),
+//    summed in increasing j like the reference;
+//  - no allocation inside a step once the buffers have their size.
+
+#include "formation/controller.h"
+#include "formation/neighbour_grid.h"
+
+#include <vector>
+
+namespace formation {
+
+class FastStepper {
+public:
+    /// Validates like FormationController (throws InputError).
+    explicit FastStepper(const Scenario& scenario);
+
+    int robotCount() const { return n_; }
+
+    /// The same as FormationController::computeInputs (also resizes `out`).
+    /// Not const: it updates per-robot caches and the grid.
+    void computeInputs(const LoopState& s, Vec2 d1, bool quantized, StepInputs& out);
+
+    /// x(t+1), theta(t+1) by (1); xi_i1(t+1) = g - v (6); xi_i0(t+1) = g (9).
+    /// Returns false when some updated position or xi_i1 is not finite.
+    static bool advance(LoopState& s, const StepInputs& in);
+
+private:
+    void desiredVelocity(const LoopState& s, Vec2 d1, StepInputs& out);
+    void addAvoidance(const LoopState& s, StepInputs& out);
+    void refreshTrig(int i, double theta);
+
+    int n_ = 0;
+    Law law_ = Law::Proposed;
+    double kappa_ = 0.0, k_ = 0.0, vbar_ = 0.0, step_ = 0.0;
+    bool avoid_ = false;
+    double kappaPhi_ = 0.0, radius_ = 0.0;
+    std::vector<int> offset_, nbr_;    ///< CSR of N_i
+    std::vector<double> rx_, ry_;      ///< r_ij = p_i - p_j per CSR entry
+    std::vector<double> degree_;       ///< |N_i| as double
+    // Trig cache: for theta_i == cacheTheta_[i], cos/sin of theta_i and of theta_i + pi/4.
+    std::vector<double> cacheTheta_, c0_, s0_, c1_, s1_;
+    NeighbourGrid grid_;
+    std::vector<int> close_;           ///< scratch: N'_i(x) of one robot
+};
+
+/// Row of eq. (8) for v and heading theta, given cos/sin of theta: equal to
+/// sectorOfK3(wrapAngle(atan2(v.y, v.x) - theta)) for every input (exposed for tests).
+int sectorFast(double vx, double vy, double theta, double cosTheta, double sinTheta);
+
+} // namespace formation
