@@ -10,6 +10,10 @@ namespace formation {
 
 inline constexpr double kPi = 3.14159265358979323846;
 
+/// Body width of a robot in metres: two robots closer than this have collided
+/// (used for the collision figures and for drawing; the paper gives no size).
+inline constexpr double kRobotWidth = 0.15;
+
 /// wrap(a): the angle a mapped into (-pi, pi]. Non-finite input gives NaN.
 double wrapAngle(double a);
 
