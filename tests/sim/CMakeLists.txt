@@ -20,3 +20,4 @@ function(fd_sim_test name)
 endfunction()
 
 fd_sim_test(sim_model_test)
+fd_sim_test(sim_views_test)

@@ -36,6 +36,7 @@ ChecksPanel::ChecksPanel(SimulationModel* model, QWidget* parent) : QWidget(pare
     scroll->setWidget(rows_);
     scroll->setWidgetResizable(true);
     scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     layout->addWidget(status_);
     layout->addWidget(progress_);
     layout->addWidget(scroll, 1);

@@ -13,8 +13,20 @@ set(FD_SIM_SOURCES
   ${_fd_ui}/sim/simworker.h ${_fd_ui}/sim/simworker.cpp
   ${_fd_ui}/sim/simulationmodel.h ${_fd_ui}/sim/simulationmodel.cpp
   ${_fd_ui}/sim/checks.h ${_fd_ui}/sim/checks.cpp
+  ${_fd_ui}/sim/simoverlayitems.h ${_fd_ui}/sim/simoverlayitems.cpp
+  ${_fd_ui}/sim/simoverlay.h ${_fd_ui}/sim/simoverlay.cpp
+  ${_fd_ui}/sim/simcontrols.h ${_fd_ui}/sim/simcontrols.cpp
+  ${_fd_ui}/sim/simexport.h ${_fd_ui}/sim/simexport.cpp
   ${_fd_ui}/panels/checkspanel.h ${_fd_ui}/panels/checkspanel.cpp
+  ${_fd_ui}/plots/historyseries.h ${_fd_ui}/plots/historyseries.cpp
+  ${_fd_ui}/plots/simplot.h ${_fd_ui}/plots/simplot.cpp
+  ${_fd_ui}/plots/plotpanel.h ${_fd_ui}/plots/plotpanel.cpp
 )
+option(FD_SIM_DOCKS "Install the simulation docks in the designer" OFF)
+if(FD_SIM_TARGET STREQUAL "formation_ui" AND FD_SIM_DOCKS)
+  # Needs the designer's MainWindow and Document.
+  list(APPEND FD_SIM_SOURCES ${_fd_ui}/sim/simulationdocks.h ${_fd_ui}/sim/simulationdocks.cpp)
+endif()
 target_sources(${FD_SIM_TARGET} PRIVATE ${FD_SIM_SOURCES})
 target_include_directories(${FD_SIM_TARGET} PUBLIC ${_fd_ui})
 target_link_libraries(${FD_SIM_TARGET} PUBLIC formation_core Qt6::Widgets Qt6::Concurrent Qt6::PrintSupport

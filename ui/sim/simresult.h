@@ -15,9 +15,9 @@
 
 namespace fd {
 
-/// Centre distance below which two robot bodies touch (metres): the width of
-/// the body the canvas draws (16 cm, see canvas/robotitem.cpp).
-inline constexpr double kRobotBodyWidth = 0.16;
+/// Centre distance below which two robot bodies touch (metres): the core's
+/// robot width (the paper gives no size).
+inline constexpr double kRobotBodyWidth = formation::kRobotWidth;
 
 /// Per-t series derived from the history once, in the worker.
 struct SimSeries {

@@ -1,0 +1,191 @@
+// Plots, overlay, controls and exports of the simulation (issue 4).
+#include "panels/checkspanel.h"
+#include "plots/plotpanel.h"
+#include "sim/simcontrols.h"
+#include "sim/simexport.h"
+#include "sim/simoverlay.h"
+
+#include "canvas/canvas.h"
+#include "formation/history.h"
+#include "formation/scenario_io.h"
+
+#include <QAction>
+#include <QDockWidget>
+#include <QFile>
+#include <QGraphicsScene>
+#include <QGraphicsView>
+#include <QMainWindow>
+#include <QSignalSpy>
+#include <QSlider>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <sstream>
+
+using namespace fd;
+
+namespace {
+
+formation::History coreHistory(const formation::Scenario& sc) {
+    formation::History h;
+    formation::simulate(sc, {}, {&h});
+    return h;
+}
+
+bool computeAndWait(SimulationModel& m, const formation::Scenario& sc) {
+    QSignalSpy spy(&m, &SimulationModel::resultChanged);
+    m.setScenario(sc);
+    return spy.wait(20000);
+}
+
+QVector<double> values(QCPGraph* g) {
+    QVector<double> v;
+    for (auto it = g->data()->constBegin(); it != g->data()->constEnd(); ++it) v << it->value;
+    return v;
+}
+
+} // namespace
+
+class SimViewsTest : public QObject {
+    Q_OBJECT
+private slots:
+    void plotDataEqualsCoreSeries() {
+        SimulationModel m;
+        PlotPanel panel(&m, {SimPlot::Kind::Inputs, SimPlot::Kind::TwinDeviation, SimPlot::Kind::FormationError,
+                             SimPlot::Kind::MinDistance});
+        const formation::Scenario sc = formation::paperExample();
+        QVERIFY(computeAndWait(m, sc));
+        const formation::History ref = coreHistory(sc);
+        SimPlot* inputs = panel.plot(SimPlot::Kind::Inputs);
+        QCOMPARE(inputs->robot(), 1);  // robot 2, as in Fig. 8
+        for (int c = 1; c <= 3; ++c) {
+            QCPGraph* g = inputs->graphNamed(QStringLiteral("u_2%1").arg(c));
+            QVERIFY(g);
+            const QVector<double> v = values(g);
+            QCOMPARE(v.size(), sc.steps + 1);
+            for (int t = 0; t < sc.steps; ++t) {
+                const formation::Input u = ref.input(t, 1);
+                QCOMPARE(v[t], c == 1 ? u.u1 : c == 2 ? u.u2 : double(u.u3));
+            }
+        }
+        panel.setRobot(3);
+        QVERIFY(inputs->graphNamed("u_41"));
+        QCOMPARE(values(inputs->graphNamed("u_41"))[7], ref.input(7, 3).u1);
+
+        SimPlot* dev = panel.plot(SimPlot::Kind::TwinDeviation);
+        const QVector<double> d = values(dev->graphNamed("deviation"));
+        QCOMPARE(d.size(), sc.steps + 1);
+        for (int t = 0; t <= sc.steps; ++t) QCOMPARE(d[t], ref.twinDeviation(t));
+        QCPGraph* bound = dev->graphNamed("theorem1");
+        QVERIFY(bound);
+        QVERIFY(std::abs(values(bound)[0] - 1.26597) < 1e-4);  // the paper's E <= 1.266
+        QVERIFY(std::abs(values(dev->graphNamed("ebar"))[0] - 0.0910122) < 1e-6);
+
+        const QVector<double> md = values(panel.plot(SimPlot::Kind::MinDistance)->graphNamed("mindist"));
+        for (int t = 0; t <= sc.steps; ++t) QCOMPARE(md[t], ref.minDistance(t));
+        const QVector<double> e3 = values(panel.plot(SimPlot::Kind::FormationError)->graphNamed("e_3"));
+        const formation::Vec2 r31 = sc.formation[2] - sc.formation[0];
+        for (int t = 0; t <= sc.steps; t += 17)
+            QCOMPARE(e3[t], formation::normInf(ref.position(t, 2) - ref.position(t, 0) - r31));
+    }
+
+    void cursorFollowsTimeAndClickSetsTime() {
+        SimulationModel m;
+        PlotPanel panel(&m, {SimPlot::Kind::TwinDeviation});
+        panel.resize(600, 300);
+        panel.show();
+        QVERIFY(computeAndWait(m, formation::paperExample()));
+        SimPlot* p = panel.plot(SimPlot::Kind::TwinDeviation);
+        p->replot();
+        QCPAxisRect* rect = p->axisRect(0);
+        const int x = int(rect->axis(QCPAxis::atBottom)->coordToPixel(42));
+        QTest::mouseClick(p, Qt::LeftButton, {}, QPoint(x, rect->rect().center().y()));
+        QCOMPARE(m.time(), 42);
+    }
+
+    void controlsAndOverlayFollowTheCore() {
+        SimulationModel m;
+        QGraphicsScene scene;
+        SimOverlay overlay(&m, &scene);
+        SimControls controls(&m);
+        const formation::Scenario sc = formation::paperExample();
+        QVERIFY(computeAndWait(m, sc));
+        const formation::History ref = coreHistory(sc);
+        QCOMPARE(controls.slider()->maximum(), sc.steps);
+        controls.stepAction()->trigger();
+        QCOMPARE(m.time(), 1);
+        QCOMPARE(controls.slider()->value(), 1);
+        for (int i = 0; i < sc.robotCount(); ++i)
+            QCOMPARE(overlay.robotScenePos(i), canvas::toScene(ref.position(1, i)));
+        controls.slider()->setValue(60);
+        QCOMPARE(m.time(), 60);
+        QVERIFY(controls.timeText().contains("60"));
+        controls.resetAction()->trigger();
+        QCOMPARE(m.time(), 0);
+        QVERIFY(overlay.root()->zValue() >= double(canvas::ZOverlay));
+        QCOMPARE(overlay.root()->acceptedMouseButtons(), Qt::NoButton);
+    }
+
+    void csvHasTheCliColumns() {
+        QTemporaryDir dir;
+        const formation::Scenario sc = formation::paperExample();
+        const QString path = dir.filePath("run.csv");
+        QString error;
+        QVERIFY2(writeTrajectoryCsv(sc, path, false, &error), qPrintable(error));
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QList<QByteArray> lines = f.readAll().split('\n');
+        QCOMPARE(lines[0], QByteArray("t,robot,x,y,theta,u1,u2,u3"));
+        QCOMPARE(lines.size() - 2, (sc.steps + 1) * sc.robotCount());  // header + trailing newline
+        QVERIFY(!writeTrajectoryCsv(sc, dir.filePath("no/such/dir/run.csv"), false, &error));
+        QVERIFY(!error.isEmpty());
+    }
+
+    void framesExport() {
+        SimulationModel m;
+        QGraphicsScene scene;
+        SimOverlay overlay(&m, &scene);
+        formation::Scenario sc = formation::paperExample();
+        sc.steps = 4;
+        QVERIFY(computeAndWait(m, sc));
+        QTemporaryDir dir;
+        QString error;
+        QCOMPARE(exportFrameSequence(&m, &scene, dir.path(), "f", &error), 5);
+        QVERIFY(QFile::exists(dir.filePath("f0004.png")));
+        QVERIFY(!QImage(dir.filePath("f0002.png")).isNull());
+    }
+
+    /// Renders the views for a person to look at (FD_SIM_SHOTS=dir).
+    void screenshots() {
+        const QByteArray out = qgetenv("FD_SIM_SHOTS");
+        if (out.isEmpty()) QSKIP("set FD_SIM_SHOTS to a folder to render the views");
+        QMainWindow w;
+        SimulationModel m;
+        auto* scene = new QGraphicsScene(&w);
+        auto* view = new QGraphicsView(scene);
+        view->setRenderHint(QPainter::Antialiasing);
+        w.setCentralWidget(view);
+        SimOverlay overlay(&m, scene);
+        w.addToolBar(Qt::TopToolBarArea, new SimControls(&m));
+        auto* checks = new QDockWidget("Checks");
+        checks->setWidget(new ChecksPanel(&m));
+        w.addDockWidget(Qt::LeftDockWidgetArea, checks);
+        auto* plots = new QDockWidget("Plots");
+        plots->setWidget(new PlotPanel(&m, {SimPlot::Kind::Inputs, SimPlot::Kind::TwinDeviation}));
+        w.addDockWidget(Qt::RightDockWidgetArea, plots);
+        w.resize(1600, 950);
+        formation::Scenario sc = formation::paperExample();
+        const QByteArray file = qgetenv("FD_SIM_FILE");
+        if (!file.isEmpty()) sc = formation::loadScenarioFile(file.toStdString()).scenario;
+        QVERIFY(computeAndWait(m, sc));
+        overlay.setSnapshotTimes({0, 40, 80});
+        m.setTime(60);
+        w.show();
+        view->fitInView(scene->itemsBoundingRect().adjusted(-30, -30, 30, 30), Qt::KeepAspectRatio);
+        QTest::qWait(100);
+        QVERIFY(w.grab().save(QString::fromUtf8(out) + "/sim-window.png"));
+    }
+};
+
+QTEST_MAIN(SimViewsTest)
+#include "sim_views_test.moc"

@@ -1,0 +1,94 @@
+#include "plots/plotpanel.h"
+
+#include <QComboBox>
+#include <QFileDialog>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QMessageBox>
+#include <QSpinBox>
+#include <QSplitter>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+namespace fd {
+
+PlotPanel::PlotPanel(SimulationModel* model, const QList<SimPlot::Kind>& kinds, QWidget* parent)
+    : QWidget(parent), model_(model) {
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(4, 4, 4, 4);
+    auto* bar = new QHBoxLayout;
+    layout->addLayout(bar);
+    auto* splitter = new QSplitter(Qt::Vertical, this);
+    layout->addWidget(splitter, 1);
+    which_ = new QComboBox(this);
+    for (SimPlot::Kind k : kinds) {
+        auto* p = new SimPlot(k, splitter);
+        p->setToolTip(tr("Wheel: zoom, drag: pan, click: go to t, double-click: full range"));
+        splitter->addWidget(p);
+        plots_ << p;
+        which_->addItem(SimPlot::title(k));
+        connect(p, &SimPlot::timeClicked, model_, &SimulationModel::setTime);
+        connect(model_, &SimulationModel::timeChanged, p, &SimPlot::setTime);
+        if (k == SimPlot::Kind::Inputs) {
+            robot_ = new QSpinBox(this);
+            robot_->setPrefix(tr("robot "));
+            robot_->setRange(1, 1);
+            robot_->setToolTip(tr("Robot i whose inputs u_i1, u_i2, u_i3 of eq. (8) are plotted"));
+            bar->addWidget(new QLabel(tr("Inputs of"), this));
+            bar->addWidget(robot_);
+            connect(robot_, &QSpinBox::valueChanged, p, [p](int v) { p->setRobot(v - 1); });
+        }
+    }
+    if (plot(SimPlot::Kind::Inputs)) setRobot(1);  // robot 2, as in Fig. 8
+    bar->addStretch(1);
+    if (plots_.size() > 1) bar->addWidget(which_);
+    else which_->hide();
+    auto* exportButton = new QToolButton(this);
+    exportButton->setText(tr("Export…"));
+    exportButton->setToolTip(tr("Save the plot as PNG or PDF"));
+    bar->addWidget(exportButton);
+    connect(exportButton, &QToolButton::clicked, this, &PlotPanel::exportPlot);
+    connect(model_, &SimulationModel::resultChanged, this, &PlotPanel::onResult);
+    if (model_->result()) onResult(model_->result());
+}
+
+SimPlot* PlotPanel::plot(SimPlot::Kind kind) const {
+    for (SimPlot* p : plots_)
+        if (p->kind() == kind) return p;
+    return nullptr;
+}
+
+void PlotPanel::setRobot(int robot) {
+    if (robot_) {
+        robot_->setMaximum(std::max(robot_->maximum(), robot + 1));
+        robot_->setValue(robot + 1);
+    }
+    if (SimPlot* p = plot(SimPlot::Kind::Inputs)) p->setRobot(robot);
+}
+
+void PlotPanel::onResult(const SimResultPtr& result) {
+    if (robot_) {
+        const int n = result ? std::max(1, result->scenario.robotCount()) : 1;
+        QSignalBlocker block(robot_);
+        robot_->setMaximum(n);
+        if (SimPlot* p = plot(SimPlot::Kind::Inputs)) {
+            robot_->setValue(std::min(p->robot() + 1, n));
+            p->setRobot(robot_->value() - 1);
+        }
+    }
+    for (SimPlot* p : plots_) {
+        p->setResult(result);
+        p->setTime(model_->time());
+    }
+}
+
+void PlotPanel::exportPlot() {
+    SimPlot* p = plots_.value(std::max(0, which_->currentIndex()));
+    if (!p) return;
+    const QString file = QFileDialog::getSaveFileName(this, tr("Export plot"), QStringLiteral("plot.png"),
+                                                      tr("PNG image (*.png);;PDF document (*.pdf)"));
+    if (file.isEmpty()) return;
+    if (!p->exportTo(file)) QMessageBox::warning(this, tr("Export plot"), tr("Could not write %1").arg(file));
+}
+
+} // namespace fd

@@ -1,0 +1,39 @@
+#pragma once
+// A dock body with one or more SimPlots stacked in a splitter, a robot
+// selector for the inputs plot and PNG/PDF export. Mirrors a SimulationModel:
+// result -> data, time -> cursor; a click in a plot sets the model's t.
+
+#include "plots/simplot.h"
+#include "sim/simulationmodel.h"
+
+#include <QWidget>
+
+class QComboBox;
+class QSpinBox;
+
+namespace fd {
+
+class PlotPanel : public QWidget {
+    Q_OBJECT
+public:
+    PlotPanel(SimulationModel* model, const QList<SimPlot::Kind>& kinds, QWidget* parent = nullptr);
+
+    SimPlot* plot(SimPlot::Kind kind) const;
+    const QList<SimPlot*>& plots() const { return plots_; }
+    /// Robot (0-based) of the inputs plot.
+    void setRobot(int robot);
+
+public slots:
+    /// Asks for a file and exports the chosen plot (PNG or PDF).
+    void exportPlot();
+
+private:
+    void onResult(const SimResultPtr& result);
+
+    SimulationModel* model_;
+    QList<SimPlot*> plots_;
+    QSpinBox* robot_ = nullptr;
+    QComboBox* which_ = nullptr;
+};
+
+} // namespace fd

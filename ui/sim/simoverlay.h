@@ -1,0 +1,70 @@
+#pragma once
+// Canvas overlay of a simulation at time t, added to the designer's scene
+// above its own items (z band 50..99 of canvas/canvas.h): the robots at t with
+// their headings, trails (one QPainterPath per robot, extended incrementally),
+// the desired leader trajectory as a red thick line, optional ghosts of the
+// unquantized twin, optional snapshots at chosen times (Fig. 7 style),
+// collision markers and rings around robots the checks point at.
+// A handful of items, built once per result; a new t only updates them.
+
+#include "sim/simulationmodel.h"
+
+#include <QObject>
+#include <QVector>
+
+class QGraphicsScene;
+class QGraphicsItem;
+
+namespace fd {
+
+class OverlayRoot;
+class SimRobotsItem;
+class SimTrailsItem;
+class SimPathItem;
+class SimMarksItem;
+
+class SimOverlay : public QObject {
+    Q_OBJECT
+public:
+    SimOverlay(SimulationModel* model, QGraphicsScene* scene, QObject* parent = nullptr);
+    ~SimOverlay() override;
+
+    bool showTrails() const { return trails_; }
+    bool showTwin() const { return twin_; }
+    bool showDesiredPath() const { return desired_; }
+    const QVector<int>& snapshotTimes() const { return snapshots_; }
+    /// The top-level overlay item (for tests and z order).
+    QGraphicsItem* root() const;
+    /// Scene position of robot i's overlay body at the current t (tests).
+    QPointF robotScenePos(int i) const;
+
+public slots:
+    void setShowTrails(bool on);
+    void setShowTwin(bool on);
+    void setShowDesiredPath(bool on);
+    void setVisible(bool on);
+    /// Snapshots of the formation at these times (Fig. 7).
+    void setSnapshotTimes(const QVector<int>& times);
+    void addSnapshotAtCurrentTime();
+    void clearSnapshots();
+    /// Rings around these robots (0-based) at their design positions.
+    void setHighlightedRobots(const QVector<int>& robots);
+
+private:
+    void onResult(const SimResultPtr& result);
+    void onTime(int t);
+
+    SimulationModel* model_;
+    OverlayRoot* root_;
+    SimPathItem* desiredPath_;
+    SimTrailsItem* trailsItem_;
+    SimRobotsItem* twinItem_;
+    SimRobotsItem* snapshotItem_;
+    SimRobotsItem* robotsItem_;
+    SimMarksItem* marks_;
+    QVector<int> snapshots_;
+    QVector<int> highlighted_;
+    bool trails_ = true, twin_ = false, desired_ = true;
+};
+
+} // namespace fd

@@ -1,0 +1,251 @@
+#include "sim/simoverlayitems.h"
+
+#include "canvas/canvas.h"
+
+#include <QPainter>
+#include <QStyleOptionGraphicsItem>
+
+#include <algorithm>
+#include <cmath>
+
+namespace fd {
+
+using canvas::toScene;
+
+namespace {
+
+const QColor kLeader(0xf2, 0xa9, 0x00);
+const QColor kFollower(0x2f, 0x6f, 0xb5);
+const QColor kOutline(0x1d, 0x26, 0x33);
+
+/// The canvas body (nose at +x), 28 x 16 scene units.
+const QPainterPath& bodyPath() {
+    static const QPainterPath p = [] {
+        QPainterPath b;
+        b.moveTo(14, 0);
+        b.lineTo(6, -8);
+        b.lineTo(-11, -8);
+        b.lineTo(-14, -5);
+        b.lineTo(-14, 5);
+        b.lineTo(-11, 8);
+        b.lineTo(6, 8);
+        b.closeSubpath();
+        return b;
+    }();
+    return p;
+}
+
+void setUp(QGraphicsItem* item, int z) {
+    item->setAcceptedMouseButtons(Qt::NoButton);
+    item->setAcceptHoverEvents(false);
+    item->setZValue(z);
+}
+
+} // namespace
+
+QRectF trajectoryBounds(const SimResult& r, double margin) {
+    if (!r.history || r.history->robotCount() == 0) return {};
+    const formation::History& h = *r.history;
+    double x0 = h.x(0, 0), x1 = x0, y0 = h.y(0, 0), y1 = y0;
+    for (int t = 0; t <= h.steps(); ++t)
+        for (int i = 0; i < h.robotCount(); ++i) {
+            x0 = std::min(x0, h.x(t, i)); x1 = std::max(x1, h.x(t, i));
+            y0 = std::min(y0, h.y(t, i)); y1 = std::max(y1, h.y(t, i));
+            if (h.hasTwin()) {
+                const formation::Vec2 q = h.twinPosition(t, i);
+                x0 = std::min(x0, q.x); x1 = std::max(x1, q.x);
+                y0 = std::min(y0, q.y); y1 = std::max(y1, q.y);
+            }
+        }
+    for (const formation::Vec2& p : r.series.desiredLeader) {
+        x0 = std::min(x0, p.x); x1 = std::max(x1, p.x);
+        y0 = std::min(y0, p.y); y1 = std::max(y1, p.y);
+    }
+    return QRectF(toScene(x0, y1), toScene(x1, y0)).adjusted(-margin, -margin, margin, margin);
+}
+
+OverlayRoot::OverlayRoot() {
+    setFlag(ItemHasNoContents);
+    setUp(this, canvas::ZOverlay);
+}
+
+SimPathItem::SimPathItem(QGraphicsItem* parent) : QGraphicsPathItem(parent) {
+    setUp(this, 1);
+    QPen pen(QColor(220, 20, 20, 200), 4.0);
+    pen.setCosmetic(true);
+    pen.setCapStyle(Qt::RoundCap);
+    setPen(pen);
+    setToolTip(QObject::tr("Desired leader trajectory x_1(0) + Σ d_1(τ)"));
+}
+
+void SimPathItem::setResult(const SimResultPtr& r) {
+    QPainterPath path;
+    if (r)
+        for (std::size_t t = 0; t < r->series.desiredLeader.size(); ++t) {
+            const QPointF p = toScene(r->series.desiredLeader[t]);
+            t == 0 ? path.moveTo(p) : path.lineTo(p);
+        }
+    setPath(path);
+}
+
+SimTrailsItem::SimTrailsItem(QGraphicsItem* parent) : QGraphicsItem(parent) { setUp(this, 2); }
+
+void SimTrailsItem::setResult(const SimResultPtr& r) {
+    prepareGeometryChange();
+    r_ = r;
+    bounds_ = r ? trajectoryBounds(*r) : QRectF();
+    paths_.clear();
+    built_ = -1;
+    setTime(0);
+}
+
+void SimTrailsItem::setTime(int t) {
+    if (!r_ || !r_->history) return;
+    const formation::History& h = *r_->history;
+    t = std::clamp(t, 0, h.steps());
+    if (t == built_) return;
+    if (t < built_ || paths_.size() != h.robotCount()) {
+        paths_ = QVector<QPainterPath>(h.robotCount());
+        for (int i = 0; i < h.robotCount(); ++i) paths_[i].moveTo(toScene(h.position(0, i)));
+        built_ = 0;
+    }
+    for (int i = 0; i < h.robotCount(); ++i)
+        for (int k = built_ + 1; k <= t; ++k) paths_[i].lineTo(toScene(h.position(k, i)));
+    built_ = t;
+    update();
+}
+
+void SimTrailsItem::paint(QPainter* p, const QStyleOptionGraphicsItem*, QWidget*) {
+    const bool many = paths_.size() > 100;
+    p->setRenderHint(QPainter::Antialiasing, !many);
+    QPen pen(kFollower.lighter(130), 1.3);
+    pen.setCosmetic(true);
+    for (int i = 0; i < paths_.size(); ++i) {
+        pen.setColor(i == 0 ? kLeader : QColor(kFollower.red(), kFollower.green(), kFollower.blue(), 170));
+        p->setPen(pen);
+        p->drawPath(paths_[i]);
+    }
+}
+
+SimRobotsItem::SimRobotsItem(Mode mode, QGraphicsItem* parent) : QGraphicsItem(parent), mode_(mode) {
+    setUp(this, mode == Mode::Robots ? 10 : mode == Mode::Twin ? 6 : 4);
+}
+
+void SimRobotsItem::setResult(const SimResultPtr& r) {
+    prepareGeometryChange();
+    r_ = r;
+    bounds_ = r ? trajectoryBounds(*r, 30.0) : QRectF();
+    update();
+}
+
+void SimRobotsItem::setTimes(const QVector<int>& times) {
+    if (times == times_) return;
+    times_ = times;
+    update();
+}
+
+void SimRobotsItem::paint(QPainter* p, const QStyleOptionGraphicsItem* o, QWidget*) {
+    if (!r_ || !r_->history) return;
+    const formation::History& h = *r_->history;
+    const int n = h.robotCount();
+    const double lod = o->levelOfDetailFromTransform(p->worldTransform());
+    p->setRenderHint(QPainter::Antialiasing, n <= 200);
+    const QTransform base = p->transform();
+    QFont font = p->font();
+    font.setPixelSize(11);
+    p->setFont(font);
+    for (int t : times_) {
+        if (t < 0 || t > h.steps()) continue;
+        if (mode_ == Mode::Twin) {
+            if (!h.hasTwin()) return;
+            QPen pen(QColor(120, 60, 160, 200), 1.2, Qt::DashLine);
+            pen.setCosmetic(true);
+            p->setPen(pen);
+            p->setBrush(QColor(150, 90, 200, 40));
+            for (int i = 0; i < n; ++i) p->drawEllipse(toScene(h.twinPosition(t, i)), 8.0, 8.0);
+            continue;
+        }
+        const bool snapshot = mode_ == Mode::Snapshots;
+        QPen pen(snapshot ? QColor(60, 60, 60, 150) : kOutline, snapshot ? 0.8 : 1.2);
+        pen.setCosmetic(true);
+        for (int i = 0; i < n; ++i) {
+            QColor fill = i == 0 ? kLeader : kFollower;
+            fill.setAlpha(snapshot ? 70 : 235);
+            const QPointF at = toScene(h.position(t, i));
+            p->setTransform(QTransform(base).translate(at.x(), at.y()).rotate(-canvas::radToDeg(h.theta(t, i))));
+            p->setPen(pen);
+            p->setBrush(fill);
+            p->drawPath(bodyPath());
+            if (!snapshot && n <= 60 && lod > 0.6) {
+                p->setTransform(QTransform(base).translate(at.x(), at.y()));
+                p->setPen(Qt::white);
+                p->drawText(QRectF(-12, -8, 24, 16), Qt::AlignCenter, QString::number(i + 1));
+            }
+        }
+        p->setTransform(base);
+        if (snapshot && lod > 0.3) {
+            const QPointF at = toScene(h.position(t, 0));
+            p->setPen(QColor(80, 80, 80));
+            p->drawText(at + QPointF(-10, -14), QStringLiteral("t=%1").arg(t));
+        }
+    }
+    p->setTransform(base);
+}
+
+SimMarksItem::SimMarksItem(QGraphicsItem* parent) : QGraphicsItem(parent) { setUp(this, 20); }
+
+void SimMarksItem::setResult(const SimResultPtr& r) {
+    collisions_.clear();
+    if (r && r->history) {
+        const formation::History& h = *r->history;
+        int last = -2;
+        for (int t : r->series.collisionTimes) {
+            if (t == last + 1) { last = t; continue; }  // mark where a contact starts
+            last = t;
+            std::vector<double> xs(h.robotCount()), ys(h.robotCount());
+            for (int i = 0; i < h.robotCount(); ++i) { xs[i] = h.x(t, i); ys[i] = h.y(t, i); }
+            int a = 0, b = 0;
+            formation::closestPair(xs.data(), ys.data(), h.robotCount(), &a, &b);
+            collisions_.push_back({t, (toScene(h.position(t, a)) + toScene(h.position(t, b))) / 2.0});
+            if (collisions_.size() >= 500) break;
+        }
+    }
+    updateBounds();
+}
+
+void SimMarksItem::setTime(int t) {
+    if (t == t_) return;
+    t_ = t;
+    if (!collisions_.isEmpty()) update();
+}
+
+void SimMarksItem::setHighlighted(const QVector<QPointF>& points) {
+    rings_ = points;
+    updateBounds();
+}
+
+void SimMarksItem::updateBounds() {
+    prepareGeometryChange();
+    QRectF b;
+    for (const Mark& m : collisions_) b |= QRectF(m.at, QSizeF(0, 0)).adjusted(-20, -20, 20, 20);
+    for (const QPointF& q : rings_) b |= QRectF(q, QSizeF(0, 0)).adjusted(-26, -26, 26, 26);
+    bounds_ = b;
+    update();
+}
+
+void SimMarksItem::paint(QPainter* p, const QStyleOptionGraphicsItem*, QWidget*) {
+    p->setRenderHint(QPainter::Antialiasing);
+    QPen pen(QColor(215, 25, 28), 2.5);
+    pen.setCosmetic(true);
+    p->setPen(pen);
+    p->setBrush(Qt::NoBrush);
+    for (const QPointF& q : rings_) p->drawEllipse(q, 22.0, 22.0);
+    for (const Mark& m : collisions_) {
+        if (m.t > t_) break;
+        p->drawEllipse(m.at, 14.0, 14.0);
+        p->drawLine(m.at + QPointF(-9, -9), m.at + QPointF(9, 9));
+        p->drawLine(m.at + QPointF(-9, 9), m.at + QPointF(9, -9));
+    }
+}
+
+} // namespace fd
