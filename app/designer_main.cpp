@@ -1,0 +1,55 @@
+// formation-designer [FILE]
+// formation-designer --screenshot OUT.png [FILE]   (render the window offscreen and exit)
+#include "canvas/canvasview.h"
+#include "filecontroller.h"
+#include "mainwindow.h"
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QStyleFactory>
+#include <QTimer>
+#include <cstdio>
+
+int main(int argc, char** argv) {
+    QApplication app(argc, argv);
+    QApplication::setApplicationName("formation-designer");
+    QApplication::setOrganizationName("FormationDesigner");
+    QApplication::setApplicationVersion("0.1.0");
+    QApplication::setStyle(QStyleFactory::create("Fusion"));
+
+    QCommandLineParser parser;
+    parser.setApplicationDescription("Design leader-follower formations of four-legged robots.");
+    parser.addHelpOption();
+    parser.addVersionOption();
+    QCommandLineOption shot("screenshot", "Render the main window to OUT.png and exit.", "OUT.png");
+    parser.addOption(shot);
+    parser.addPositionalArgument("FILE", "Scenario file to open (format v1).", "[FILE]");
+    parser.process(app);
+    const QStringList args = parser.positionalArguments();
+    if (args.size() > 1) {
+        std::fprintf(stderr, "formation-designer: expected at most one FILE, got %lld\n",
+                     static_cast<long long>(args.size()));
+        return 2;
+    }
+    const bool screenshot = parser.isSet(shot);
+
+    fd::MainWindow window(!screenshot);
+    if (screenshot) window.files()->setQuiet(true);
+    if (!args.isEmpty() && !window.openFile(args.front()) && screenshot) return 2;
+    if (screenshot) {
+        window.resize(1440, 900);
+        window.show();
+        QApplication::processEvents();
+        window.view()->fitDesign();
+        QApplication::processEvents();
+        const QString out = parser.value(shot);
+        if (!window.grab().save(out)) {
+            std::fprintf(stderr, "formation-designer: %s: cannot write the screenshot\n", qPrintable(out));
+            return 2;
+        }
+        return 0;
+    }
+    window.show();
+    QTimer::singleShot(0, window.view(), &fd::canvas::CanvasView::fitDesign);
+    return QApplication::exec();
+}

@@ -1,0 +1,67 @@
+#pragma once
+// The canvas: zoom (wheel, around the cursor), pan (middle button or the
+// scroll bars), fit to the design, a metric grid with labels, and dispatch of
+// mouse events to the current Tool. Ctrl+wheel over a robot rotates it.
+
+#include <QGraphicsView>
+#include <QElapsedTimer>
+
+namespace fd::canvas {
+
+class FormationScene;
+class RobotItem;
+class Tool;
+
+class CanvasView : public QGraphicsView {
+    Q_OBJECT
+public:
+    explicit CanvasView(FormationScene* scene, QWidget* parent = nullptr);
+    FormationScene* formationScene() const { return scene_; }
+
+    void setTool(Tool* tool);
+    Tool* tool() const { return tool_; }
+
+    /// Grid snapping for new and dragged items, in centimetres (0 = off).
+    double snapStep() const { return snap_ ? 5.0 : 0.0; }
+    void setSnapEnabled(bool on) { snap_ = on; }
+    bool snapEnabled() const { return snap_; }
+
+    double zoom() const;  ///< view pixels per scene unit
+    /// The topmost robot under a viewport position, or nullptr.
+    RobotItem* robotAt(QPoint viewportPos) const;
+    /// Shows a message in the status bar (through the signal below).
+    void message(const QString& text, int timeoutMs = 4000) { emit statusMessage(text, timeoutMs); }
+
+public slots:
+    void zoomIn();
+    void zoomOut();
+    void zoomBy(double factor);
+    void fitDesign();
+
+signals:
+    void statusMessage(const QString& text, int timeoutMs);
+    void cursorMoved(QPointF modelPos);
+    void zoomChanged(double pixelsPerMetre);
+
+protected:
+    void mousePressEvent(QMouseEvent* e) override;
+    void mouseMoveEvent(QMouseEvent* e) override;
+    void mouseReleaseEvent(QMouseEvent* e) override;
+    void wheelEvent(QWheelEvent* e) override;
+    void keyPressEvent(QKeyEvent* e) override;
+    void drawBackground(QPainter* p, const QRectF& rect) override;
+    void drawForeground(QPainter* p, const QRectF& rect) override;
+
+private:
+    double gridStepMetres() const;
+    FormationScene* scene_;
+    Tool* tool_ = nullptr;
+    bool snap_ = true;
+    bool panning_ = false;
+    QPoint panLast_;
+    int wheelRobot_ = -1;
+    int wheelDragId_ = -1;
+    QElapsedTimer wheelTimer_;
+};
+
+} // namespace fd::canvas

@@ -1,0 +1,79 @@
+#include "canvas/edgeitem.h"
+
+#include <QPainter>
+#include <QPainterPathStroker>
+#include <QtMath>
+
+namespace fd::canvas {
+
+namespace {
+constexpr double kHeadLength = 10.0;
+constexpr double kHeadWidth = 4.5;
+}
+
+EdgeItem::EdgeItem(int edgeIndex, int from, int to) : edgeIndex_(edgeIndex), from_(from), to_(to) {
+    setFlag(ItemIsSelectable);
+    setZValue(ZEdges);
+    setAcceptHoverEvents(true);
+    setToolTip(QObject::tr("<b>Edge %1 \u2192 %2</b><br>Robot %2 observes robot %1 (%1 \u2208 N<sub>%2</sub>)."
+                           "<br>Click to select, Delete removes.")
+                   .arg(from + 1)
+                   .arg(to + 1));
+}
+
+void EdgeItem::setEnds(QPointF fromScene, QPointF toScene, bool offset) {
+    prepareGeometryChange();
+    QPointF d = toScene - fromScene;
+    const double len = std::hypot(d.x(), d.y());
+    if (len < 1e-9) {
+        a_ = b_ = fromScene;
+        return;
+    }
+    const QPointF u = d / len;
+    const QPointF n(-u.y(), u.x());
+    const QPointF shift = offset ? n * 4.0 : QPointF();
+    const double trim = std::min(kRobotRadius + 3, len / 2 - 1);
+    a_ = fromScene + u * trim + shift;
+    b_ = toScene - u * trim + shift;
+}
+
+QPolygonF EdgeItem::arrowHead() const {
+    const QPointF d = b_ - a_;
+    const double len = std::hypot(d.x(), d.y());
+    if (len < 1e-9) return {};
+    const QPointF u = d / len;
+    const QPointF n(-u.y(), u.x());
+    const QPointF base = b_ - u * std::min(kHeadLength, len);
+    return QPolygonF({b_, base + n * kHeadWidth, base - n * kHeadWidth});
+}
+
+QRectF EdgeItem::boundingRect() const { return shape().boundingRect().adjusted(-2, -2, 2, 2); }
+
+QPainterPath EdgeItem::shape() const {
+    QPainterPath line;
+    line.moveTo(a_);
+    line.lineTo(b_);
+    QPainterPathStroker stroker;
+    stroker.setWidth(9);
+    stroker.setCapStyle(Qt::RoundCap);
+    QPainterPath s = stroker.createStroke(line);
+    QPainterPath head;
+    head.addPolygon(arrowHead());
+    head.closeSubpath();
+    return s.united(head);
+}
+
+void EdgeItem::paint(QPainter* p, const QStyleOptionGraphicsItem*, QWidget*) {
+    p->setRenderHint(QPainter::Antialiasing);
+    const QColor c = isSelected() ? QColor(0xff, 0x6a, 0x00) : QColor(0x3a, 0x44, 0x52);
+    const QPointF d = b_ - a_;
+    const double len = std::hypot(d.x(), d.y());
+    if (len < 1e-9) return;
+    p->setPen(QPen(c, isSelected() ? 2.4 : 1.5, Qt::SolidLine, Qt::RoundCap));
+    p->drawLine(a_, b_ - d / len * (kHeadLength * 0.8));
+    p->setPen(Qt::NoPen);
+    p->setBrush(c);
+    p->drawPolygon(arrowHead());
+}
+
+} // namespace fd::canvas

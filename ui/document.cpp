@@ -1,0 +1,208 @@
+#include "document.h"
+
+#include "commands/addrobot.h"
+#include "commands/changeexpression.h"
+#include "commands/changeparameter.h"
+#include "commands/connectrobots.h"
+#include "commands/disconnectrobots.h"
+#include "commands/formationfrompositions.h"
+#include "commands/moverobots.h"
+#include "commands/movetargets.h"
+#include "commands/removerobots.h"
+#include "commands/renamescenario.h"
+#include "commands/rotaterobot.h"
+#include "commands/setlaw.h"
+#include "commands/toggleavoidance.h"
+
+#include "formation/scenario_io.h"
+
+#include <QFile>
+#include <QFileInfo>
+#include <QSaveFile>
+#include <QUndoStack>
+
+#include <exception>
+
+namespace fd {
+
+using formation::Scenario;
+
+Scenario emptyScenario() {
+    Scenario s;  // the paper's defaults: kappa = 0.05, s = 0.05, v-bar = 0.15
+    s.name = "Untitled";
+    s.leaderVelocity = {"0.02", "0.03*sin(0.05*t)"};  // Fig. 7
+    s.steps = 120;
+    return s;
+}
+
+Document::Document(QObject* parent)
+    : QObject(parent), scenario_(emptyScenario()), undoStack_(new QUndoStack(this)) {
+    connect(undoStack_, &QUndoStack::cleanChanged, this, [this](bool clean) { emit modifiedChanged(!clean); });
+}
+
+Document::~Document() = default;
+
+QString Document::displayName() const {
+    return fileName_.isEmpty() ? tr("untitled.json") : QFileInfo(fileName_).fileName();
+}
+
+bool Document::isModified() const { return !undoStack_->isClean(); }
+
+void Document::reset(const Scenario& scenario, const QString& fileName) {
+    undoStack_->clear();
+    scenario_ = scenario;
+    fileName_ = fileName;
+    undoStack_->setClean();
+    emit fileNameChanged(fileName_);
+    emit changed(Everything);
+    emit replaced();
+    emit modifiedChanged(false);
+}
+
+bool Document::load(const QString& path, QString* error, QStringList* warnings) {
+    try {
+        formation::LoadedScenario loaded = formation::loadScenarioFile(QFile::encodeName(path).toStdString());
+        if (warnings)
+            for (const auto& w : loaded.warnings) warnings->push_back(QString::fromStdString(w));
+        reset(loaded.scenario, QFileInfo(path).absoluteFilePath());
+        return true;
+    } catch (const std::exception& e) {
+        if (error) *error = QString::fromStdString(e.what());
+        return false;
+    }
+}
+
+bool Document::save(const QString& path, QString* error) {
+    QSaveFile file(path);
+    if (!file.open(QIODevice::WriteOnly)) {
+        if (error) *error = tr("%1: cannot write: %2").arg(path, file.errorString());
+        return false;
+    }
+    const std::string json = formation::toJson(scenario_);
+    file.write(json.data(), static_cast<qint64>(json.size()));
+    if (!file.commit()) {
+        if (error) *error = tr("%1: cannot write: %2").arg(path, file.errorString());
+        return false;
+    }
+    fileName_ = QFileInfo(path).absoluteFilePath();
+    undoStack_->setClean();
+    emit fileNameChanged(fileName_);
+    return true;
+}
+
+int Document::addRobot(QPointF pos, double theta) {
+    const auto& r = scenario_.robots;
+    formation::Vec2 target{0.0, 0.0};
+    if (!r.empty() && !scenario_.formation.empty())
+        target = {scenario_.formation.front().x + pos.x() - r.front().x,
+                  scenario_.formation.front().y + pos.y() - r.front().y};
+    undoStack_->push(new AddRobot(this, {pos.x(), pos.y(), theta}, target));
+    return scenario_.robotCount() - 1;
+}
+
+void Document::removeItems(const QList<int>& robots, const QList<int>& edges) {
+    if (robots.isEmpty() && edges.isEmpty()) return;
+    if (robots.isEmpty()) undoStack_->push(new DisconnectRobots(this, edges));
+    else undoStack_->push(new RemoveRobots(this, robots, edges));
+}
+
+void Document::moveRobots(const QList<int>& robots, const QList<QPointF>& positions, int dragId) {
+    if (robots.isEmpty()) return;
+    QList<formation::Vec2> p;
+    for (const QPointF& q : positions) p.push_back({q.x(), q.y()});
+    undoStack_->push(new MoveRobots(this, robots, p, dragId));
+}
+
+void Document::rotateRobot(int robot, double theta, int dragId) {
+    if (robot < 0 || robot >= scenario_.robotCount()) return;
+    undoStack_->push(new RotateRobot(this, robot, theta, dragId));
+}
+
+void Document::moveTargets(const QList<int>& robots, const QList<QPointF>& targets, int dragId) {
+    if (robots.isEmpty()) return;
+    QList<formation::Vec2> p;
+    for (const QPointF& q : targets) p.push_back({q.x(), q.y()});
+    undoStack_->push(new MoveTargets(this, robots, p, dragId));
+}
+
+bool Document::connectRobots(int from, int to, QString* why) {
+    const int n = scenario_.robotCount();
+    if (from < 0 || to < 0 || from >= n || to >= n) {
+        if (why) *why = tr("No such robot.");
+        return false;
+    }
+    if (from == to) {
+        if (why) *why = tr("Refused: an edge from robot %1 to itself (self-loops are not allowed).").arg(from + 1);
+        return false;
+    }
+    for (const auto& e : scenario_.edges)
+        if (e.from == from && e.to == to) {
+            if (why) *why = tr("Refused: edge %1 \u2192 %2 already exists.").arg(from + 1).arg(to + 1);
+            return false;
+        }
+    undoStack_->push(new ConnectRobots(this, {from, to}));
+    return true;
+}
+
+void Document::disconnectEdges(const QList<int>& edges) {
+    if (!edges.isEmpty()) undoStack_->push(new DisconnectRobots(this, edges));
+}
+
+void Document::setParameter(Param p, double value) {
+    if (parameter(scenario_, p) == value) return;
+    undoStack_->push(new ChangeParameter(this, p, value));
+}
+
+void Document::setExpression(int axis, const QString& text) {
+    const std::string t = text.toStdString();
+    if ((axis == 0 ? scenario_.leaderVelocity.x : scenario_.leaderVelocity.y) == t) return;
+    undoStack_->push(new ChangeExpression(this, axis, t));
+}
+
+void Document::setLaw(formation::Law law) {
+    if (scenario_.controller.law != law) undoStack_->push(new SetLaw(this, law));
+}
+
+void Document::setAvoidance(bool enabled) {
+    if (scenario_.avoidance.enabled != enabled) undoStack_->push(new ToggleAvoidance(this, enabled));
+}
+
+void Document::setName(const QString& name) {
+    if (scenario_.name != name.toStdString()) undoStack_->push(new RenameScenario(this, name.toStdString()));
+}
+
+void Document::formationFromCurrentPositions() {
+    if (!scenario_.robots.empty()) undoStack_->push(new FormationFromPositions(this));
+}
+
+int Document::newDragId() {
+    static int next = 0;
+    return ++next;
+}
+
+double Document::parameter(const Scenario& s, Param p) {
+    switch (p) {
+    case Param::Kappa: return s.controller.kappa;
+    case Param::K: return s.controller.k;
+    case Param::VBar: return s.controller.vbar;
+    case Param::Step: return s.controller.step;
+    case Param::KappaPhi: return s.avoidance.kappaPhi;
+    case Param::Radius: return s.avoidance.radius;
+    case Param::Steps: return s.steps;
+    }
+    return 0.0;
+}
+
+void Document::setParameter(Scenario& s, Param p, double value) {
+    switch (p) {
+    case Param::Kappa: s.controller.kappa = value; break;
+    case Param::K: s.controller.k = value; break;
+    case Param::VBar: s.controller.vbar = value; break;
+    case Param::Step: s.controller.step = value; break;
+    case Param::KappaPhi: s.avoidance.kappaPhi = value; break;
+    case Param::Radius: s.avoidance.radius = value; break;
+    case Param::Steps: s.steps = static_cast<int>(value); break;
+    }
+}
+
+} // namespace fd

@@ -1,0 +1,12 @@
+#pragma once
+// Small vector icons drawn with QPainter (no icon theme is needed).
+
+#include <QIcon>
+
+namespace fd {
+
+enum class IconId { Select, AddRobot, Connect, Formation, Fit, ZoomIn, ZoomOut, Delete };
+
+QIcon makeIcon(IconId id);
+
+} // namespace fd

@@ -1,0 +1,273 @@
+#include "mainwindow.h"
+
+#include "canvas/canvasview.h"
+#include "canvas/formationscene.h"
+#include "canvas/tool.h"
+#include "document.h"
+#include "filecontroller.h"
+#include "icons.h"
+#include "panels/parameterpanel.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QScrollArea>
+#include <QSettings>
+#include <QStatusBar>
+#include <QToolBar>
+#include <QUndoStack>
+#include <QUndoView>
+
+namespace fd {
+
+MainWindow::MainWindow(bool useSettings, QWidget* parent)
+    : QMainWindow(parent), useSettings_(useSettings), doc_(new Document(this)) {
+    scene_ = new canvas::FormationScene(doc_, this);
+    view_ = new canvas::CanvasView(scene_, this);
+    setCentralWidget(view_);
+    files_ = new FileController(doc_, scene_, this);
+    tools_ = {new canvas::SelectTool(view_, this), new canvas::AddRobotTool(view_, this),
+              new canvas::ConnectTool(view_, this)};
+
+    createActions();
+    createMenus();
+    createToolBars();
+    createStatusBar();
+    createDocks();
+
+    connect(doc_, &Document::modifiedChanged, this, &MainWindow::updateTitle);
+    connect(doc_, &Document::fileNameChanged, this, &MainWindow::updateTitle);
+    connect(doc_, &Document::replaced, view_, &canvas::CanvasView::fitDesign);
+    connect(files_, &FileController::message, statusBar(), &QStatusBar::showMessage);
+    connect(view_, &canvas::CanvasView::statusMessage, statusBar(), &QStatusBar::showMessage);
+    updateTitle();
+    resize(1280, 820);
+    if (useSettings_) readSettings();
+    setTool(0);
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::createActions() {
+    QUndoStack* stack = doc_->undoStack();
+    undo_ = stack->createUndoAction(this, tr("&Undo"));
+    undo_->setShortcut(QKeySequence::Undo);
+    undo_->setIcon(style()->standardIcon(QStyle::SP_ArrowBack));
+    redo_ = stack->createRedoAction(this, tr("&Redo"));
+    redo_->setShortcuts({QKeySequence(tr("Ctrl+Shift+Z")), QKeySequence::Redo});
+    redo_->setIcon(style()->standardIcon(QStyle::SP_ArrowForward));
+
+    delete_ = new QAction(makeIcon(IconId::Delete), tr("&Delete"), this);
+    delete_->setShortcuts({QKeySequence::Delete, QKeySequence(Qt::Key_Backspace)});
+    delete_->setStatusTip(tr("Delete the selected robots and edges."));
+    connect(delete_, &QAction::triggered, scene_, &canvas::FormationScene::deleteSelection);
+    selectAll_ = new QAction(tr("Select &All Robots"), this);
+    selectAll_->setShortcut(QKeySequence::SelectAll);
+    connect(selectAll_, &QAction::triggered, scene_, &canvas::FormationScene::selectAllRobots);
+    formation_ = new QAction(makeIcon(IconId::Formation), tr("&Formation from Current Positions"), this);
+    formation_->setShortcut(QKeySequence(tr("Ctrl+Shift+F")));
+    formation_->setStatusTip(tr("Set the desired formation to the current layout: p\u1d62 = x\u1d62 \u2212 x\u2081."));
+    connect(formation_, &QAction::triggered, doc_, &Document::formationFromCurrentPositions);
+
+    zoomIn_ = new QAction(makeIcon(IconId::ZoomIn), tr("Zoom &In"), this);
+    zoomIn_->setShortcuts({QKeySequence::ZoomIn, QKeySequence(tr("Ctrl+="))});
+    connect(zoomIn_, &QAction::triggered, view_, &canvas::CanvasView::zoomIn);
+    zoomOut_ = new QAction(makeIcon(IconId::ZoomOut), tr("Zoom &Out"), this);
+    zoomOut_->setShortcut(QKeySequence::ZoomOut);
+    connect(zoomOut_, &QAction::triggered, view_, &canvas::CanvasView::zoomOut);
+    fit_ = new QAction(makeIcon(IconId::Fit), tr("&Fit to View"), this);
+    fit_->setShortcuts({QKeySequence(tr("Ctrl+0")), QKeySequence(tr("F"))});
+    connect(fit_, &QAction::triggered, view_, &canvas::CanvasView::fitDesign);
+    snap_ = new QAction(tr("&Snap to 5 cm Grid"), this);
+    snap_->setCheckable(true);
+    snap_->setChecked(true);
+    snap_->setStatusTip(tr("New and dragged robots and targets snap to a 5 cm grid (hold Shift for free placement)."));
+    connect(snap_, &QAction::toggled, view_, &canvas::CanvasView::setSnapEnabled);
+
+    toolGroup_ = new QActionGroup(this);
+    const struct { IconId icon; QString text; QString key; } specs[] = {
+        {IconId::Select, tr("&Select / Move"), "S"},
+        {IconId::AddRobot, tr("&Add Robot"), "R"},
+        {IconId::Connect, tr("&Connect"), "C"}};
+    for (int i = 0; i < 3; ++i) {
+        auto* a = new QAction(makeIcon(specs[i].icon), specs[i].text, toolGroup_);
+        a->setCheckable(true);
+        a->setShortcut(QKeySequence(specs[i].key));
+        a->setToolTip(QString("%1 (%2)<br>%3").arg(QString(specs[i].text).remove('&'), specs[i].key, tools_[i]->hint()));
+        a->setStatusTip(tools_[i]->hint());
+        connect(a, &QAction::triggered, this, [this, i] { setTool(i); });
+        toolActions_.push_back(a);
+    }
+    for (QAction* a : {undo_, redo_, delete_, formation_, zoomIn_, zoomOut_, fit_})
+        if (a->toolTip().isEmpty() || a->toolTip() == a->text().remove('&'))
+            a->setToolTip(a->statusTip().isEmpty() ? a->text().remove('&') : a->statusTip());
+
+    quit_ = new QAction(tr("&Quit"), this);
+    quit_->setShortcut(QKeySequence::Quit);
+    connect(quit_, &QAction::triggered, this, &QWidget::close);
+    about_ = new QAction(tr("&About Formation Designer"), this);
+    connect(about_, &QAction::triggered, this, [this] {
+        QMessageBox::about(this, tr("About Formation Designer"),
+                           tr("<b>Formation Designer %1</b><p>Leader\u2013follower formations of four-legged "
+                              "robots with discrete-valued inputs (Izumi &amp; Xin, 2023).</p>")
+                               .arg(QApplication::applicationVersion()));
+    });
+}
+
+void MainWindow::createMenus() {
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    file->addAction(files_->newAction());
+    file->addAction(files_->openAction());
+    file->addMenu(files_->recentMenu());
+    file->addMenu(files_->examplesMenu());
+    file->addSeparator();
+    file->addAction(files_->saveAction());
+    file->addAction(files_->saveAsAction());
+    file->addMenu(files_->exportMenu());
+    file->addSeparator();
+    file->addAction(quit_);
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    edit->addAction(undo_);
+    edit->addAction(redo_);
+    edit->addSeparator();
+    edit->addAction(delete_);
+    edit->addAction(selectAll_);
+    edit->addSeparator();
+    edit->addAction(formation_);
+
+    QMenu* tools = menuBar()->addMenu(tr("&Tools"));
+    tools->addActions(toolActions_);
+
+    viewMenu_ = menuBar()->addMenu(tr("&View"));
+    viewMenu_->addAction(zoomIn_);
+    viewMenu_->addAction(zoomOut_);
+    viewMenu_->addAction(fit_);
+    viewMenu_->addAction(snap_);
+    viewMenu_->addSeparator();
+    docksMenu_ = viewMenu_->addMenu(tr("&Docks"));
+
+    menuBar()->addMenu(tr("&Help"))->addAction(about_);
+}
+
+void MainWindow::createToolBars() {
+    mainBar_ = addToolBar(tr("Main"));
+    mainBar_->setObjectName("mainToolBar");
+    mainBar_->setIconSize(QSize(22, 22));
+    mainBar_->addAction(files_->newAction());
+    mainBar_->addAction(files_->openAction());
+    mainBar_->addAction(files_->saveAction());
+    mainBar_->addSeparator();
+    mainBar_->addAction(undo_);
+    mainBar_->addAction(redo_);
+    mainBar_->addSeparator();
+    mainBar_->addActions(toolActions_);
+    mainBar_->addSeparator();
+    mainBar_->addAction(formation_);
+    mainBar_->addAction(delete_);
+    mainBar_->addSeparator();
+    mainBar_->addAction(zoomIn_);
+    mainBar_->addAction(zoomOut_);
+    mainBar_->addAction(fit_);
+    docksMenu_->addAction(mainBar_->toggleViewAction());
+    docksMenu_->addSeparator();
+}
+
+void MainWindow::createStatusBar() {
+    cursorLabel_ = new QLabel(this);
+    countLabel_ = new QLabel(this);
+    zoomLabel_ = new QLabel(this);
+    cursorLabel_->setMinimumWidth(150);
+    cursorLabel_->setToolTip(tr("Cursor position in metres"));
+    countLabel_->setToolTip(tr("Robots n and directed edges |E| of the design"));
+    zoomLabel_->setToolTip(tr("Zoom: screen pixels per metre"));
+    statusBar()->addPermanentWidget(countLabel_);
+    statusBar()->addPermanentWidget(cursorLabel_);
+    statusBar()->addPermanentWidget(zoomLabel_);
+    connect(view_, &canvas::CanvasView::cursorMoved, this, [this](QPointF p) {
+        cursorLabel_->setText(tr("x = %1 m, y = %2 m").arg(p.x(), 0, 'f', 2).arg(p.y(), 0, 'f', 2));
+    });
+    connect(view_, &canvas::CanvasView::zoomChanged, this,
+            [this](double ppm) { zoomLabel_->setText(tr("%1 px/m").arg(ppm, 0, 'f', 0)); });
+    auto counts = [this] {
+        countLabel_->setText(tr("n = %1 robots, %2 edges")
+                                 .arg(doc_->scenario().robotCount())
+                                 .arg(doc_->scenario().edges.size()));
+    };
+    connect(doc_, &Document::changed, this, counts);
+    counts();
+}
+
+// ---- Docks: the parameter panel and the undo history. Other modules add
+// their docks through addDock() (e.g. simulation and analysis views). ----
+void MainWindow::createDocks() {
+    setDockOptions(AnimatedDocks | AllowTabbedDocks | AllowNestedDocks);
+    auto* paramDock = new QDockWidget(tr("Parameters"), this);
+    paramDock->setObjectName("parametersDock");
+    params_ = new ParameterPanel(doc_, paramDock);
+    auto* scroll = new QScrollArea(paramDock);
+    scroll->setWidget(params_);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    paramDock->setWidget(scroll);
+    paramDock->setMinimumWidth(300);
+    addDock(paramDock, Qt::RightDockWidgetArea);
+
+    auto* undoDock = new QDockWidget(tr("Undo History"), this);
+    undoDock->setObjectName("undoHistoryDock");
+    auto* undoView = new QUndoView(doc_->undoStack(), undoDock);
+    undoView->setEmptyLabel(tr("<empty document>"));
+    undoView->setToolTip(tr("Every edit of the document; click a row to go back to that state."));
+    undoDock->setWidget(undoView);
+    addDock(undoDock, Qt::RightDockWidgetArea);
+    resizeDocks({paramDock, undoDock}, {560, 200}, Qt::Vertical);
+}
+
+void MainWindow::addDock(QDockWidget* dock, Qt::DockWidgetArea area) {
+    addDockWidget(area, dock);
+    restoreDockWidget(dock);  // a dock added after readSettings() gets its saved place
+    docksMenu_->addAction(dock->toggleViewAction());
+}
+
+void MainWindow::setTool(int index) {
+    if (index < 0 || index >= tools_.size()) return;
+    toolActions_[index]->setChecked(true);
+    view_->setTool(tools_[index]);
+}
+
+bool MainWindow::openFile(const QString& path) { return files_->openPath(path); }
+
+void MainWindow::updateTitle() {
+    setWindowTitle(tr("%1[*] \u2014 Formation Designer").arg(doc_->displayName()));
+    setWindowModified(doc_->isModified());
+}
+
+void MainWindow::closeEvent(QCloseEvent* e) {
+    if (!files_->maybeSave()) {
+        e->ignore();
+        return;
+    }
+    if (useSettings_) writeSettings();
+    e->accept();
+}
+
+void MainWindow::readSettings() {
+    QSettings s;
+    if (s.contains("window/geometry")) restoreGeometry(s.value("window/geometry").toByteArray());
+    if (s.contains("window/state")) restoreState(s.value("window/state").toByteArray());
+    snap_->setChecked(s.value("canvas/snap", true).toBool());
+}
+
+void MainWindow::writeSettings() {
+    QSettings s;
+    s.setValue("window/geometry", saveGeometry());
+    s.setValue("window/state", saveState());
+    s.setValue("canvas/snap", snap_->isChecked());
+}
+
+} // namespace fd

@@ -1,0 +1,53 @@
+#pragma once
+// The parameter dock: scenario name, leader velocity d_1(t) (two validated
+// expression fields and a preview plot), the law, kappa, k, v-bar, s,
+// collision avoidance (kappa_phi, r) and the horizon. Every edit pushes one
+// undoable command; syncWithModel() mirrors the document.
+
+#include "document.h"
+
+#include <QMap>
+#include <QWidget>
+
+class QAbstractSpinBox;
+class QCheckBox;
+class QComboBox;
+class QCustomPlot;
+class QDoubleSpinBox;
+class QLineEdit;
+class QSpinBox;
+
+namespace fd {
+
+class ExpressionField;
+
+class ParameterPanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit ParameterPanel(Document* doc, QWidget* parent = nullptr);
+    ExpressionField* expressionField(int axis) const { return axis == 0 ? exprX_ : exprY_; }
+    QDoubleSpinBox* spinBox(Param p) const { return spins_.value(p, nullptr); }
+    QSpinBox* horizonBox() const { return steps_; }
+    QComboBox* lawBox() const { return law_; }
+    QCheckBox* avoidanceBox() const { return avoidance_; }
+    QCustomPlot* previewPlot() const { return plot_; }
+
+public slots:
+    void syncWithModel(fd::Document::Changes what = fd::Document::Everything);
+
+private:
+    QDoubleSpinBox* addSpin(Param p, double min, double max, double step, int decimals, const QString& suffix,
+                            const QString& tip);
+    void updatePreview();
+    Document* doc_;
+    QLineEdit* name_;
+    ExpressionField* exprX_;
+    ExpressionField* exprY_;
+    QCustomPlot* plot_;
+    QComboBox* law_;
+    QCheckBox* avoidance_;
+    QSpinBox* steps_;
+    QMap<Param, QDoubleSpinBox*> spins_;
+};
+
+} // namespace fd

@@ -1,0 +1,160 @@
+#include "sim/simulationdocks.h"
+
+#include "canvas/canvasview.h"
+#include "canvas/formationscene.h"
+#include "document.h"
+#include "mainwindow.h"
+#include "panels/checkspanel.h"
+#include "plots/plotpanel.h"
+#include "sim/simcontrols.h"
+#include "sim/simexport.h"
+#include "sim/simoverlay.h"
+#include "sim/simoverlayitems.h"
+
+#include <QAction>
+#include <QDockWidget>
+#include <QElapsedTimer>
+#include <QEventLoop>
+#include <QFileDialog>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QProgressDialog>
+#include <QStatusBar>
+#include <QTimer>
+
+namespace fd {
+
+namespace {
+QDockWidget* makeDock(MainWindow* w, const QString& title, const char* name, QWidget* body) {
+    auto* dock = new QDockWidget(title, w);
+    dock->setObjectName(QString::fromLatin1(name));
+    dock->setWidget(body);
+    return dock;
+}
+} // namespace
+
+SimulationDocks::SimulationDocks(MainWindow* window) : QObject(window), window_(window) {
+    model_ = new SimulationModel(this);
+    overlay_ = new SimOverlay(model_, window->scene(), this);
+    controls_ = new SimControls(model_, window);
+    window->addToolBarBreak();
+    window->addToolBar(Qt::TopToolBarArea, controls_);
+
+    checks_ = new ChecksPanel(model_);
+    auto* checksDock = makeDock(window, tr("Checks"), "checksDock", checks_);
+    checksDock->setMinimumWidth(320);
+    window->addDock(checksDock, Qt::LeftDockWidgetArea);
+    inputs_ = new PlotPanel(model_, {SimPlot::Kind::Inputs});
+    window->addDock(makeDock(window, tr("Inputs plot"), "inputsPlotDock", inputs_), Qt::BottomDockWidgetArea);
+    analysis_ = new PlotPanel(model_, {SimPlot::Kind::TwinDeviation, SimPlot::Kind::FormationError,
+                                       SimPlot::Kind::MinDistance});
+    window->addDock(makeDock(window, tr("Analysis plots"), "analysisPlotsDock", analysis_), Qt::BottomDockWidgetArea);
+    createMenu();
+
+    connect(checks_, &ChecksPanel::highlightRobots, overlay_, &SimOverlay::setHighlightedRobots);
+    connect(model_, &SimulationModel::resultChanged, this, [this](const SimResultPtr& r) {
+        if (!r) return;
+        QGraphicsScene* scene = window_->scene();
+        scene->setSceneRect(scene->sceneRect().united(trajectoryBounds(*r, 200.0)));
+        if (!model_->errorText().isEmpty())
+            window_->statusBar()->showMessage(tr("Simulation: %1").arg(model_->errorText()), 8000);
+    });
+    Document* doc = window->document();
+    connect(doc, &Document::changed, this, &SimulationDocks::recompute);
+    connect(doc, &Document::replaced, this, &SimulationDocks::recompute);
+    recompute();
+}
+
+void SimulationDocks::recompute() {
+    // Several changes in one event-loop turn give one request.
+    if (pending_) return;
+    pending_ = true;
+    QTimer::singleShot(0, this, [this] {
+        pending_ = false;
+        model_->setScenario(window_->document()->scenario());
+    });
+}
+
+void SimulationDocks::createMenu() {
+    QMenu* menu = new QMenu(tr("&Simulation"), window_);
+    window_->menuBar()->insertMenu(window_->viewMenu()->menuAction(), menu);
+    menu->addAction(controls_->playAction());
+    menu->addAction(controls_->stepAction());
+    menu->addAction(controls_->stepBackAction());
+    menu->addAction(controls_->resetAction());
+    menu->addSeparator();
+    auto toggle = [&](const QString& text, bool on, auto slot) {
+        QAction* a = menu->addAction(text);
+        a->setCheckable(true);
+        a->setChecked(on);
+        connect(a, &QAction::toggled, overlay_, slot);
+        return a;
+    };
+    toggle(tr("Show &trails"), true, &SimOverlay::setShowTrails);
+    toggle(tr("Show &desired leader trajectory"), true, &SimOverlay::setShowDesiredPath);
+    toggle(tr("Show unquantized &twin (ghosts)"), false, &SimOverlay::setShowTwin);
+    toggle(tr("Show simulation &overlay"), true, &SimOverlay::setVisible);
+    menu->addAction(tr("Add &snapshot at current t"), overlay_, &SimOverlay::addSnapshotAtCurrentTime);
+    menu->addAction(tr("&Clear snapshots"), overlay_, &SimOverlay::clearSnapshots);
+    menu->addAction(tr("&Fit trajectories in view"), this, &SimulationDocks::fitAll);
+    menu->addSeparator();
+    menu->addAction(tr("Export trajectories as CSV…"), this, [this] { exportCsv(false); });
+    menu->addAction(tr("Export unquantized twin as CSV…"), this, [this] { exportCsv(true); });
+    menu->addAction(tr("Export current frame as PNG…"), this, &SimulationDocks::exportFrame);
+    menu->addAction(tr("Export frame sequence (PNG per t)…"), this, &SimulationDocks::exportFrames);
+    menu->addAction(tr("Export plot…"), analysis_, &PlotPanel::exportPlot);
+}
+
+void SimulationDocks::fitAll() {
+    QRectF r = window_->scene()->designRect();
+    if (const SimResultPtr res = model_->result()) r = r.united(trajectoryBounds(*res));
+    if (r.isEmpty()) return window_->view()->fitDesign();
+    const double margin = std::max(r.width(), r.height()) * 0.06 + 20;
+    window_->view()->fitInView(r.adjusted(-margin, -margin, margin, margin), Qt::KeepAspectRatio);
+}
+
+bool SimulationDocks::showTime(int t, int timeoutMs) {
+    QElapsedTimer clock;
+    clock.start();
+    while ((pending_ || model_->isStale() || !model_->result()) && clock.elapsed() < timeoutMs)
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 50);
+    if (!model_->result()) return false;
+    model_->setTime(t);
+    fitAll();
+    return true;
+}
+
+void SimulationDocks::exportCsv(bool twin) {
+    const QString file = QFileDialog::getSaveFileName(window_, tr("Export trajectories"),
+                                                      twin ? "trajectories-twin.csv" : "trajectories.csv",
+                                                      tr("CSV (*.csv)"));
+    if (file.isEmpty()) return;
+    QString error;
+    if (!writeTrajectoryCsv(window_->document()->scenario(), file, twin, &error))
+        QMessageBox::warning(window_, tr("Export trajectories"), error);
+    else
+        window_->statusBar()->showMessage(tr("Wrote %1").arg(file), 5000);
+}
+
+void SimulationDocks::exportFrame() {
+    const QString file = QFileDialog::getSaveFileName(window_, tr("Export frame"), "frame.png", tr("PNG (*.png)"));
+    if (file.isEmpty()) return;
+    QString error;
+    if (!exportFramePng(window_->scene(), file, &error)) QMessageBox::warning(window_, tr("Export frame"), error);
+}
+
+void SimulationDocks::exportFrames() {
+    const QString dir = QFileDialog::getExistingDirectory(window_, tr("Folder for the frames"));
+    if (dir.isEmpty()) return;
+    QProgressDialog progress(tr("Writing frames…"), tr("Cancel"), 0, model_->steps(), window_);
+    progress.setWindowModality(Qt::WindowModal);
+    QString error;
+    const int n = exportFrameSequence(model_, window_->scene(), dir, "frame", &error, [&](int t, int) {
+        progress.setValue(t);
+        return !progress.wasCanceled();
+    });
+    if (!error.isEmpty()) QMessageBox::warning(window_, tr("Export frames"), error);
+    else window_->statusBar()->showMessage(tr("Wrote %1 frames to %2").arg(n).arg(dir), 5000);
+}
+
+} // namespace fd
