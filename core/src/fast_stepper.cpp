@@ -7,44 +7,45 @@ namespace formation {
 
 namespace {
 
-/// Rows of eq. (8): sign of w1, u2, u3 (the same table as subcontrollerK3).
-struct Row {
-    double sign;
-    double u2;
-    int u3;
-};
-constexpr Row kRows[8] = {
-    {+1.0, 0.0, 0},       {+1.0, 0.0, 1},       {+1.0, kPi / 4.0, 0}, {+1.0, kPi / 4.0, 1},
-    {-1.0, 0.0, 1},       {-1.0, kPi / 4.0, 0}, {-1.0, kPi / 4.0, 1}, {-1.0, 0.0, 0},
-};
-/// Octant o (o = 0 is [-pi/8, pi/8), counter-clockwise) to the row of (8).
-constexpr int kOctantRow[8] = {0, 2, 4, 6, 7, 5, 1, 3};
 constexpr double kC8 = 0.92387953251128673848;  // cos(pi/8)
 constexpr double kS8 = 0.38268343236508978178;  // sin(pi/8)
+/// Sign pattern (bit k: d_{k+1} > 0) to the row of (8); -1 for patterns that
+/// no angle produces. Octants counter-clockwise from [-pi/8, pi/8): patterns
+/// 0, 1, 3, 7, 15, 14, 12, 8 are rows 0, 2, 4, 6, 7, 5, 1, 3.
+constexpr int kPatternRow[16] = {0, 2, -1, 4, -1, -1, -1, 6, 3, -1, -1, -1, 1, -1, 5, 7};
 
-int referenceSector(double vx, double vy, double theta) {
+[[gnu::noinline]] int referenceSector(double vx, double vy, double theta) {
     return sectorOfK3(subcontrollerK2({vx, vy}, theta).w2);
 }
 
-} // namespace
+/// sat_c(v) of (6) without the libm calls: the same value as
+/// fmin(fmax(v, -c), c) for every v (NaN gives -c, signed zeros kept).
+inline double clampVbar(double v, double c) {
+    const double t = v >= -c ? v : -c;
+    return t <= c ? t : c;
+}
 
-int sectorFast(double vx, double vy, double theta, double c, double s) {
-    // (a, b) = R(-theta) v has the angle alpha = atan2(v) - theta. The sector
-    // boundaries of (8) lie on the four lines at beta = pi/8, 3pi/8, 5pi/8,
-    // 7pi/8; d_k = b cos(beta_k) - a sin(beta_k) = |v| sin(alpha - beta_k)
-    // tells the side of each. The computed d_k and the reference angle are
-    // both within ~1e-14 |v| of exact, so when every |d_k| > 1e-9 (|vx|+|vy|)
-    // (i.e. alpha is more than ~1e-9 rad from every boundary) both agree;
-    // otherwise (also for v = 0 and NaN) the reference expression decides.
+// (a, b) = R(-theta) v has the angle alpha = atan2(v) - theta. The sector
+// boundaries of (8) lie on the four lines at beta = pi/8, 3pi/8, 5pi/8,
+// 7pi/8; d_k = b cos(beta_k) - a sin(beta_k) = |v| sin(alpha - beta_k)
+// tells the side of each. The computed d_k and the reference angle are
+// both within ~1e-14 |v| of exact, so when every |d_k| > 1e-9 (|vx|+|vy|)
+// (i.e. alpha is more than ~1e-9 rad from every boundary) both agree;
+// otherwise (also for v = 0 and NaN) the reference expression decides.
+inline int sectorInline(double vx, double vy, double theta, double c, double s) {
     const double a = vx * c + vy * s, b = vy * c - vx * s;
     const double d1 = b * kC8 - a * kS8, d2 = b * kS8 - a * kC8;
     const double d3 = -b * kS8 - a * kC8, d4 = -b * kC8 - a * kS8;
     const double tol = 1e-9 * (std::fabs(vx) + std::fabs(vy));
-    const double m = std::fmin(std::fmin(std::fabs(d1), std::fabs(d2)), std::fmin(std::fabs(d3), std::fabs(d4)));
-    if (!(m > tol)) return referenceSector(vx, vy, theta);
-    const int p = (d1 > 0.0) + (d2 > 0.0) + (d3 > 0.0) + (d4 > 0.0);
-    return kOctantRow[d1 > 0.0 ? p : (8 - p) & 7];
+    const bool clear = (std::fabs(d1) > tol) & (std::fabs(d2) > tol) & (std::fabs(d3) > tol) & (std::fabs(d4) > tol);
+    const int row = kPatternRow[(d1 > 0.0) | (d2 > 0.0) << 1 | (d3 > 0.0) << 2 | (d4 > 0.0) << 3];
+    if (!clear || row < 0) [[unlikely]] return referenceSector(vx, vy, theta);
+    return row;
 }
+
+} // namespace
+
+int sectorFast(double vx, double vy, double theta, double c, double s) { return sectorInline(vx, vy, theta, c, s); }
 
 FastStepper::FastStepper(const Scenario& sc) {
     const FormationController reference(sc);  // validation and the CSR of N_i
@@ -55,6 +56,7 @@ FastStepper::FastStepper(const Scenario& sc) {
     k_ = sc.controller.k;
     vbar_ = sc.controller.vbar;
     step_ = sc.controller.step;
+    invStep_ = 1.0 / step_;
     avoid_ = sc.avoidance.enabled;
     kappaPhi_ = sc.avoidance.kappaPhi;
     radius_ = sc.avoidance.radius;
@@ -72,22 +74,26 @@ FastStepper::FastStepper(const Scenario& sc) {
             ry_[e] = pi.y - pj.y;
         }
     }
-    // NaN never equals a theta, so every robot is refreshed on first use.
-    cacheTheta_.assign(static_cast<std::size_t>(n_), std::nan(""));
-    c0_.resize(static_cast<std::size_t>(n_));
-    s0_.resize(static_cast<std::size_t>(n_));
-    c1_.resize(static_cast<std::size_t>(n_));
-    s1_.resize(static_cast<std::size_t>(n_));
+    // NaN never equals a theta, so every slot is filled on first use.
+    slots_.assign(static_cast<std::size_t>(n_) * 8, TrigSlot{std::nan(""), {0.0, 0.0, 0.0, 0.0}});
+    slot_.assign(static_cast<std::size_t>(n_), 0);
     close_.reserve(64);
 }
 
-void FastStepper::refreshTrig(int i, double theta) {
+const FastStepper::TrigSlot& FastStepper::trigSlow(int i, double theta) {
+    TrigSlot* robot = &slots_[static_cast<std::size_t>(i) * 8];
+    const int k = slot_[i];
+    for (int m = 1; m < 8; ++m) {  // out of step (another state, or a new cycle value)
+        const int j = (k + m) & 7;
+        if (robot[j].theta == theta) {
+            slot_[i] = static_cast<std::uint8_t>(j);
+            return robot[j];
+        }
+    }
     // Exactly the angles displacement() of (1) evaluates: theta + u2, u2 in {0, pi/4}.
-    cacheTheta_[i] = theta;
-    c0_[i] = std::cos(theta + 0.0);
-    s0_[i] = std::sin(theta + 0.0);
-    c1_[i] = std::cos(theta + kPi / 4.0);
-    s1_[i] = std::sin(theta + kPi / 4.0);
+    TrigSlot& t = robot[k];
+    t = {theta, {std::cos(theta + 0.0), std::sin(theta + 0.0), std::cos(theta + kPi / 4.0), std::sin(theta + kPi / 4.0)}};
+    return t;
 }
 
 void FastStepper::desiredVelocity(const LoopState& s, Vec2 d1, StepInputs& out) {
@@ -174,7 +180,7 @@ void FastStepper::computeInputs(const LoopState& s, Vec2 d1, bool quantized, Ste
     for (int i = 0; i < n_; ++i) {
         // K_i1 (6): v_i = sat_vbar(-xi_i1 + u-tilde_i)
         const double rx = -s.ex[i] + out.ux[i], ry = -s.ey[i] + out.uy[i];
-        const double vx = std::fmin(std::fmax(rx, -c), c), vy = std::fmin(std::fmax(ry, -c), c);
+        const double vx = clampVbar(rx, c), vy = clampVbar(ry, c);
         out.vx[i] = vx;
         out.vy[i] = vy;
         out.sat[i] = (vx != rx || vy != ry) ? 1 : 0;
@@ -187,26 +193,30 @@ void FastStepper::computeInputs(const LoopState& s, Vec2 d1, bool quantized, Ste
             continue;
         }
         const double theta = th[i];
-        if (!(cacheTheta_[i] == theta)) refreshTrig(i, theta);
-        const Row& row = kRows[sectorFast(vx, vy, theta, c0_[i], s0_[i])];  // (7), (8)
-        // q(sign * ||v||_2): sqrt agrees with hypot to ~2 ulp, which can only
-        // matter within 1e-9 of a step of q; there the reference norm is used.
-        double z = row.sign * std::sqrt(vx * vx + vy * vy) / step_ + 0.5;
+        const TrigSlot* tr = &slots_[static_cast<std::size_t>(i) * 8 + slot_[i]];
+        if (!(tr->theta == theta)) [[unlikely]] tr = &trigSlow(i, theta);
+        const int r = sectorInline(vx, vy, theta, tr->cs[0], tr->cs[1]);  // (7), (8)
+        const double sign = r < 4 ? 1.0 : -1.0;
+        const int turn = (0x6c >> r) & 1;  // rows 2, 3, 5, 6 have u2 = pi/4
+        const int u3 = (0x5a >> r) & 1;    // rows 1, 3, 4, 6 have u3 = 1
+        // q(sign * ||v||_2) = s floor(sign ||v|| / s + 1/2): sqrt and the
+        // reciprocal agree with hypot and the division to ~3 ulp, which can
+        // only change the floor within 1e-9 of an integer; there (and for
+        // huge ratios) the reference expression is used.
+        double z = sign * std::sqrt(vx * vx + vy * vy) * invStep_ + 0.5;
         double fz = std::floor(z);
-        if (!(z - fz > 1e-9 && z - fz < 1.0 - 1e-9 && std::fabs(z) < 1e6)) {
-            z = row.sign * std::hypot(vx, vy) / step_ + 0.5;
-            fz = std::floor(z);
-        }
+        if (!(z - fz > 1e-9 && z - fz < 1.0 - 1e-9 && std::fabs(z) < 1e6)) [[unlikely]]
+            fz = std::floor(sign * std::hypot(vx, vy) / step_ + 0.5);
         const double u1 = step_ * fz;
         out.u1[i] = u1;
-        out.u2[i] = row.u2;
-        out.u3[i] = static_cast<std::int8_t>(row.u3);
+        out.u2[i] = turn ? kPi / 4.0 : 0.0;
+        out.u3[i] = static_cast<std::int8_t>(u3);
         // g(theta, u) of (1), the same expression as displacement().
-        const bool turn = row.u2 != 0.0;
-        const double cp = turn ? c1_[i] : c0_[i], sp = turn ? s1_[i] : s0_[i];
-        const double a = 1.0 - row.u3, b = static_cast<double>(row.u3);
+        const double cp = tr->cs[2 * turn], sp = tr->cs[2 * turn + 1];
+        const double a = 1.0 - u3, b = static_cast<double>(u3);
         out.gx[i] = u1 * (a * cp + b * sp);
         out.gy[i] = u1 * (a * sp - b * cp);
+        slot_[i] = static_cast<std::uint8_t>((slot_[i] + turn) & 7);  // where theta(t+1) will be
     }
 }
 

@@ -3,8 +3,9 @@
 // results as FormationController (the straightforward reference), tuned for
 // large n:
 //  - in-neighbour offsets r_ij precomputed per edge (CSR, structure of arrays);
-//  - cos/sin of theta_i and theta_i + pi/4 cached per robot and refreshed only
-//    when theta_i changes (it changes only by u_i2 = pi/4 steps, eq. (8));
+//  - theta_i only changes by u_i2 = pi/4 (eq. (8)), so it cycles through (about)
+//    8 values: cos/sin of theta_i and theta_i + pi/4 are kept per robot in 8
+//    slots keyed by the exact value of theta_i (bit-identical to computing them);
 //  - the row of (8) found by the signs of four dot products instead of atan2,
 //    falling back to the reference expression within 1e-9 of a boundary
 //    (so the row is always the one sectorOfK3(wrap(atan2(v) - theta)) gives);
@@ -38,18 +39,22 @@ public:
 private:
     void desiredVelocity(const LoopState& s, Vec2 d1, StepInputs& out);
     void addAvoidance(const LoopState& s, StepInputs& out);
-    void refreshTrig(int i, double theta);
+    struct TrigSlot {
+        double theta;   ///< the key: exact theta_i; NaN when empty
+        double cs[4];   ///< cos, sin of theta + 0 and of theta + pi/4 (the u2 of (8))
+    };
+    const TrigSlot& trigSlow(int i, double theta);
 
     int n_ = 0;
     Law law_ = Law::Proposed;
-    double kappa_ = 0.0, k_ = 0.0, vbar_ = 0.0, step_ = 0.0;
+    double kappa_ = 0.0, k_ = 0.0, vbar_ = 0.0, step_ = 0.0, invStep_ = 0.0;
     bool avoid_ = false;
     double kappaPhi_ = 0.0, radius_ = 0.0;
     std::vector<int> offset_, nbr_;    ///< CSR of N_i
     std::vector<double> rx_, ry_;      ///< r_ij = p_i - p_j per CSR entry
     std::vector<double> degree_;       ///< |N_i| as double
-    // Trig cache: for theta_i == cacheTheta_[i], cos/sin of theta_i and of theta_i + pi/4.
-    std::vector<double> cacheTheta_, c0_, s0_, c1_, s1_;
+    std::vector<TrigSlot> slots_;      ///< 8 per robot
+    std::vector<std::uint8_t> slot_;   ///< the slot of the current theta_i (a hint)
     NeighbourGrid grid_;
     std::vector<int> close_;           ///< scratch: N'_i(x) of one robot
 };
