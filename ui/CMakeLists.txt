@@ -35,6 +35,7 @@ add_library(formation_ui STATIC
   mainwindow.h mainwindow.cpp
 )
 include(${CMAKE_CURRENT_SOURCE_DIR}/sim/sim.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/recovery/recovery.cmake OPTIONAL)
 
 target_include_directories(formation_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(formation_ui
