@@ -80,6 +80,30 @@ Args parseArgs(int argc, char** argv) {
     return a;
 }
 
+/// `s` made safe for one line of a terminal: control characters and bytes
+/// that are not UTF-8 become \xNN (file names and expressions come from users).
+std::string printable(const std::string& s) {
+    std::string out;
+    auto escape = [&out](unsigned char c) {
+        static const char* hex = "0123456789abcdef";
+        out += "\\x";
+        out += hex[c >> 4];
+        out += hex[c & 15];
+    };
+    for (std::size_t i = 0; i < s.size();) {
+        const auto c = static_cast<unsigned char>(s[i]);
+        if (c < 0x20 || c == 0x7f) { escape(c); ++i; continue; }
+        if (c < 0x80) { out += static_cast<char>(c); ++i; continue; }
+        const std::size_t len = (c >= 0xc2 && c <= 0xdf) ? 2 : (c >= 0xe0 && c <= 0xef) ? 3 : (c >= 0xf0 && c <= 0xf4) ? 4 : 0;
+        bool ok = len > 0 && i + len <= s.size();
+        for (std::size_t k = 1; ok && k < len; ++k) ok = (static_cast<unsigned char>(s[i + k]) & 0xc0) == 0x80;
+        if (!ok) { escape(c); ++i; continue; }
+        out.append(s, i, len);
+        i += len;
+    }
+    return out;
+}
+
 std::string fmt(double v) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.6g", v);
@@ -97,7 +121,7 @@ int runSimulate(const Args& a, const Scenario& sc) {
         if (!csvToStdout) {
             file.open(*a.csv, std::ios::binary | std::ios::trunc);
             if (!file) {
-                std::cerr << "error: " << *a.csv << ": cannot open for writing\n";
+                std::cerr << "error: " << printable(*a.csv) << ": cannot open for writing\n";
                 return 1;
             }
         }
@@ -106,11 +130,19 @@ int runSimulate(const Args& a, const Scenario& sc) {
     }
     SimulationOptions so;
     so.steps = steps;
-    simulate(sc, so, observers);
+    try {
+        simulate(sc, so, observers);
+    } catch (...) {
+        if (file.is_open()) {  // never leave a truncated CSV behind
+            file.close();
+            std::remove(a.csv->c_str());
+        }
+        throw;
+    }
     if (file.is_open()) {
         file.close();
         if (!file) {
-            std::cerr << "error: " << *a.csv << ": writing failed (disk full?)\n";
+            std::cerr << "error: " << printable(*a.csv) << ": writing failed (disk full?)\n";
             return 1;
         }
     }
@@ -144,7 +176,7 @@ int run(int argc, char** argv) {
     try {
         a = parseArgs(argc, argv);
     } catch (const UsageError& e) {
-        std::cerr << "error: " << e.what() << "\n" << kUsage;
+        std::cerr << "error: " << printable(e.what()) << "\n" << kUsage;
         return 2;
     }
     if (a.command == "-h" || a.command == "--help") {
@@ -161,13 +193,20 @@ int run(int argc, char** argv) {
     }
     try {
         const LoadedScenario loaded = loadScenarioFile(a.file);
-        for (const std::string& w : loaded.warnings) std::cerr << "warning: " << w << "\n";
+        for (const std::string& w : loaded.warnings) std::cerr << "warning: " << printable(w) << "\n";
+        if (a.steps) {  // the override is held to the limits of simulation.steps before any work
+            try {
+                requireHorizonWithinLimits(loaded.scenario, static_cast<int>(*a.steps));
+            } catch (const InputError& e) {
+                throw InputError("--steps " + std::to_string(*a.steps), e.message());
+            }
+        }
         return a.command == "simulate" ? runSimulate(a, loaded.scenario) : runAnalyze(a, loaded.scenario);
     } catch (const InputError& e) {
         const std::string what = e.what();
-        std::cerr << "error: " << (what.rfind(a.file, 0) == 0 ? what : a.file + ": " + what) << "\n";
+        std::cerr << "error: " << printable(what.rfind(a.file, 0) == 0 ? what : a.file + ": " + what) << "\n";
     } catch (const NumericalError& e) {
-        std::cerr << "error: " << a.file << ": " << e.what() << "\n";
+        std::cerr << "error: " << printable(a.file + ": " + e.what()) << "\n";
     }
     return 2;
 }
@@ -180,7 +219,7 @@ int main(int argc, char** argv) {
     } catch (const std::bad_alloc&) {
         std::cerr << "error: out of memory\n";
     } catch (const std::exception& e) {
-        std::cerr << "error: internal: " << e.what() << "\n";
+        std::cerr << "error: internal: " << printable(e.what()) << "\n";
     }
     return 1;
 }

@@ -4,10 +4,42 @@
 
 #include <muParser.h>
 
+#include <cctype>
 #include <cmath>
 #include <sstream>
 
 namespace formation {
+
+namespace {
+
+/// Index of an assignment operator ('=', '+=', ...) in `text`, else npos.
+/// muparser would let an expression assign to t; comparisons stay allowed.
+std::size_t assignmentAt(const std::string& text) {
+    for (std::size_t k = 0; k < text.size(); ++k) {
+        if (text[k] != '=') continue;
+        if (k + 1 < text.size() && text[k + 1] == '=') { ++k; continue; }  // "=="
+        if (k > 0 && (text[k - 1] == '<' || text[k - 1] == '>' || text[k - 1] == '!')) continue;
+        return k > 0 && std::string("+-*/").find(text[k - 1]) != std::string::npos ? k - 1 : k;
+    }
+    return std::string::npos;
+}
+
+/// muparser's message without its own 0-based " at position N" (we add a 1-based one).
+std::string withoutPosition(std::string msg) {
+    for (const char* marker : {" found at position ", " at position "}) {
+        const auto p = msg.find(marker);
+        if (p == std::string::npos) continue;
+        auto end = p + std::char_traits<char>::length(marker);
+        while (end < msg.size() && std::isdigit(static_cast<unsigned char>(msg[end]))) ++end;
+        if (end < msg.size() && msg[end] == '.') ++end;
+        msg.erase(p, end - p);
+        break;
+    }
+    while (!msg.empty() && (msg.back() == '.' || msg.back() == ' ')) msg.pop_back();
+    return msg;
+}
+
+} // namespace
 
 struct Expression::Impl {
     std::string name;
@@ -21,8 +53,12 @@ Expression::Expression(std::string name, const std::string& text) : impl_(std::m
     impl_->text = text;
     if (text.find_first_not_of(" \t\r\n") == std::string::npos)
         throw InputError(impl_->name, "expression is empty");
-    if (text.size() > 10000)
-        throw InputError(impl_->name, "expression is longer than 10000 characters");
+    if (text.size() > static_cast<std::size_t>(Limits::kMaxExpressionLength))
+        throw InputError(impl_->name, "expression is longer than " + std::to_string(Limits::kMaxExpressionLength) +
+                                          " characters (limit)");
+    if (const std::size_t at = assignmentAt(text); at != std::string::npos)
+        throw InputError(impl_->name, "assignment '=' is not allowed (use '==' to compare) at position " +
+                                          std::to_string(at + 1) + " in '" + text + "'");
     try {
         impl_->parser.DefineVar("t", &impl_->t);
         impl_->parser.SetExpr(text);
@@ -33,7 +69,7 @@ Expression::Expression(std::string name, const std::string& text) : impl_(std::m
                                               " values, expected one");
     } catch (const mu::Parser::exception_type& e) {
         std::ostringstream msg;
-        msg << e.GetMsg();
+        msg << withoutPosition(e.GetMsg());
         if (e.GetPos() >= 0) msg << " at position " << e.GetPos() + 1;
         msg << " in '" << text << "'";
         throw InputError(impl_->name, msg.str());
@@ -59,6 +95,12 @@ namespace {
 std::string formatT(int t) { return std::to_string(t); }
 
 void requireFinite(const Expression& e, const std::string& text, int count, std::vector<double>& out) {
+    // Bounds the evaluation time: the cost of one evaluation grows with the text.
+    const long long work = static_cast<long long>(text.size()) * std::max(count, 1);
+    if (work > Limits::kMaxExpressionWork)
+        throw InputError(e.name(), "expression of " + std::to_string(text.size()) + " characters over " +
+                                       std::to_string(count) + " steps is too costly (limit: characters x steps <= " +
+                                       std::to_string(Limits::kMaxExpressionWork) + ")");
     out.resize(static_cast<std::size_t>(count));
     for (int t = 0; t < count; ++t) {
         const double v = e(static_cast<double>(t));

@@ -41,7 +41,30 @@ struct Collector {
 
 std::string idx(const char* key, std::size_t i) { return std::string(key) + "[" + std::to_string(i) + "]"; }
 
+/// The size limits of a run of `steps` steps (1..kMaxSteps); empty message when within them.
+Diagnostic horizonLimit(const Scenario& sc, int steps) {
+    const auto n = static_cast<long long>(sc.robots.size());
+    if (steps < 1 || steps > Limits::kMaxSteps || n > Limits::kMaxRobots) return {};
+    if (n * steps > Limits::kMaxRobotSteps)
+        return {Diagnostic::Severity::Error, "simulation.steps",
+                "robots x steps = " + std::to_string(n * steps) + " exceeds the limit of " +
+                    std::to_string(Limits::kMaxRobotSteps)};
+    if (sc.avoidance.enabled && n * n * steps > Limits::kMaxAvoidancePairSteps)
+        return {Diagnostic::Severity::Error, "collision_avoidance.enabled",
+                "robots^2 x steps = " + std::to_string(n * n * steps) + " exceeds the limit of " +
+                    std::to_string(Limits::kMaxAvoidancePairSteps) + " for collision avoidance (11)"};
+    return {};
+}
+
 } // namespace
+
+void requireHorizonWithinLimits(const Scenario& scenario, int steps) {
+    if (steps < 0 || steps > Limits::kMaxSteps)
+        throw InputError("steps", "must be in 0.." + std::to_string(Limits::kMaxSteps) + ", got " +
+                                      std::to_string(steps));
+    const Diagnostic d = horizonLimit(scenario, steps);
+    if (!d.message.empty()) throw InputError(d.path, d.message);
+}
 
 std::vector<Diagnostic> validate(const Scenario& sc) {
     Collector c;
@@ -96,10 +119,33 @@ std::vector<Diagnostic> validate(const Scenario& sc) {
     if (sc.steps < 1 || sc.steps > Limits::kMaxSteps)
         c.error("simulation.steps", "must be an integer in 1.." + std::to_string(Limits::kMaxSteps) + ", got " +
                                         std::to_string(sc.steps));
-    else if (static_cast<long long>(sc.steps) * static_cast<long long>(std::max<std::size_t>(n, 1)) >
-             Limits::kMaxRobotSteps)
-        c.error("simulation.steps", "robots x steps = " + std::to_string(sc.steps * static_cast<long long>(n)) +
-                                        " exceeds the limit of " + std::to_string(Limits::kMaxRobotSteps));
+    else if (const Diagnostic d = horizonLimit(sc, sc.steps); !d.message.empty())
+        c.out.push_back(d);
+    if (sc.avoidance.enabled && n > 1 && n <= static_cast<std::size_t>(Limits::kMaxRobots)) {
+        // (11) divides by ||x_i - x_j||_2: two robots on one point have no direction to move apart.
+        // (Sorting needs finite keys; non-finite coordinates are reported above.)
+        const bool finite = std::all_of(sc.robots.begin(), sc.robots.end(), [](const RobotPose& r) {
+            return std::isfinite(r.x) && std::isfinite(r.y);
+        });
+        std::vector<std::size_t> order(finite ? n : 0);
+        for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+        auto key = [&](std::size_t i) { return std::pair{sc.robots[i].x, sc.robots[i].y}; };
+        std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+            return key(a) != key(b) ? key(a) < key(b) : a < b;
+        });
+        for (std::size_t k = 1; k < order.size(); ++k)
+            if (key(order[k]) == key(order[k - 1])) {
+                const std::size_t a = std::min(order[k], order[k - 1]), b = std::max(order[k], order[k - 1]);
+                c.error(idx("robots", b), "starts at the same point as robot " + std::to_string(a + 1) + " (" +
+                                              num(sc.robots[b].x) + ", " + num(sc.robots[b].y) +
+                                              "); collision avoidance (11) is undefined at distance 0");
+                break;
+            }
+    }
+    if (sc.controller.law == Law::Proposed && std::isfinite(sc.controller.kappa) && sc.controller.kappa >= 1.0 &&
+        n > 1)
+        c.warning("controller.kappa", num(sc.controller.kappa) +
+                                          " >= 1: (C2) cannot hold (kappa_max = min{1, eps_i} <= 1, eq. (15))");
     const int horizon = (sc.steps >= 1 && sc.steps <= Limits::kMaxSteps) ? sc.steps : 1;
     for (auto [name, text] : {std::pair{"leader_velocity.x", &sc.leaderVelocity.x},
                               std::pair{"leader_velocity.y", &sc.leaderVelocity.y}}) {

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -69,12 +70,13 @@ public:
         return d;
     }
     static long long asInteger(const json& v, const std::string& path) {
-        if (v.is_number_integer()) return v.get<long long>();
+        // is_number_integer() is also true for unsigned values: test those first.
         if (v.is_number_unsigned()) {
             const auto u = v.get<unsigned long long>();
             if (u > static_cast<unsigned long long>(1LL << 62)) throw InputError(path, "integer is too large");
             return static_cast<long long>(u);
         }
+        if (v.is_number_integer()) return v.get<long long>();
         if (v.is_number_float()) {
             const double d = v.get<double>();
             if (std::isfinite(d) && d == std::floor(d) && std::fabs(d) < 4e18) return static_cast<long long>(d);
@@ -204,18 +206,110 @@ Scenario readScenario(const json& root, std::vector<std::string>& warnings) {
     return sc;
 }
 
-} // namespace
+/// Builds the DOM like json::parse but keeps the JSON path of the value being
+/// read (for error messages) and refuses nesting deeper than
+/// Limits::kMaxJsonDepth or more than Limits::kMaxJsonValues values, so that
+/// no input makes the parser or the DOM grow without bound.
+class BoundedSax {
+public:
+    using number_integer_t = json::number_integer_t;
+    using number_unsigned_t = json::number_unsigned_t;
+    using number_float_t = json::number_float_t;
+    using string_t = json::string_t;
+    using binary_t = json::binary_t;
 
-LoadedScenario parseScenario(const std::string& text) {
-    json root;
-    try {
-        root = json::parse(text);
-    } catch (const json::parse_error& e) {
+    explicit BoundedSax(json& root) : dom_(root, false) {}
+
+    bool null() { return value() && dom_.null() && after(); }
+    bool boolean(bool b) { return value() && dom_.boolean(b) && after(); }
+    bool number_integer(number_integer_t v) { return value() && dom_.number_integer(v) && after(); }
+    bool number_unsigned(number_unsigned_t v) { return value() && dom_.number_unsigned(v) && after(); }
+    bool number_float(number_float_t v, const string_t& s) { return value() && dom_.number_float(v, s) && after(); }
+    bool string(string_t& v) { return value() && dom_.string(v) && after(); }
+    bool binary(binary_t& v) { return value() && dom_.binary(v) && after(); }
+    bool start_object(std::size_t n) { return value() && open(false) && dom_.start_object(n); }
+    bool key(string_t& k) {
+        frames_.back().key = k;
+        return dom_.key(k);
+    }
+    bool end_object() { return dom_.end_object() && close(); }
+    bool start_array(std::size_t n) { return value() && open(true) && dom_.start_array(n); }
+    bool end_array() { return dom_.end_array() && close(); }
+    bool parse_error(std::size_t, const std::string& token, const nlohmann::detail::exception& e) {
         std::string what = e.what();
         const auto pos = what.find("] ");
         if (what.rfind("[json.exception", 0) == 0 && pos != std::string::npos) what = what.substr(pos + 2);
-        throw InputError("", "malformed JSON: " + what);
+        if (e.id == 406) {  // "number overflow parsing '1e400'": not representable as a finite double
+            fail("must be a finite number, got " + token + " (out of range)");
+        } else {
+            fail("malformed JSON: " + what);
+        }
+        return false;
     }
+
+    bool failed() const { return !message_.empty(); }
+    const std::string& errorPath() const { return path_; }
+    std::string errorMessage() const { return failed() ? message_ : "malformed JSON"; }
+
+private:
+    struct Frame {
+        bool array = false;
+        std::size_t index = 0;
+        std::string key;
+    };
+
+    std::string path() const {
+        std::string p;
+        for (const Frame& f : frames_) {
+            if (f.array) p += "[" + std::to_string(f.index) + "]";
+            else if (!f.key.empty() || !p.empty()) p += (p.empty() ? "" : ".") + f.key;
+        }
+        return p;
+    }
+    void fail(std::string message) {
+        if (failed()) return;
+        path_ = path();
+        message_ = std::move(message);
+    }
+    bool value() {
+        if (++values_ > Limits::kMaxJsonValues) {
+            fail("more than " + std::to_string(Limits::kMaxJsonValues) + " JSON values (limit)");
+            return false;
+        }
+        return true;
+    }
+    bool after() {
+        if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
+        return true;
+    }
+    bool open(bool array) {
+        if (static_cast<int>(frames_.size()) >= Limits::kMaxJsonDepth) {
+            fail("nesting deeper than " + std::to_string(Limits::kMaxJsonDepth) + " levels (limit)");
+            return false;
+        }
+        frames_.push_back({array, 0, {}});
+        return true;
+    }
+    bool close() {
+        frames_.pop_back();
+        return after();
+    }
+
+    nlohmann::detail::json_sax_dom_parser<json> dom_;
+    std::vector<Frame> frames_;
+    long long values_ = 0;
+    std::string path_;
+    std::string message_;
+};
+
+} // namespace
+
+LoadedScenario parseScenario(const std::string& text) {
+    if (text.size() > static_cast<std::size_t>(Limits::kMaxFileBytes))
+        throw InputError("", "the text is larger than " + std::to_string(Limits::kMaxFileBytes >> 20) + " MiB");
+    json root;
+    BoundedSax sax(root);
+    if (!json::sax_parse(text, &sax) || sax.failed()) throw InputError(sax.errorPath(), sax.errorMessage());
     LoadedScenario out;
     out.scenario = readScenario(root, out.warnings);
     for (const Diagnostic& d : requireValid(out.scenario)) out.warnings.push_back(d.text());
@@ -223,13 +317,19 @@ LoadedScenario parseScenario(const std::string& text) {
 }
 
 LoadedScenario loadScenarioFile(const std::string& fileName) {
+    std::error_code ec;
+    const auto status = std::filesystem::status(fileName, ec);
+    if (ec || !std::filesystem::exists(status)) throw InputError(fileName, "cannot open the file: it does not exist");
+    if (std::filesystem::is_directory(status)) throw InputError(fileName, "is a directory, not a scenario file");
+    if (!std::filesystem::is_regular_file(status)) throw InputError(fileName, "is not a regular file");
     std::ifstream in(fileName, std::ios::binary);
     if (!in) throw InputError(fileName, "cannot open the file for reading");
     in.seekg(0, std::ios::end);
     const auto size = in.tellg();
-    constexpr std::streamoff kMaxBytes = 512LL * 1024 * 1024;
     if (size < 0) throw InputError(fileName, "cannot read the file (is it a directory?)");
-    if (size > kMaxBytes) throw InputError(fileName, "file is larger than 512 MiB");
+    if (size > Limits::kMaxFileBytes)
+        throw InputError(fileName, "file is larger than " + std::to_string(Limits::kMaxFileBytes >> 20) +
+                                       " MiB (limit)");
     in.seekg(0);
     std::string text(static_cast<std::size_t>(size), '\0');
     if (!in.read(text.data(), size)) throw InputError(fileName, "cannot read the file");
@@ -265,7 +365,8 @@ std::string toJson(const Scenario& sc) {
     j["collision_avoidance"] = {
         {"enabled", sc.avoidance.enabled}, {"kappa_phi", sc.avoidance.kappaPhi}, {"radius", sc.avoidance.radius}};
     j["simulation"] = {{"steps", sc.steps}};
-    return j.dump(2) + "\n";
+    // Names and expressions set through the API may hold invalid UTF-8: replace, never throw.
+    return j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 }
 
 } // namespace formation

@@ -80,8 +80,7 @@ void simulate(const Scenario& scenario, const SimulationOptions& options,
               std::vector<SimulationObserver*> observers) {
     requireValid(scenario);
     const int steps = options.steps < 0 ? scenario.steps : options.steps;
-    if (steps < 0 || steps > Limits::kMaxSteps)
-        throw InputError("steps", "must be in 0.." + std::to_string(Limits::kMaxSteps));
+    requireHorizonWithinLimits(scenario, steps);  // also for an override of scenario.steps
     if (options.reference) {
         const FormationController controller(scenario);
         const std::vector<Vec2> d1 = sampleLeaderVelocity(scenario.leaderVelocity, steps);

@@ -10,13 +10,22 @@
 
 namespace formation {
 
-/// Documented limits that keep any input bounded in time and memory.
+/// Documented limits that keep any input bounded in time and memory
+/// (docs/scenario-format.md, "Limits and errors").
 struct Limits {
     static constexpr int kMaxRobots = 100000;
     static constexpr int kMaxSteps = 1000000;
     static constexpr long long kMaxEdges = 2000000;
-    static constexpr long long kMaxRobotSteps = 2000000000LL;  ///< n * steps
-    static constexpr double kMaxMagnitude = 1e9;               ///< |coordinates|, gains
+    static constexpr long long kMaxRobotSteps = 200000000LL;  ///< n * steps
+    /// n^2 * steps when collision avoidance (11) is on (it looks at all pairs).
+    static constexpr long long kMaxAvoidancePairSteps = 100000000000LL;
+    static constexpr double kMaxMagnitude = 1e9;              ///< |coordinates|, gains
+    static constexpr long long kMaxFileBytes = 64LL << 20;   ///< scenario file size
+    static constexpr int kMaxJsonDepth = 64;                  ///< nesting of arrays/objects
+    static constexpr long long kMaxJsonValues = 10000000;     ///< values in one file
+    static constexpr int kMaxExpressionLength = 1000;         ///< characters
+    /// characters * evaluations of one leader-velocity expression over the horizon
+    static constexpr long long kMaxExpressionWork = 100000000LL;
 };
 
 struct RobotPose {
@@ -90,6 +99,11 @@ std::vector<Diagnostic> validate(const Scenario& scenario);
 
 /// Throws InputError for the first error of validate(); returns the warnings.
 std::vector<Diagnostic> requireValid(const Scenario& scenario);
+
+/// Throws InputError when a run of `steps` steps (e.g. a --steps override of
+/// scenario.steps) is outside 0..Limits::kMaxSteps or exceeds the robots x
+/// steps limits of Limits.
+void requireHorizonWithinLimits(const Scenario& scenario, int steps);
 
 /// The example the paper's Fig. 7 uses (5-robot V, graph 1->2, 1->3, 2->4,
 /// 3->5, 5->4, kappa = 0.05, s = 0.05, v-bar = 0.15, 120 steps).
