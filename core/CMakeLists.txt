@@ -16,6 +16,7 @@ add_library(formation_core STATIC
   src/history.cpp
   src/analysis.cpp
   src/theorem1.cpp
+  src/theorem1_reference.cpp
   src/report_json.cpp
   src/generate.cpp
 )
@@ -24,3 +25,6 @@ target_link_libraries(formation_core
   PUBLIC Eigen3::Eigen
   PRIVATE Boost::boost nlohmann_json::nlohmann_json PkgConfig::MUPARSER)
 set_target_properties(formation_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The hot loops (simulation step, Theorem 1 blocks) vectorise at -O3; the
+# arithmetic is the same (no fast-math, no FMA contraction in ISO mode).
+set_source_files_properties(src/fast_stepper.cpp src/theorem1.cpp PROPERTIES COMPILE_OPTIONS "-O3")

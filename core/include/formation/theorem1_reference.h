@@ -1,0 +1,11 @@
+#pragma once
+// The straightforward Theorem 1 sum (21)-(22), kept as the reference for the
+// tests and the baseline of the benchmarks. Same contract as theorem1Sum().
+
+#include "formation/analysis.h"
+
+namespace formation {
+
+Theorem1Result theorem1SumReference(const Scenario& scenario, const Theorem1Options& options = {});
+
+} // namespace formation
