@@ -61,6 +61,9 @@ Expression::Expression(std::string name, const std::string& text) : impl_(std::m
                                           std::to_string(at + 1) + " in '" + text + "'");
     try {
         impl_->parser.DefineVar("t", &impl_->t);
+        // muparser names them _pi and _e; users write pi and e.
+        impl_->parser.DefineConst("pi", 3.14159265358979323846);
+        impl_->parser.DefineConst("e", 2.71828182845904523536);
         impl_->parser.SetExpr(text);
         impl_->parser.Eval();  // forces the parse: syntax and unknown names fail here
         if (impl_->parser.GetNumResults() != 1)
