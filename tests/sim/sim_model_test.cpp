@@ -22,9 +22,9 @@ formation::History coreHistory(const formation::Scenario& sc) {
 
 /// Sets the scenario and waits for the worker's result.
 bool computeAndWait(SimulationModel& m, const formation::Scenario& sc) {
-    QSignalSpy spy(&m, &SimulationModel::resultChanged);
+    QSignalSpy spy(m.worker(), &SimulationWorker::finished);  // the final result
     m.setScenario(sc);
-    return spy.wait(20000);
+    return spy.wait(60000) && m.result() && m.result()->complete;
 }
 
 } // namespace

@@ -7,6 +7,7 @@
 
 #include "canvas/canvas.h"
 #include "formation/history.h"
+#include "formation/generate.h"
 #include "formation/scenario_io.h"
 
 #include <QAction>
@@ -18,6 +19,7 @@
 #include <QSignalSpy>
 #include <QSlider>
 #include <QTemporaryDir>
+#include <QElapsedTimer>
 #include <QTest>
 
 #include <sstream>
@@ -33,9 +35,9 @@ formation::History coreHistory(const formation::Scenario& sc) {
 }
 
 bool computeAndWait(SimulationModel& m, const formation::Scenario& sc) {
-    QSignalSpy spy(&m, &SimulationModel::resultChanged);
+    QSignalSpy spy(m.worker(), &SimulationWorker::finished);  // the final result
     m.setScenario(sc);
-    return spy.wait(20000);
+    return spy.wait(60000) && m.result() && m.result()->complete;
 }
 
 QVector<double> values(QCPGraph* g) {
@@ -153,6 +155,35 @@ private slots:
         QCOMPARE(exportFrameSequence(&m, &scene, dir.path(), "f", &error), 5);
         QVERIFY(QFile::exists(dir.filePath("f0004.png")));
         QVERIFY(!QImage(dir.filePath("f0002.png")).isNull());
+    }
+
+    /// n = 500: the result arrives off the UI thread and a frame (new t + a
+    /// full repaint of the overlay) stays well below the frame budget.
+    void fiveHundredRobotsAnimate() {
+        formation::GenerateOptions go;
+        go.robots = 500;
+        go.steps = 300;
+        const formation::Scenario sc = formation::generateScenario(go);
+        SimulationModel m;
+        QGraphicsScene scene;
+        SimOverlay overlay(&m, &scene);
+        QElapsedTimer clock;
+        clock.start();
+        QVERIFY(computeAndWait(m, sc));
+        const qint64 compute = clock.elapsed();
+        QVERIFY2(m.errorText().isEmpty(), qPrintable(m.errorText()));
+        QImage image(1200, 900, QImage::Format_ARGB32_Premultiplied);
+        const QRectF area = scene.itemsBoundingRect();
+        clock.restart();
+        const int frames = 40;
+        for (int k = 0; k < frames; ++k) {
+            m.setTime(k * 7);
+            QPainter p(&image);
+            scene.render(&p, QRectF(image.rect()), area);
+        }
+        const double perFrame = double(clock.elapsed()) / frames;
+        qInfo("n = 500, N = 300: computed in %lld ms; %.1f ms per rendered frame", compute, perFrame);
+        QVERIFY2(perFrame < 250.0, "frames too slow");
     }
 
     /// Renders the views for a person to look at (FD_SIM_SHOTS=dir).

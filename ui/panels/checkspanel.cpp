@@ -45,8 +45,9 @@ ChecksPanel::ChecksPanel(SimulationModel* model, QWidget* parent) : QWidget(pare
     connect(model_, &SimulationModel::staleChanged, this, &ChecksPanel::showStatus);
     connect(model_, &SimulationModel::progress, this, [this](int pct, const QString& what) {
         progress_->setValue(pct);
-        progress_->setVisible(model_->isStale());
-        if (model_->isStale()) status_->setText(tr("Computing… %1").arg(what));
+        const bool busy = model_->isStale() || (model_->result() && !model_->result()->complete);
+        progress_->setVisible(busy);
+        if (busy) status_->setText(tr("Computing… %1").arg(what));
     });
     if (model_->result()) showResult(model_->result());
 }
@@ -65,9 +66,12 @@ QString ChecksPanel::text(CheckId id) const {
 
 void ChecksPanel::showStatus() {
     const SimResultPtr r = model_->result();
-    progress_->setVisible(model_->isStale());
+    progress_->setVisible(model_->isStale() || (r && !r->complete));
     if (model_->isStale()) {
         status_->setText(tr("Computing…"));
+    } else if (r && !r->complete) {
+        status_->setText(tr("%1 robots, N = %2: simulated; computing the bounds…")
+                             .arg(r->scenario.robotCount()).arg(r->report.steps));
     } else if (r) {
         status_->setText(tr("%1 robots, N = %2, computed in %3 ms")
                              .arg(r->scenario.robotCount()).arg(r->report.steps).arg(r->elapsedMs, 0, 'f', 0));

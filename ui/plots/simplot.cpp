@@ -180,7 +180,7 @@ void SimPlot::rebuild() {
             addLine(rect0, tr("max over all followers"), t, e, QPen(Qt::black, 1.3))->setObjectName("e_max");
             top = std::max(top, maxOf(e));
         }
-        if (rep && rep->lemma1Bound) {
+        if (rep && rep->lemma1Bound && result_->complete) {
             addLevel(rect0, tr("Lemma 1 bound (13) = %1").arg(formatNumber(*rep->lemma1Bound)), *rep->lemma1Bound,
                      QPen(QColor(200, 0, 0), 1.5, Qt::DashLine))->setObjectName("lemma1");
             top = std::max(top, *rep->lemma1Bound);
@@ -208,7 +208,9 @@ void SimPlot::rebuild() {
                 note->position->setAxisRect(rect0);
                 note->position->setCoords(0.02, 0.05);
                 note->setPositionAlignment(Qt::AlignLeft | Qt::AlignTop);
-                note->setText(tr("Theorem 1 bound not finite: %1").arg(QString::fromStdString(rep->theorem1.reason)));
+                note->setText(result_->complete ? tr("Theorem 1 bound not finite: %1")
+                                                          .arg(QString::fromStdString(rep->theorem1.reason))
+                                                : tr("Theorem 1 bound: being computed…"));
                 note->setColor(QColor(200, 0, 0));
             }
         }

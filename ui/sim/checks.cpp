@@ -79,6 +79,10 @@ CheckItem lemma1Item(const SimResult& res) {
     it.tooltip = QStringLiteral("Lemma 1, eqs. (12)–(13): without quantization and under (C1), (C2),\n"
                                 "‖x_i(t) − x_1(t) − r_i1‖ ≤ 2 d̄_1 ‖(I_{2(n−1)} − M)^{-1}‖ as t → ∞,\n"
                                 "with M of eq. (12) and d̄_1 = max_t ‖d_1(t)‖ over the horizon.");
+    if (!res.complete) {
+        it.text = QStringLiteral("being computed…");
+        return it;
+    }
     if (!r.lemma1Bound) {
         it.state = State::Fail;
         if (res.scenario.controller.law != formation::Law::Proposed)
@@ -121,6 +125,11 @@ CheckItem theorem1Item(const SimResult& res) {
     CheckItem it{CheckId::Theorem1, State::Fail, QStringLiteral("Theorem 1 bound"), {}, {}, {}, {}};
     it.tooltip = QStringLiteral("Theorem 1, eqs. (21)–(22): E ≤ (1 + Σ_{ℓ≥0} ‖F*^{ℓ+1} − F*^ℓ‖) · ē,\n"
                                 "E = sup_τ ‖x(τ) − x*(τ)‖ the performance index (19), x* the unquantized twin.");
+    if (!res.complete) {
+        it.state = State::Unknown;
+        it.text = QStringLiteral("being computed…");
+        return it;
+    }
     if (!r.theorem1Bound) {
         it.text = QStringLiteral("not finite: ") + QString::fromStdString(r.theorem1.reason);
         return it;

@@ -77,9 +77,12 @@ QString oneLine(const char* what) {
 
 } // namespace
 
-SimResultPtr computeSimulation(const Scenario& sc, std::uint64_t generation,
-                               const std::atomic<bool>* cancel, const SimProgress& progress) {
+SimResultPtr computeSimulation(const Scenario& sc, std::uint64_t generation, const std::atomic<bool>* cancel,
+                               const SimProgress& progress, const std::function<void(SimResultPtr)>& early) {
     const auto start = std::chrono::steady_clock::now();
+    auto elapsed = [&] {
+        return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    };
     auto r = std::make_shared<SimResult>();
     r->generation = generation;
     r->scenario = sc;
@@ -87,39 +90,36 @@ SimResultPtr computeSimulation(const Scenario& sc, std::uint64_t generation,
         r->error = QStringLiteral("no robots: add a leader (robot 1) and followers");
         return r;
     }
-    // Analysis: (C1), (C2), Lemma 1, Lemma 2, Theorem 1.
+    // The cheap part of the analysis (same steps as formation::analyze()).
+    Report& rep = r->report;
     try {
-        AnalysisOptions ao;
-        ao.simulate = false;
-        ao.cancel = cancel;
-        if (progress)
-            ao.theorem1.progress = [&](int terms, double tail) {
-                progress(std::min(30, terms / 100), QStringLiteral("Theorem 1: %1 terms, tail %2")
-                                                        .arg(terms).arg(tail, 0, 'g', 3));
-                return !(cancel && cancel->load());
-            };
-        r->report = analyze(sc, ao);
+        requireValid(sc);
+        rep.steps = sc.steps;
+        rep.c1 = checkC1(sc);
+        rep.c2 = checkC2(sc);
+        rep.d1Bar = leaderVelocityBound(sampleLeaderVelocity(sc.leaderVelocity, rep.steps));
+        rep.quantizationErrorBound = quantizationErrorBound(sc.controller.step, sc.controller.vbar);
+        rep.theorem1.reason = "being computed";
         r->hasReport = true;
-    } catch (const Cancelled&) {
-        throw;
     } catch (const std::exception& e) {
         r->error = oneLine(e.what());
         return r;
     }
+    if (cancel && cancel->load()) throw Cancelled();
     // Simulation with the unquantized twin (Sect. 4).
     try {
         auto history = std::make_shared<History>();
         FiguresObserver figures(sc.formation);
-        ProgressObserver prog(progress, 30, 90);
+        ProgressObserver prog(progress, 0, 40);
         SimulationOptions so;
-        so.steps = r->report.steps;
+        so.steps = rep.steps;
         so.twin = true;
         so.cancel = cancel;
         simulate(sc, so, {history.get(), &figures, &prog});
-        if (progress) progress(92, QStringLiteral("deriving plotted series"));
+        if (progress) progress(42, QStringLiteral("deriving plotted series"));
         deriveSeries(sc, *history, r->series);
-        r->report.run = figures.figures();
-        r->report.simulated = true;
+        rep.run = figures.figures();
+        rep.simulated = true;
         r->history = std::move(history);
     } catch (const Cancelled&) {
         throw;
@@ -130,8 +130,33 @@ SimResultPtr computeSimulation(const Scenario& sc, std::uint64_t generation,
         r->simError = oneLine(e.what());
         r->series = {};
     }
+    if (early) {
+        auto first = std::make_shared<SimResult>(*r);
+        first->complete = false;
+        first->elapsedMs = elapsed();
+        early(first);
+    }
+    // The dense parts: Lemma 1, eqs. (12)-(13), and the series of Theorem 1, (21)-(22).
+    try {
+        rep.lemma1Bound = lemma1Bound(sc, rep.d1Bar);
+        Theorem1Options t1;
+        t1.cancel = cancel;
+        if (progress)
+            t1.progress = [&](int terms, double tail) {
+                progress(std::min(99, 45 + terms / 50),
+                         QStringLiteral("Theorem 1: %1 terms, tail %2").arg(terms).arg(tail, 0, 'g', 3));
+                return !(cancel && cancel->load());
+            };
+        rep.theorem1 = theorem1Sum(sc, t1);
+        if (rep.theorem1.finite) rep.theorem1Bound = (1.0 + rep.theorem1.sum) * rep.quantizationErrorBound;
+    } catch (const Cancelled&) {
+        throw;
+    } catch (const std::exception& e) {
+        rep.theorem1.finite = false;
+        rep.theorem1.reason = oneLine(e.what()).toStdString();
+    }
     if (progress) progress(100, QStringLiteral("done"));
-    r->elapsedMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    r->elapsedMs = elapsed();
     return r;
 }
 

@@ -16,8 +16,12 @@ using SimProgress = std::function<void(int, const QString&)>;
 /// the unquantized twin, and derives the plotted series. Never throws for bad
 /// input or numerical faults: they end up in error / simError. Throws
 /// formation::Cancelled when *cancel is raised.
+/// `early`, when given, receives a first result (complete = false) as soon
+/// as the simulation, (C1) and (C2) are done, before the bounds of Lemma 1 and
+/// Theorem 1 are computed.
 SimResultPtr computeSimulation(const formation::Scenario& scenario, std::uint64_t generation,
                                const std::atomic<bool>* cancel = nullptr,
-                               const SimProgress& progress = {});
+                               const SimProgress& progress = {},
+                               const std::function<void(SimResultPtr)>& early = {});
 
 } // namespace fd

@@ -18,20 +18,10 @@ const QColor kLeader(0xf2, 0xa9, 0x00);
 const QColor kFollower(0x2f, 0x6f, 0xb5);
 const QColor kOutline(0x1d, 0x26, 0x33);
 
-/// The canvas body (nose at +x), 28 x 16 scene units.
-const QPainterPath& bodyPath() {
-    static const QPainterPath p = [] {
-        QPainterPath b;
-        b.moveTo(14, 0);
-        b.lineTo(6, -8);
-        b.lineTo(-11, -8);
-        b.lineTo(-14, -5);
-        b.lineTo(-14, 5);
-        b.lineTo(-11, 8);
-        b.lineTo(6, 8);
-        b.closeSubpath();
-        return b;
-    }();
+/// The canvas body (nose at +x), 28 x 16 scene units, as a polygon.
+const QPolygonF& bodyPolygon() {
+    static const QPolygonF p({QPointF(14, 0), QPointF(6, -8), QPointF(-11, -8), QPointF(-14, -5), QPointF(-14, 5),
+                              QPointF(-11, 8), QPointF(6, 8)});
     return p;
 }
 
@@ -118,7 +108,7 @@ void SimTrailsItem::setTime(int t) {
 void SimTrailsItem::paint(QPainter* p, const QStyleOptionGraphicsItem*, QWidget*) {
     const bool many = paths_.size() > 100;
     p->setRenderHint(QPainter::Antialiasing, !many);
-    QPen pen(kFollower.lighter(130), 1.3);
+    QPen pen(kFollower.lighter(130), many ? 0.0 : 1.3);  // width 0: 1-pixel cosmetic fast path
     pen.setCosmetic(true);
     for (int i = 0; i < paths_.size(); ++i) {
         pen.setColor(i == 0 ? kLeader : QColor(kFollower.red(), kFollower.green(), kFollower.blue(), 170));
@@ -167,19 +157,25 @@ void SimRobotsItem::paint(QPainter* p, const QStyleOptionGraphicsItem* o, QWidge
         }
         const bool snapshot = mode_ == Mode::Snapshots;
         QPen pen(snapshot ? QColor(60, 60, 60, 150) : kOutline, snapshot ? 0.8 : 1.2);
+        if (n > 100) pen.setWidthF(0);  // 1-pixel cosmetic lines: the fast path
         pen.setCosmetic(true);
+        p->setPen(pen);
+        const QPolygonF& body = bodyPolygon();
+        QPolygonF poly(body.size());
         for (int i = 0; i < n; ++i) {
             QColor fill = i == 0 ? kLeader : kFollower;
             fill.setAlpha(snapshot ? 70 : 235);
             const QPointF at = toScene(h.position(t, i));
-            p->setTransform(QTransform(base).translate(at.x(), at.y()).rotate(-canvas::radToDeg(h.theta(t, i))));
-            p->setPen(pen);
+            // Rotate the body by -theta (scene y points down) without a painter transform.
+            const double c = std::cos(h.theta(t, i)), s = std::sin(h.theta(t, i));
+            for (int k = 0; k < body.size(); ++k)
+                poly[k] = QPointF(at.x() + c * body[k].x() + s * body[k].y(), at.y() - s * body[k].x() + c * body[k].y());
             p->setBrush(fill);
-            p->drawPath(bodyPath());
+            p->drawPolygon(poly);
             if (!snapshot && n <= 60 && lod > 0.6) {
-                p->setTransform(QTransform(base).translate(at.x(), at.y()));
                 p->setPen(Qt::white);
-                p->drawText(QRectF(-12, -8, 24, 16), Qt::AlignCenter, QString::number(i + 1));
+                p->drawText(QRectF(at.x() - 12, at.y() - 8, 24, 16), Qt::AlignCenter, QString::number(i + 1));
+                p->setPen(pen);
             }
         }
         p->setTransform(base);

@@ -46,6 +46,9 @@ struct SimResult {
     QString error;
     bool hasReport = false;
     formation::Report report;  ///< report.run / report.simulated filled from the run
+    /// False for the early result sent before Lemma 1 and Theorem 1 (the slow
+    /// dense parts) are computed; the final result of the same generation follows.
+    bool complete = true;
 
     /// Null when the simulation failed; simError says why (e.g. a state that
     /// became non-finite at t).

@@ -13,7 +13,7 @@ SimulationModel::SimulationModel(QObject* parent) : QObject(parent) {
         else setTime(t_ + 1);
         if (t_ >= steps()) pause();
     });
-    connect(&worker_, &SimulationWorker::finished, this, &SimulationModel::onFinished);
+    connect(&worker_, &SimulationWorker::resultReady, this, &SimulationModel::onFinished);
     connect(&worker_, &SimulationWorker::progress, this,
             [this](quint64, int pct, const QString& what) { emit progress(pct, what); });
 }

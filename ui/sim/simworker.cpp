@@ -51,8 +51,13 @@ std::uint64_t SimulationWorker::request(const formation::Scenario& scenario) {
                 if (self && self->generation_ == gen) emit self->progress(gen, pct, what);
             }, Qt::QueuedConnection);
         };
+        auto early = [&](SimResultPtr first) {
+            QMetaObject::invokeMethod(self.data(), [self, first] {
+                if (self && self->current_ && self->generation_ == first->generation) emit self->resultReady(first);
+            }, Qt::QueuedConnection);
+        };
         try {
-            return computeSimulation(scenario, gen, cancelFlag.get(), progress);
+            return computeSimulation(scenario, gen, cancelFlag.get(), progress, early);
         } catch (const formation::Cancelled&) {
             return nullptr;
         } catch (const std::exception& e) {  // e.g. bad_alloc: report, never crash
@@ -88,6 +93,7 @@ void SimulationWorker::onJobDone(Job* job) {
     delete job;
     if (!latest || !result) return;  // superseded or cancelled: dropped
     emit busyChanged(false);
+    emit resultReady(result);
     emit finished(result);
 }
 

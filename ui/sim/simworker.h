@@ -36,7 +36,10 @@ public:
 signals:
     void started(quint64 generation);
     void progress(quint64 generation, int percent, const QString& what);
-    /// The result of the latest request (never an older one).
+    /// A result of the latest request: first an early one (complete = false:
+    /// simulation, (C1), (C2)), then the final one. Never an older generation.
+    void resultReady(fd::SimResultPtr result);
+    /// The final result of the latest request (emitted right after its resultReady()).
     void finished(fd::SimResultPtr result);
     void busyChanged(bool busy);
 
