@@ -221,11 +221,12 @@ void MainWindow::createDocks() {
     auto* undoDock = new QDockWidget(tr("Undo History"), this);
     undoDock->setObjectName("undoHistoryDock");
     auto* undoView = new QUndoView(doc_->undoStack(), undoDock);
-    undoView->setEmptyLabel(tr("<empty document>"));
+    undoView->setEmptyLabel(tr("<opened / new document>"));
     undoView->setToolTip(tr("Every edit of the document; click a row to go back to that state."));
     undoDock->setWidget(undoView);
     addDock(undoDock, Qt::RightDockWidgetArea);
-    resizeDocks({paramDock, undoDock}, {560, 200}, Qt::Vertical);
+    resizeDocks({paramDock, undoDock}, {700, 150}, Qt::Vertical);
+    resizeDocks({paramDock}, {340}, Qt::Horizontal);
 }
 
 void MainWindow::addDock(QDockWidget* dock, Qt::DockWidgetArea area) {

@@ -8,7 +8,7 @@ namespace fd::canvas {
 
 namespace {
 constexpr double kHeadLength = 10.0;
-constexpr double kHeadWidth = 4.5;
+constexpr double kHeadWidth = 5.0;
 }
 
 EdgeItem::EdgeItem(int edgeIndex, int from, int to) : edgeIndex_(edgeIndex), from_(from), to_(to) {
@@ -54,7 +54,7 @@ QPainterPath EdgeItem::shape() const {
     line.moveTo(a_);
     line.lineTo(b_);
     QPainterPathStroker stroker;
-    stroker.setWidth(9);
+    stroker.setWidth(7);
     stroker.setCapStyle(Qt::RoundCap);
     QPainterPath s = stroker.createStroke(line);
     QPainterPath head;

@@ -9,6 +9,7 @@
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QGroupBox>
+#include <QLabel>
 #include <QLineEdit>
 #include <QSignalBlocker>
 #include <QSpinBox>
@@ -55,10 +56,14 @@ ParameterPanel::ParameterPanel(Document* doc, QWidget* parent) : QWidget(parent)
         a->setTickLabelFont(small);
         a->setLabelFont(small);
     }
-    plot_->legend->setVisible(true);
-    plot_->legend->setFont(small);
-    plot_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
+    plot_->axisRect()->setAutoMargins(QCP::msLeft | QCP::msBottom);
+    plot_->axisRect()->setMargins(QMargins(0, 6, 8, 0));
     vf->addRow(plot_);
+    auto* key = new QLabel(tr("<span style='color:#2f6fb5'>— d₁₁(t)</span>&nbsp;&nbsp;"
+                              "<span style='color:#d9483b'>— d₁₂(t)</span>&nbsp;&nbsp;m/step"),
+                           vel);
+    key->setAlignment(Qt::AlignCenter);
+    vf->addRow(key);
     outer->addWidget(vel);
     for (ExpressionField* f : {exprX_, exprY_}) {
         connect(f, &ExpressionField::previewChanged, this, &ParameterPanel::updatePreview);
@@ -132,7 +137,10 @@ QDoubleSpinBox* ParameterPanel::addSpin(Param p, double min, double max, double 
 void ParameterPanel::syncWithModel(Document::Changes what) {
     const auto& s = doc_->scenario();
     if (what & Document::Name) {
-        if (name_->text().toStdString() != s.name) name_->setText(QString::fromStdString(s.name));
+        if (name_->text().toStdString() != s.name) {
+            name_->setText(QString::fromStdString(s.name));
+            name_->setCursorPosition(0);
+        }
     }
     if (what & Document::Parameters) {
         for (auto it = spins_.begin(); it != spins_.end(); ++it) {

@@ -22,8 +22,7 @@ set(FD_SIM_SOURCES
   ${_fd_ui}/plots/simplot.h ${_fd_ui}/plots/simplot.cpp
   ${_fd_ui}/plots/plotpanel.h ${_fd_ui}/plots/plotpanel.cpp
 )
-option(FD_SIM_DOCKS "Install the simulation docks in the designer" OFF)
-if(FD_SIM_TARGET STREQUAL "formation_ui" AND FD_SIM_DOCKS)
+if(FD_SIM_TARGET STREQUAL "formation_ui")
   # Needs the designer's MainWindow and Document.
   list(APPEND FD_SIM_SOURCES ${_fd_ui}/sim/simulationdocks.h ${_fd_ui}/sim/simulationdocks.cpp)
 endif()
