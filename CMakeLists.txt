@@ -8,7 +8,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 
-option(FD_BUILD_GUI "Build the Qt designer (ui/ and formation-designer)" OFF)
+option(FD_BUILD_GUI "Build the Qt designer (ui/ and formation-designer)" ON)
 option(FD_BUILD_TESTS "Build the tests" ON)
 option(FD_BUILD_BENCH "Build the benchmarks" ON)
 
