@@ -57,6 +57,13 @@ FastStepper::FastStepper(const Scenario& sc) {
     vbar_ = sc.controller.vbar;
     step_ = sc.controller.step;
     invStep_ = 1.0 / step_;
+    for (int k = 0; k < kQ; ++k) {
+        const double h = (k + 0.5) * step_;
+        qLo_[k] = h * h * (1.0 - 1e-9);
+        qHi_[k] = h * h * (1.0 + 1e-9);
+    }
+    qMax_ = qLo_[kQ - 1];
+    useTable_ = 2.0 * vbar_ * vbar_ * (1.0 + 1e-6) < qMax_;  // |v| <= sqrt(2) vbar never reaches the last step
     avoid_ = sc.avoidance.enabled;
     kappaPhi_ = sc.avoidance.kappaPhi;
     radius_ = sc.avoidance.radius;
@@ -199,14 +206,29 @@ void FastStepper::computeInputs(const LoopState& s, Vec2 d1, bool quantized, Ste
         const double sign = r < 4 ? 1.0 : -1.0;
         const int turn = (0x6c >> r) & 1;  // rows 2, 3, 5, 6 have u2 = pi/4
         const int u3 = (0x5a >> r) & 1;    // rows 1, 3, 4, 6 have u3 = 1
-        // q(sign * ||v||_2) = s floor(sign ||v|| / s + 1/2): sqrt and the
-        // reciprocal agree with hypot and the division to ~3 ulp, which can
-        // only change the floor within 1e-9 of an integer; there (and for
-        // huge ratios) the reference expression is used.
-        double z = sign * std::sqrt(vx * vx + vy * vy) * invStep_ + 0.5;
-        double fz = std::floor(z);
-        if (!(z - fz > 1e-9 && z - fz < 1.0 - 1e-9 && std::fabs(z) < 1e6)) [[unlikely]]
-            fz = std::floor(sign * std::hypot(vx, vy) / step_ + 0.5);
+        // q(sign * ||v||_2) = s floor(sign ||v|| / s + 1/2) = s * sign * m with
+        // m = #{k >= 1 : ||v||^2 > ((k - 1/2) s)^2} (for either sign, away from
+        // the half-integers). Counting against thresholds 1e-9 below and above
+        // each ((k - 1/2) s)^2 gives m unless ||v||^2 is that close to one;
+        // there (and for NaN) the reference expression decides. Without the
+        // table (vbar / s large) sqrt is used, with the same kind of fallback.
+        double fz;
+        const double w2 = vx * vx + vy * vy;
+        if (useTable_) {
+            int mLo = 0, mHi = 0;
+            for (int k = 0; k < kQ; ++k) {
+                mLo += w2 >= qHi_[k];
+                mHi += w2 >= qLo_[k];
+            }
+            fz = static_cast<double>(r < 4 ? mLo : -mLo);
+            if (mLo != mHi || !(w2 <= qMax_)) [[unlikely]]
+                fz = std::floor(sign * std::hypot(vx, vy) / step_ + 0.5);
+        } else {
+            const double z = sign * std::sqrt(w2) * invStep_ + 0.5;
+            fz = std::floor(z);
+            if (!(z - fz > 1e-9 && z - fz < 1.0 - 1e-9 && std::fabs(z) < 1e6)) [[unlikely]]
+                fz = std::floor(sign * std::hypot(vx, vy) / step_ + 0.5);
+        }
         const double u1 = step_ * fz;
         out.u1[i] = u1;
         out.u2[i] = turn ? kPi / 4.0 : 0.0;

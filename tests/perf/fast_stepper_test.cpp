@@ -166,3 +166,32 @@ TEST(FastStepper, DetectsNonFiniteState) {
     in.gx[2] = std::numeric_limits<double>::infinity();
     EXPECT_FALSE(FastStepper::advance(s, in));
 }
+
+TEST(FastStepper, QuantizerStepsAndSectorBoundariesOfTheLeader) {
+    // v_1 = d_1 (xi = 0) placed on, and next to, every step of q and every
+    // sector boundary of (8), for both the counting and the sqrt variant of q.
+    for (double step : {0.05, 0.004}) {
+        Scenario sc = paperExample();
+        sc.controller.step = step;
+        const FormationController ref(sc);
+        FastStepper fast(sc);
+        for (int k = 1; k <= 6; ++k) {
+            for (double rel : {-1e-12, -2e-16, 0.0, 2e-16, 1e-12}) {
+                for (int b = 0; b < 16; ++b) {
+                    const double a = (k - 0.5) * step * (1.0 + rel), phi = b * kPi / 8.0;
+                    LoopState s(sc.robots);
+                    s.theta[0] = 0.3 * (b % 3);
+                    const Vec2 d1{a * std::cos(phi + s.theta[0]), a * std::sin(phi + s.theta[0])};
+                    StepInputs ia, ib;
+                    ref.computeInputs(s, d1, true, ia);
+                    fast.computeInputs(s, d1, true, ib);
+                    ASSERT_EQ(ia.u1[0], ib.u1[0]) << "k " << k << " rel " << rel << " b " << b;
+                    ASSERT_EQ(ia.u2[0], ib.u2[0]);
+                    ASSERT_EQ(ia.u3[0], ib.u3[0]);
+                    ASSERT_EQ(ia.gx[0], ib.gx[0]);
+                    ASSERT_EQ(ia.gy[0], ib.gy[0]);
+                }
+            }
+        }
+    }
+}

@@ -9,7 +9,8 @@
 //  - the row of (8) found by the signs of four dot products instead of atan2,
 //    falling back to the reference expression within 1e-9 of a boundary
 //    (so the row is always the one sectorOfK3(wrap(atan2(v) - theta)) gives);
-//  - ||v||_2 by sqrt with a fallback to hypot near a quantizer step of q;
+//  - q(+-||v||_2) by counting squared steps (no sqrt), falling back to the
+//    reference expression within 1e-9 of a step of q;
 //  - the neighbours N'_i(x) of (11) from a uniform grid (O(n) per step),
 //    summed in increasing j like the reference;
 //  - no allocation inside a step once the buffers have their size.
@@ -53,6 +54,9 @@ private:
     std::vector<int> offset_, nbr_;    ///< CSR of N_i
     std::vector<double> rx_, ry_;      ///< r_ij = p_i - p_j per CSR entry
     std::vector<double> degree_;       ///< |N_i| as double
+    static constexpr int kQ = 8;       ///< squared steps of q tabulated
+    double qLo_[kQ] = {}, qHi_[kQ] = {}, qMax_ = 0.0;
+    bool useTable_ = false;
     std::vector<TrigSlot> slots_;      ///< 8 per robot
     std::vector<std::uint8_t> slot_;   ///< the slot of the current theta_i (a hint)
     NeighbourGrid grid_;
