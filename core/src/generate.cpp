@@ -18,6 +18,9 @@ Scenario generateScenario(const GenerateOptions& o) {
     if (o.robots < 1 || o.robots > Limits::kMaxRobots)
         throw InputError("robots", "must be in 1.." + std::to_string(Limits::kMaxRobots));
     if (o.degree < 1) throw InputError("degree", "must be at least 1");
+    if (static_cast<long long>(o.robots - 1) * o.degree > Limits::kMaxEdges)
+        throw InputError("degree", "robots x degree may exceed the limit of " + std::to_string(Limits::kMaxEdges) +
+                                       " edges; use a smaller degree");
     std::mt19937_64 rng(o.seed);
     Scenario s;
     s.name = "Generated: " + std::to_string(o.robots) + " robots, seed " + std::to_string(o.seed) + ", degree " +
@@ -37,13 +40,17 @@ Scenario generateScenario(const GenerateOptions& o) {
     s.formation[0] = {0.0, 0.0};
     s.robots[0] = {0.0, 0.0, 0.0};
     const int window = std::max(o.degree, 2 * cols);
+    std::vector<int> pickedBy(static_cast<std::size_t>(n), -1);  // pickedBy[j] == i: j already in N_i
     for (int i = 1; i < n; ++i) {
         const int lo = std::max(0, i - window);
         const int want = 1 + static_cast<int>(rng() % static_cast<std::uint64_t>(o.degree));
         std::vector<int> picks;
         for (int tries = 0; static_cast<int>(picks.size()) < std::min(want, i - lo) && tries < 8 * want; ++tries) {
             const int j = lo + static_cast<int>(rng() % static_cast<std::uint64_t>(i - lo));
-            if (std::find(picks.begin(), picks.end(), j) == picks.end()) picks.push_back(j);
+            if (pickedBy[j] != i) {
+                pickedBy[j] = i;
+                picks.push_back(j);
+            }
         }
         if (picks.empty()) picks.push_back(i - 1);
         std::sort(picks.begin(), picks.end());
