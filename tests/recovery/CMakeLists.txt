@@ -1,0 +1,10 @@
+# QTest tests of autosave, recovery and failed open/save (offscreen).
+find_package(Qt6 REQUIRED COMPONENTS Test Widgets)
+set(CMAKE_AUTOMOC ON)
+foreach(name autosave_test recovery_test)
+  add_executable(rec_${name} ${name}.cpp)
+  target_link_libraries(rec_${name} PRIVATE formation_ui Qt6::Test)
+  target_compile_definitions(rec_${name} PRIVATE FD_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/../data")
+  add_test(NAME rec_${name} COMMAND rec_${name})
+  set_tests_properties(rec_${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;FD_NO_RECOVERY=" TIMEOUT 120)
+endforeach()
