@@ -9,6 +9,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <string>
+
 using namespace formation;
 
 namespace {
@@ -25,7 +27,7 @@ template <Theorem1Result (*Sum)(const Scenario&, const Theorem1Options&)>
 void theorem1(benchmark::State& st) {
     const Scenario sc = scenario(static_cast<int>(st.range(0)));
     Theorem1Result r;
-    long long terms = 0;
+    long long terms = 0;  // summed over iterations
     for (auto _ : st) {
         r = Sum(sc, {});
         terms += r.terms;
@@ -34,7 +36,7 @@ void theorem1(benchmark::State& st) {
     if (!r.finite) st.SkipWithError(r.reason.c_str());
     st.counters["terms/s"] = benchmark::Counter(static_cast<double>(terms), benchmark::Counter::kIsRate);
     st.counters["terms"] = r.terms;
-    st.counters["sum"] = r.sum;
+    st.SetLabel("sum " + std::to_string(r.sum));
 }
 
 void BM_Theorem1Reference(benchmark::State& st) { theorem1<&theorem1SumReference>(st); }

@@ -33,7 +33,7 @@ void setRate(benchmark::State& st, double robotSteps) {
 }
 
 /// One step t -> t+1 (inputs of (5)-(11) and the model (1)); the state keeps
-/// evolving from the generated start, 200 steps warm-up.
+/// evolving from the generated start after a warm-up (200 steps; 20 at n = 10 000).
 template <class Stepper>
 void oneStep(benchmark::State& st) {
     const int n = static_cast<int>(st.range(0));
@@ -48,7 +48,7 @@ void oneStep(benchmark::State& st) {
         if constexpr (std::is_same_v<Stepper, FastStepper>) FastStepper::advance(s, in);
         else FormationController::advance(s, in);
     };
-    for (int k = 0; k < 200; ++k) step();
+    for (int k = 0, warm = n >= 10000 ? 20 : 200; k < warm; ++k) step();
     for (auto _ : st) {
         step();
         benchmark::DoNotOptimize(s.x.data());
