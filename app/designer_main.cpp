@@ -3,6 +3,7 @@
 #include "canvas/canvasview.h"
 #include "filecontroller.h"
 #include "mainwindow.h"
+#include "recovery/recoverysetup.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -50,6 +51,7 @@ int main(int argc, char** argv) {
         return 0;
     }
     window.show();
+    fd::installRecovery(&window);  // autosave; offers crash recovery (FD_NO_RECOVERY=1: no prompt)
     QTimer::singleShot(0, window.view(), &fd::canvas::CanvasView::fitDesign);
     return QApplication::exec();
 }
