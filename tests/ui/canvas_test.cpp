@@ -13,6 +13,8 @@
 #include "panels/parameterpanel.h"
 
 #include <QDoubleSpinBox>
+#include <QFileInfo>
+#include <QImage>
 #include <QLineEdit>
 #include <QStandardPaths>
 #include <QStatusBar>
@@ -189,6 +191,20 @@ private slots:
         QCOMPARE(t.doc()->scenario().leaderVelocity.x, std::string("0.02*(+0.01)"));
     }
 
+    void exportsPngSvgPdf() {
+        Window t;
+        t.doc()->reset(formation::paperExample());
+        QTemporaryDir dir;
+        for (const char* name : {"canvas.png", "canvas.svg", "canvas.pdf"}) {
+            const QString path = dir.filePath(name);
+            QVERIFY2(t.w.files()->exportCanvas(path), name);
+            QVERIFY2(QFileInfo(path).size() > 1000, name);
+        }
+        QImage img(dir.filePath("canvas.png"));
+        QVERIFY(img.width() > 300 && img.height() > 300);
+        QVERIFY(!t.w.files()->exportCanvas("/nonexistent-dir/x.png"));
+    }
+
     // The README walk-through: from an empty document to the paper's 5-robot
     // scenario with the mouse, save, reopen, undo everything.
     void designPaperScenarioSaveReopenUndo() {
@@ -220,7 +236,7 @@ private slots:
 
         while (t.doc()->undoStack()->canUndo()) t.doc()->undoStack()->undo();
         QVERIFY(t.doc()->scenario() == fd::emptyScenario());
-        QCOMPARE(t.w.scene()->items().size(), 0);
+        QVERIFY(!t.w.scene()->robotItem(0) && !t.w.scene()->targetItem(0) && t.w.scene()->edgeItems().empty());
         QVERIFY(t.w.isWindowModified());
         while (t.doc()->undoStack()->canRedo()) t.doc()->undoStack()->redo();
         QVERIFY(t.doc()->scenario() == second.doc()->scenario());

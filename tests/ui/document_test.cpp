@@ -1,10 +1,13 @@
 // Document and undo commands: every edit is undoable and undo/redo restores
 // the scenario exactly; files round-trip; a bad file keeps the document.
 #include "document.h"
+#include "filecontroller.h"
 
 #include "formation/scenario_io.h"
 
+#include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTemporaryDir>
@@ -169,6 +172,21 @@ private slots:
         QVERIFY(!doc.load(dir.filePath("missing.json"), &err));
         QVERIFY(!err.isEmpty());
         QVERIFY(doc.scenario() == before);
+    }
+
+    void examplesAreFoundAndOpen() {
+        const QStringList dirs = fd::FileController::exampleDirectories();
+        QVERIFY(!dirs.isEmpty());
+        int opened = 0;
+        for (const QString& d : dirs)
+            for (const QFileInfo& f : QDir(d).entryInfoList({"*.json"}, QDir::Files)) {
+                Document doc;
+                QString err;
+                QVERIFY2(doc.load(f.absoluteFilePath(), &err), qPrintable(err));
+                QVERIFY(doc.scenario().robotCount() > 0);
+                ++opened;
+            }
+        QVERIFY(opened > 0);
     }
 
     void saveToUnwritablePlaceFails() {
