@@ -9,7 +9,6 @@
 
 #include <benchmark/benchmark.h>
 
-#include <string>
 
 using namespace formation;
 
@@ -36,7 +35,6 @@ void theorem1(benchmark::State& st) {
     if (!r.finite) st.SkipWithError(r.reason.c_str());
     st.counters["terms/s"] = benchmark::Counter(static_cast<double>(terms), benchmark::Counter::kIsRate);
     st.counters["terms"] = r.terms;
-    st.SetLabel("sum " + std::to_string(r.sum));
 }
 
 void BM_Theorem1Reference(benchmark::State& st) { theorem1<&theorem1SumReference>(st); }

@@ -145,8 +145,13 @@ void FastStepper::addAvoidance(const LoopState& s, StepInputs& out) {
     const double* x = s.x.data();
     const double* y = s.y.data();
     const double r2 = radius_ * radius_;
-    grid_.build(x, y, n_, radius_);
-    const bool exhaustive = !grid_.outliers().empty();  // not reached from simulate() (finite states)
+    // Small teams: the scan over all j (in increasing j, no sort) is cheaper
+    // than the grid. Non-finite positions (not reached from simulate()) too.
+    bool exhaustive = n_ <= 32;
+    if (!exhaustive) {
+        grid_.build(x, y, n_, radius_);
+        exhaustive = !grid_.outliers().empty();
+    }
     const double reach = radius_ * (1.0 + 1e-9);         // cell rounding margin
     for (int i = 1; i < n_; ++i) {
         close_.clear();

@@ -110,7 +110,9 @@ TEST_P(FastStepperEquality, RandomScenarios500Steps) {
             sc.avoidance.radius = 0.45;  // several neighbours within r in the scattered start
             sc.avoidance.kappaPhi = 0.02;
             int rotations = 0;
-            EXPECT_LE(maxDifference(sc, 500, &rotations), 1e-12) << "n = " << n << ", seed " << g.seed;
+            const double diff = maxDifference(sc, 500, &rotations);
+            EXPECT_LE(diff, 1e-12) << "n = " << n << ", seed " << g.seed;
+            EXPECT_EQ(diff, 0.0) << "not bit-identical: n = " << n << ", seed " << g.seed;
             if (n >= 37) { EXPECT_GT(rotations, 0); }  // the rotating rows of (8) are exercised
         }
     }
