@@ -182,7 +182,8 @@ void MainWindow::createStatusBar() {
     cursorLabel_ = new QLabel(this);
     countLabel_ = new QLabel(this);
     zoomLabel_ = new QLabel(this);
-    cursorLabel_->setMinimumWidth(150);
+    cursorLabel_->setMinimumWidth(170);
+    zoomLabel_->setMinimumWidth(80);
     cursorLabel_->setToolTip(tr("Cursor position in metres"));
     countLabel_->setToolTip(tr("Robots n and directed edges |E| of the design"));
     zoomLabel_->setToolTip(tr("Zoom: screen pixels per metre"));

@@ -5,6 +5,7 @@
 #include "canvas/canvas.h"
 #include "canvas/canvasview.h"
 #include "canvas/edgeitem.h"
+#include "canvas/robotitem.h"
 #include "canvas/formationscene.h"
 #include "document.h"
 #include "filecontroller.h"
@@ -159,6 +160,17 @@ private slots:
                        Qt::NoScrollPhase, false);
         QApplication::sendEvent(t.vp(), &we);
         QVERIFY(std::abs(t.doc()->scenario().robots[0].theta - 5.0 * M_PI / 180.0) < 1e-12);
+        QCOMPARE(t.doc()->undoStack()->count(), 2);
+
+        // Select the robot, then drag its round handle to point the nose straight up (+y).
+        t.w.setTool(0);
+        t.click(0, 0);
+        QVERIFY(t.w.scene()->robotItem(0)->isSelected());
+        const QPointF handle = t.w.scene()->robotItem(0)->mapToScene(QPointF(cv::RotateHandle::kDistance, 0));
+        t.drag(t.w.view()->mapFromScene(handle), t.at(0, 0.5));
+        QVERIFY(std::abs(t.doc()->scenario().robots[0].theta - M_PI / 2) < 1e-9);
+        QCOMPARE(t.doc()->scenario().robots[0].x, 0.0);  // rotated, not moved
+        QCOMPARE(t.doc()->undoStack()->count(), 3);      // the whole drag is one step
     }
 
     void parameterEditsAreUndoable() {
@@ -225,6 +237,18 @@ private slots:
         QVERIFY(s.edges == expected.edges);
         QVERIFY(s == expected);
         QCOMPARE(t.doc()->undoStack()->count(), 14);
+
+        // FD_SCREENSHOT_DIR=docs/screenshots regenerates the README's pictures.
+        const QString shots = qEnvironmentVariable("FD_SCREENSHOT_DIR");
+        if (!shots.isEmpty()) {
+            t.w.resize(1440, 900);
+            QTest::qWait(50);
+            t.w.view()->fitDesign();
+            t.w.setTool(0);
+            t.w.scene()->robotItem(1)->setSelected(true);
+            QVERIFY(t.w.grab().save(shots + "/designer-walkthrough.png"));
+            QVERIFY(t.w.files()->exportCanvas(shots + "/canvas-paper.png"));
+        }
 
         QTemporaryDir dir;
         const QString path = dir.filePath("paper.json");
