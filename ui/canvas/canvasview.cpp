@@ -195,6 +195,17 @@ void CanvasView::drawForeground(QPainter* p, const QRectF&) {
         const QPoint v = mapFromScene(QPointF(0, y));
         if (v.y() > 20) p->drawText(3, v.y() - 3, QString::number(-y / kUnitsPerMetre + 0.0, 'f', prec) + " m");
     }
+    if (scene_->document()->scenario().robots.empty()) {
+        // First-run hint on an empty design.
+        QFont big = font();
+        big.setPixelSize(15);
+        p->setFont(big);
+        p->setPen(QColor(0x6b, 0x75, 0x82));
+        p->drawText(viewport()->rect().adjusted(40, 0, -40, -60), Qt::AlignCenter | Qt::TextWordWrap,
+                    tr("Empty design. Press R (Add robot) and click to place the leader, robot 1,\n"
+                       "then the followers; S selects and moves, C connects j \u2192 i by dragging."));
+        p->setFont(f);
+    }
     // Scale bar, bottom left.
     const double barPx = gridStepMetres() * kUnitsPerMetre * zoom();
     const int y0 = viewport()->height() - 14;
