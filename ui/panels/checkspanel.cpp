@@ -113,7 +113,7 @@ void ChecksPanel::showResult(const SimResultPtr& result) {
         row->setToolTip(it.tooltip);
         row->setObjectName(QStringLiteral("check%1").arg(static_cast<int>(it.id)));
         rowsLayout_->insertWidget(at++, row);
-        if (it.state == CheckItem::State::Fail) highlight += it.robots;
+        if (it.state == CheckItem::State::Fail && it.id == CheckId::C1) highlight += it.robots;
     }
     showStatus();
     emit highlightRobots(highlight);

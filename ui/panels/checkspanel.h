@@ -27,7 +27,7 @@ public:
     QString text(CheckId id) const;
 
 signals:
-    /// Robots the checks point at (unreachable followers, colliding pair), 0-based.
+    /// Robots to mark on the canvas: the followers (C1) finds unreachable, 0-based.
     void highlightRobots(const QVector<int>& robots);
 
 private:

@@ -1,12 +1,11 @@
 #include "plots/plotpanel.h"
 
-#include <QComboBox>
 #include <QFileDialog>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QMessageBox>
 #include <QSpinBox>
-#include <QSplitter>
+#include <QTabWidget>
 #include <QToolButton>
 #include <QVBoxLayout>
 
@@ -18,15 +17,17 @@ PlotPanel::PlotPanel(SimulationModel* model, const QList<SimPlot::Kind>& kinds, 
     layout->setContentsMargins(4, 4, 4, 4);
     auto* bar = new QHBoxLayout;
     layout->addLayout(bar);
-    auto* splitter = new QSplitter(Qt::Vertical, this);
-    layout->addWidget(splitter, 1);
-    which_ = new QComboBox(this);
+    // One plot fills the panel; several share it as tabs.
+    tabs_ = kinds.size() > 1 ? new QTabWidget(this) : nullptr;
+    if (tabs_) layout->addWidget(tabs_, 1);
+    const QStringList tabNames = {tr("Inputs"), tr("Formation error"), tr("‖x − x*‖ and Theorem 1"),
+                                  tr("Min distance")};
     for (SimPlot::Kind k : kinds) {
-        auto* p = new SimPlot(k, splitter);
+        auto* p = new SimPlot(k, this);
         p->setToolTip(tr("Wheel: zoom, drag: pan, click: go to t, double-click: full range"));
-        splitter->addWidget(p);
+        if (tabs_) tabs_->addTab(p, tabNames.value(static_cast<int>(k)));
+        else layout->addWidget(p, 1);
         plots_ << p;
-        which_->addItem(SimPlot::title(k));
         connect(p, &SimPlot::timeClicked, model_, &SimulationModel::setTime);
         connect(model_, &SimulationModel::timeChanged, p, &SimPlot::setTime);
         if (k == SimPlot::Kind::Inputs) {
@@ -41,8 +42,6 @@ PlotPanel::PlotPanel(SimulationModel* model, const QList<SimPlot::Kind>& kinds, 
     }
     if (plot(SimPlot::Kind::Inputs)) setRobot(1);  // robot 2, as in Fig. 8
     bar->addStretch(1);
-    if (plots_.size() > 1) bar->addWidget(which_);
-    else which_->hide();
     auto* exportButton = new QToolButton(this);
     exportButton->setText(tr("Export…"));
     exportButton->setToolTip(tr("Save the plot as PNG or PDF"));
@@ -83,7 +82,7 @@ void PlotPanel::onResult(const SimResultPtr& result) {
 }
 
 void PlotPanel::exportPlot() {
-    SimPlot* p = plots_.value(std::max(0, which_->currentIndex()));
+    SimPlot* p = tabs_ ? qobject_cast<SimPlot*>(tabs_->currentWidget()) : plots_.value(0);
     if (!p) return;
     const QString file = QFileDialog::getSaveFileName(this, tr("Export plot"), QStringLiteral("plot.png"),
                                                       tr("PNG image (*.png);;PDF document (*.pdf)"));

@@ -1,5 +1,5 @@
 #pragma once
-// A dock body with one or more SimPlots stacked in a splitter, a robot
+// A dock body with one SimPlot or several as tabs, a robot
 // selector for the inputs plot and PNG/PDF export. Mirrors a SimulationModel:
 // result -> data, time -> cursor; a click in a plot sets the model's t.
 
@@ -8,7 +8,7 @@
 
 #include <QWidget>
 
-class QComboBox;
+class QTabWidget;
 class QSpinBox;
 
 namespace fd {
@@ -33,7 +33,7 @@ private:
     SimulationModel* model_;
     QList<SimPlot*> plots_;
     QSpinBox* robot_ = nullptr;
-    QComboBox* which_ = nullptr;
+    QTabWidget* tabs_ = nullptr;
 };
 
 } // namespace fd

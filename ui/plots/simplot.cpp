@@ -44,8 +44,8 @@ SimPlot::SimPlot(Kind kind, QWidget* parent) : QCustomPlot(parent), kind_(kind) 
     setNoAntialiasingOnDrag(true);
     setAutoAddPlottableToLegend(false);
     plotLayout()->clear();
-    auto* heading = new QCPTextElement(this, title(kind), QFont(font().family(), font().pointSize(), QFont::Bold));
-    plotLayout()->addElement(0, 0, heading);
+    heading_ = new QCPTextElement(this, title(kind), QFont(font().family(), font().pointSize(), QFont::Bold));
+    plotLayout()->addElement(0, 0, heading_);
     auto* group = new QCPMarginGroup(this);
     const int rows = kind == Kind::Inputs ? 3 : 1;
     for (int r = 0; r < rows; ++r) {
@@ -61,6 +61,8 @@ SimPlot::SimPlot(Kind kind, QWidget* parent) : QCustomPlot(parent), kind_(kind) 
         f.setPointSizeF(f.pointSizeF() * 0.85);
         legend->setFont(f);
         legend->setBrush(QColor(255, 255, 255, 210));
+        legend->setVisible(kind != Kind::Inputs);  // the axis labels name the three inputs
+        if (kind == Kind::Inputs) rect->axis(QCPAxis::atLeft)->ticker()->setTickCount(3);
         rect->axis(QCPAxis::atBottom)->setLabel(r == rows - 1 ? tr("t (steps)") : QString());
         rects_ << rect;
     }
@@ -148,6 +150,7 @@ void SimPlot::rebuild() {
     switch (kind_) {
     case Kind::Inputs: {
         const int i = robot_ + 1;
+        heading_->setText(tr("Inputs of robot %1: u_i1, u_i2, u_i3 of eq. (8) (Fig. 8)").arg(i));
         const QString units[3] = {tr("(m)"), tr("(rad)"), tr("")};
         const double lo[3] = {0, -0.1, -0.15}, hi[3] = {0, 0.9, 1.15};
         for (int c = 0; c < 3; ++c) {

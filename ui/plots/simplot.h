@@ -55,6 +55,7 @@ private:
     QPoint pressPos_;
     QList<QCPItemStraightLine*> cursors_;
     QList<QCPAxisRect*> rects_;
+    QCPTextElement* heading_ = nullptr;
 };
 
 } // namespace fd

@@ -45,10 +45,16 @@ SimulationDocks::SimulationDocks(MainWindow* window) : QObject(window), window_(
     checksDock->setMinimumWidth(320);
     window->addDock(checksDock, Qt::LeftDockWidgetArea);
     inputs_ = new PlotPanel(model_, {SimPlot::Kind::Inputs});
-    window->addDock(makeDock(window, tr("Inputs plot"), "inputsPlotDock", inputs_), Qt::BottomDockWidgetArea);
+    auto* inputsDock = makeDock(window, tr("Inputs plot"), "inputsPlotDock", inputs_);
+    window->addDock(inputsDock, Qt::BottomDockWidgetArea);
     analysis_ = new PlotPanel(model_, {SimPlot::Kind::TwinDeviation, SimPlot::Kind::FormationError,
                                        SimPlot::Kind::MinDistance});
-    window->addDock(makeDock(window, tr("Analysis plots"), "analysisPlotsDock", analysis_), Qt::BottomDockWidgetArea);
+    auto* analysisDock = makeDock(window, tr("Analysis plots"), "analysisPlotsDock", analysis_);
+    window->addDock(analysisDock, Qt::BottomDockWidgetArea);
+    window->splitDockWidget(inputsDock, analysisDock, Qt::Horizontal);
+    window->resizeDocks({checksDock}, {330}, Qt::Horizontal);
+    window->resizeDocks({inputsDock, analysisDock}, {560, 560}, Qt::Horizontal);
+    window->resizeDocks({inputsDock}, {340}, Qt::Vertical);
     createMenu();
 
     connect(checks_, &ChecksPanel::highlightRobots, overlay_, &SimOverlay::setHighlightedRobots);
@@ -121,6 +127,8 @@ bool SimulationDocks::showTime(int t, int timeoutMs) {
     if (!model_->result()) return false;
     model_->setTime(t);
     fitAll();
+    // Let the docks lay out their new rows and the plots run their queued replots.
+    for (int k = 0; k < 3; ++k) QCoreApplication::processEvents();
     return true;
 }
 
