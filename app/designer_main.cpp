@@ -4,6 +4,7 @@
 #include "filecontroller.h"
 #include "mainwindow.h"
 #include "recovery/recoverysetup.h"
+#include "sim/simulationdocks.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -24,6 +25,8 @@ int main(int argc, char** argv) {
     parser.addVersionOption();
     QCommandLineOption shot("screenshot", "Render the main window to OUT.png and exit.", "OUT.png");
     parser.addOption(shot);
+    QCommandLineOption timeOpt("time", "With --screenshot: show the simulation at step T.", "T");
+    parser.addOption(timeOpt);
     parser.addPositionalArgument("FILE", "Scenario file to open (format v1).", "[FILE]");
     parser.process(app);
     const QStringList args = parser.positionalArguments();
@@ -35,6 +38,7 @@ int main(int argc, char** argv) {
     const bool screenshot = parser.isSet(shot);
 
     fd::MainWindow window(!screenshot);
+    auto* simulation = new fd::SimulationDocks(&window);
     if (screenshot) window.files()->setQuiet(true);
     if (!args.isEmpty() && !window.openFile(args.front()) && screenshot) return 2;
     if (screenshot) {
@@ -43,6 +47,13 @@ int main(int argc, char** argv) {
         QApplication::processEvents();
         window.view()->fitDesign();
         QApplication::processEvents();
+        bool validTime = true;
+        const int t = parser.value(timeOpt).toInt(&validTime);
+        if (parser.isSet(timeOpt) && (!validTime || t < 0 || !simulation->showTime(t))) {
+            std::fprintf(stderr, "formation-designer: --time %s: not a step of a finished simulation\n",
+                         qPrintable(parser.value(timeOpt)));
+            return 2;
+        }
         const QString out = parser.value(shot);
         if (!window.grab().save(out)) {
             std::fprintf(stderr, "formation-designer: %s: cannot write the screenshot\n", qPrintable(out));
