@@ -211,8 +211,7 @@ void SimPlot::rebuild() {
                 note->position->setAxisRect(rect0);
                 note->position->setCoords(0.02, 0.05);
                 note->setPositionAlignment(Qt::AlignLeft | Qt::AlignTop);
-                note->setText(result_->complete ? tr("Theorem 1 bound not finite: %1")
-                                                          .arg(QString::fromStdString(rep->theorem1.reason))
+                note->setText(result_->complete ? tr("Theorem 1 bound not finite (see Checks)")
                                                 : tr("Theorem 1 bound: being computed…"));
                 note->setColor(QColor(200, 0, 0));
             }

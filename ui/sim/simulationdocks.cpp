@@ -62,7 +62,7 @@ SimulationDocks::SimulationDocks(MainWindow* window) : QObject(window), window_(
         if (!r) return;
         QGraphicsScene* scene = window_->scene();
         scene->setSceneRect(scene->sceneRect().united(trajectoryBounds(*r, 200.0)));
-        if (!model_->errorText().isEmpty())
+        if (!model_->errorText().isEmpty() && !r->scenario.robots.empty())
             window_->statusBar()->showMessage(tr("Simulation: %1").arg(model_->errorText()), 8000);
     });
     Document* doc = window->document();
@@ -122,7 +122,8 @@ void SimulationDocks::fitAll() {
 bool SimulationDocks::showTime(int t, int timeoutMs) {
     QElapsedTimer clock;
     clock.start();
-    while ((pending_ || model_->isStale() || !model_->result()) && clock.elapsed() < timeoutMs)
+    auto busy = [this] { return pending_ || model_->isStale() || !model_->result() || !model_->result()->complete; };
+    while (busy() && clock.elapsed() < timeoutMs)
         QCoreApplication::processEvents(QEventLoop::AllEvents, 50);
     if (!model_->result()) return false;
     model_->setTime(t);
