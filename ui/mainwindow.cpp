@@ -47,8 +47,7 @@ MainWindow::MainWindow(bool useSettings, QWidget* parent)
     connect(view_, &canvas::CanvasView::statusMessage, statusBar(), &QStatusBar::showMessage);
     updateTitle();
     resize(1280, 820);
-    if (useSettings_) readSettings();
-    setTool(0);
+    setTool(0);  // geometry and dock layout are restored when first shown (showEvent)
 }
 
 MainWindow::~MainWindow() = default;
@@ -247,6 +246,16 @@ bool MainWindow::openFile(const QString& path) { return files_->openPath(path); 
 void MainWindow::updateTitle() {
     setWindowTitle(tr("%1[*] \u2014 Formation Designer").arg(doc_->displayName()));
     setWindowModified(doc_->isModified());
+}
+
+void MainWindow::showEvent(QShowEvent* e) {
+    // Restored here, not in the constructor, so that docks and tool bars other
+    // modules add after construction get their saved places too.
+    if (useSettings_ && !settingsRestored_) {
+        settingsRestored_ = true;
+        readSettings();
+    }
+    QMainWindow::showEvent(e);
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {

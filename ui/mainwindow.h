@@ -49,6 +49,7 @@ public:
 
 protected:
     void closeEvent(QCloseEvent* e) override;
+    void showEvent(QShowEvent* e) override;
 
 private:
     void createActions();
@@ -61,6 +62,7 @@ private:
     void writeSettings();
 
     bool useSettings_;
+    bool settingsRestored_ = false;
     Document* doc_;
     canvas::FormationScene* scene_;
     canvas::CanvasView* view_;

@@ -13,6 +13,7 @@
 #include "panels/expressionfield.h"
 #include "panels/parameterpanel.h"
 
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFileInfo>
 #include <QImage>
@@ -215,6 +216,26 @@ private slots:
         QImage img(dir.filePath("canvas.png"));
         QVERIFY(img.width() > 300 && img.height() > 300);
         QVERIFY(!t.w.files()->exportCanvas("/nonexistent-dir/x.png"));
+    }
+
+    void dockLayoutIsRestored() {
+        {
+            MainWindow w(true);
+            w.files()->setQuiet(true);
+            w.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&w));
+            auto* undo = w.findChild<QDockWidget*>("undoHistoryDock");
+            QVERIFY(undo && undo->isVisible());
+            undo->hide();
+            QVERIFY(w.close());
+        }
+        MainWindow w(true);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(!w.findChild<QDockWidget*>("undoHistoryDock")->isVisible());
+        w.findChild<QDockWidget*>("undoHistoryDock")->show();
+        w.files()->setQuiet(true);
+        QVERIFY(w.close());
     }
 
     // The README walk-through: from an empty document to the paper's 5-robot
