@@ -7,6 +7,8 @@ namespace formation {
 
 namespace {
 
+constexpr double kSign[2] = {1.0, -1.0};
+constexpr double kU2[2] = {0.0, kPi / 4.0};  // u_i2 of the rows of (8)
 constexpr double kC8 = 0.92387953251128673848;  // cos(pi/8)
 constexpr double kS8 = 0.38268343236508978178;  // sin(pi/8)
 /// Sign pattern (bit k: d_{k+1} > 0) to the row of (8); -1 for patterns that
@@ -195,7 +197,7 @@ void FastStepper::computeInputs(const LoopState& s, Vec2 d1, bool quantized, Ste
         const double vx = clampVbar(rx, c), vy = clampVbar(ry, c);
         out.vx[i] = vx;
         out.vy[i] = vy;
-        out.sat[i] = (vx != rx || vy != ry) ? 1 : 0;
+        out.sat[i] = static_cast<std::uint8_t>((vx != rx) | (vy != ry));
         if (!quantized) {  // the unquantized twin: g = v
             out.u1[i] = std::hypot(vx, vy);
             out.u2[i] = 0.0;
@@ -208,7 +210,8 @@ void FastStepper::computeInputs(const LoopState& s, Vec2 d1, bool quantized, Ste
         const TrigSlot* tr = &slots_[static_cast<std::size_t>(i) * 8 + slot_[i]];
         if (!(tr->theta == theta)) [[unlikely]] tr = &trigSlow(i, theta);
         const int r = sectorInline(vx, vy, theta, tr->cs[0], tr->cs[1]);  // (7), (8)
-        const double sign = r < 4 ? 1.0 : -1.0;
+        const int neg = r >> 2;  // rows 4..7 have the sign -1 (table lookups, no branch)
+        const double sign = kSign[neg];
         const int turn = (0x6c >> r) & 1;  // rows 2, 3, 5, 6 have u2 = pi/4
         const int u3 = (0x5a >> r) & 1;    // rows 1, 3, 4, 6 have u3 = 1
         // q(sign * ||v||_2) = s floor(sign ||v|| / s + 1/2) = s * sign * m with
@@ -225,7 +228,7 @@ void FastStepper::computeInputs(const LoopState& s, Vec2 d1, bool quantized, Ste
                 mLo += w2 >= qHi_[k];
                 mHi += w2 >= qLo_[k];
             }
-            fz = static_cast<double>(r < 4 ? mLo : -mLo);
+            fz = static_cast<double>((mLo ^ -neg) + neg);  // +-m, and +0 for m = 0 like floor
             if (mLo != mHi || !(w2 <= qMax_)) [[unlikely]]
                 fz = std::floor(sign * std::hypot(vx, vy) / step_ + 0.5);
         } else {
@@ -236,7 +239,7 @@ void FastStepper::computeInputs(const LoopState& s, Vec2 d1, bool quantized, Ste
         }
         const double u1 = step_ * fz;
         out.u1[i] = u1;
-        out.u2[i] = turn ? kPi / 4.0 : 0.0;
+        out.u2[i] = kU2[turn];
         out.u3[i] = static_cast<std::int8_t>(u3);
         // g(theta, u) of (1), the same expression as displacement().
         const double cp = tr->cs[2 * turn], sp = tr->cs[2 * turn + 1];
