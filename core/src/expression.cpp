@@ -12,6 +12,23 @@ namespace formation {
 
 namespace {
 
+/// The expression as quoted in messages: control characters (NUL too) escaped.
+std::string shown(const std::string& text) {
+    std::string out;
+    for (const char ch : text) {
+        const auto c = static_cast<unsigned char>(ch);
+        if (c >= 0x20 && c != 0x7f) {
+            out += ch;
+            continue;
+        }
+        static const char* hex = "0123456789abcdef";
+        out += "\\x";
+        out += hex[c >> 4];
+        out += hex[c & 15];
+    }
+    return out;
+}
+
 /// Index of an assignment operator ('=', '+=', ...) in `text`, else npos.
 /// muparser would let an expression assign to t; comparisons stay allowed.
 std::size_t assignmentAt(const std::string& text) {
@@ -58,7 +75,7 @@ Expression::Expression(std::string name, const std::string& text) : impl_(std::m
                                           " characters (limit)");
     if (const std::size_t at = assignmentAt(text); at != std::string::npos)
         throw InputError(impl_->name, "assignment '=' is not allowed (use '==' to compare) at position " +
-                                          std::to_string(at + 1) + " in '" + text + "'");
+                                          std::to_string(at + 1) + " in '" + shown(text) + "'");
     try {
         impl_->parser.DefineVar("t", &impl_->t);
         // muparser names them _pi and _e; users write pi and e.
@@ -67,14 +84,14 @@ Expression::Expression(std::string name, const std::string& text) : impl_(std::m
         impl_->parser.SetExpr(text);
         impl_->parser.Eval();  // forces the parse: syntax and unknown names fail here
         if (impl_->parser.GetNumResults() != 1)
-            throw InputError(impl_->name, "expression '" + text + "' gives " +
+            throw InputError(impl_->name, "expression '" + shown(text) + "' gives " +
                                               std::to_string(impl_->parser.GetNumResults()) +
                                               " values, expected one");
     } catch (const mu::Parser::exception_type& e) {
         std::ostringstream msg;
         msg << withoutPosition(e.GetMsg());
         if (e.GetPos() >= 0) msg << " at position " << e.GetPos() + 1;
-        msg << " in '" << text << "'";
+        msg << " in '" << shown(text) << "'";
         throw InputError(impl_->name, msg.str());
     }
 }
@@ -108,7 +125,7 @@ void requireFinite(const Expression& e, const std::string& text, int count, std:
     for (int t = 0; t < count; ++t) {
         const double v = e(static_cast<double>(t));
         if (!std::isfinite(v))
-            throw InputError(e.name(), "expression '" + text + "' is not finite at t = " + formatT(t) +
+            throw InputError(e.name(), "expression '" + shown(text) + "' is not finite at t = " + formatT(t) +
                                            " (value " + std::to_string(v) + ")");
         out[static_cast<std::size_t>(t)] = v;
     }

@@ -22,6 +22,24 @@ std::string typeName(const json& v) {
     return std::string("a") + (v.is_object() || v.is_array() ? "n " : " ") + v.type_name();
 }
 
+/// A key as it appears in a path or message: control characters (NUL too)
+/// escaped as in JSON, so that what() stays one complete line.
+std::string displayKey(const std::string& key) {
+    std::string out;
+    for (const char ch : key) {
+        const auto c = static_cast<unsigned char>(ch);
+        if (c >= 0x20 && c != 0x7f) {
+            out += ch;
+            continue;
+        }
+        static const char* hex = "0123456789abcdef";
+        out += "\\u00";
+        out += hex[c >> 4];
+        out += hex[c & 15];
+    }
+    return out;
+}
+
 /// Reads one object, remembering which keys were consumed so that the rest
 /// can be reported as unknown.
 class Reader {
@@ -60,7 +78,7 @@ public:
 
     void warnUnknown() const {
         for (auto it = obj_.begin(); it != obj_.end(); ++it)
-            if (!used_.count(it.key())) warnings_.push_back(at(it.key()) + ": unknown key (ignored)");
+            if (!used_.count(it.key())) warnings_.push_back(at(displayKey(it.key())) + ": unknown key (ignored)");
     }
 
     static double asNumber(const json& v, const std::string& path) {
@@ -113,7 +131,7 @@ Scenario readScenario(const json& root, std::vector<std::string>& warnings) {
         throw InputError("format", std::string("missing key: not a scenario file (expected \"") + kFormatTag + "\")");
     const std::string format = top.string("format");
     if (format != kFormatTag)
-        throw InputError("format", "not a scenario file: \"" + format + "\" (expected \"" + kFormatTag + "\")");
+        throw InputError("format", "not a scenario file: \"" + displayKey(format) + "\" (expected \"" + kFormatTag + "\")");
     const long long version = top.integer("version");
     if (version > kFormatVersion)
         throw InputError("version", "version " + std::to_string(version) +
@@ -179,7 +197,7 @@ Scenario readScenario(const json& root, std::vector<std::string>& warnings) {
         const std::string law = c.string("law");
         if (law == "proposed") sc.controller.law = Law::Proposed;
         else if (law == "existing") sc.controller.law = Law::Existing;
-        else throw InputError("controller.law", "unknown law \"" + law + "\" (expected \"proposed\" or \"existing\")");
+        else throw InputError("controller.law", "unknown law \"" + displayKey(law) + "\" (expected \"proposed\" or \"existing\")");
         sc.controller.kappa = c.number("kappa");
         sc.controller.k = c.number("k");
         sc.controller.vbar = c.number("vbar");
@@ -229,7 +247,7 @@ public:
     bool binary(binary_t& v) { return value() && dom_.binary(v) && after(); }
     bool start_object(std::size_t n) { return value() && open(false) && dom_.start_object(n); }
     bool key(string_t& k) {
-        frames_.back().key = k;
+        frames_.back().key = displayKey(k);
         return dom_.key(k);
     }
     bool end_object() { return dom_.end_object() && close(); }

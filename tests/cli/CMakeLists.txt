@@ -25,4 +25,5 @@ add_test(NAME cli.usage
 add_test(NAME cli.limits
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/limits.sh $<TARGET_FILE:formation-cli>
                  ${CMAKE_CURRENT_SOURCE_DIR}/good.json ${out_dir}/limits ${sanitized})
-set_tests_properties(cli.usage cli.limits PROPERTIES TIMEOUT 600 LABELS bad-input)
+set_tests_properties(cli.usage PROPERTIES TIMEOUT 600 LABELS bad-input)
+set_tests_properties(cli.limits PROPERTIES TIMEOUT 1800 LABELS bad-input)

@@ -8,6 +8,8 @@ set -u
 cli=$1 good=$2 outdir=$3 sanitized=${4:-}
 mkdir -p "$outdir"
 fails=0 cases=0
+limit=60
+[ -n "$sanitized" ] && limit=300  # ASan and its leak check at exit are slow on millions of allocations
 head_part=$(sed '$d' "$good" | sed '$s/$/,/')  # the good scenario without its closing brace
 check() {  # file expected-exit expected-text
   local file=$1 want_exit=$2 want_text=$3 mode rc first t0
@@ -16,7 +18,7 @@ check() {  # file expected-exit expected-text
     t0=$(date +%s)
     (
       [ -n "$sanitized" ] || ulimit -v 4194304
-      exec timeout 60 "$cli" "$mode" "$file"
+      exec timeout "$limit" "$cli" "$mode" "$file"
     ) >/dev/null 2>"$outdir/limits.err"
     rc=$?
     first=$(grep -m1 '^error: ' "$outdir/limits.err")

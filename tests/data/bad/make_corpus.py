@@ -158,3 +158,8 @@ variant("cap_avoidance_pairs", "collision_avoidance.enabled: robots^2 x steps = 
 variant("cap_expression_work", "leader_velocity.x: expression of 999 characters over 200000 steps is too costly",
         lambda o: (o["leader_velocity"].update(x="+".join(["sin(t)"] * 142) + "+0.001"), o["simulation"].update(steps=200000)))
 variant("cap_nesting", "nesting deeper than 64 levels", lambda o: dump(o)[:-2] + ', "deep": ' + "[" * 100 + "]" * 100 + "}\n")
+# --- found by fuzzing: a NUL in a key or an expression cut the message short
+emit("key_nul_malformed", good.replace('"format"', '"\\u0000" "format"', 1), '\\u0000: malformed JSON')
+variant("key_nul_unknown", '\\u0000bad: unknown key (ignored)', lambda o: o.update({"\u0000bad": 1}), 0)
+variant("expr_nul", "in '0.02\\x00'", setp(["leader_velocity", "x"], "0.02\u0000"))
+variant("law_control_chars", 'controller.law: unknown law "pro\\u000aposed"', setp(["controller", "law"], "pro\nposed"))
