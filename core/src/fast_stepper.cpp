@@ -72,13 +72,15 @@ FastStepper::FastStepper(const Scenario& sc) {
     offset_ = topo.offset;
     nbr_ = topo.neighbours;
     rx_.resize(nbr_.size());
+    rowOf_.resize(nbr_.size());
     ry_.resize(nbr_.size());
     degree_.resize(static_cast<std::size_t>(n_));
     for (int i = 0; i < n_; ++i) {
-        degree_[i] = static_cast<double>(topo.degree(i));
+        degree_[i] = static_cast<double>(std::max(1, topo.degree(i)));
         const Vec2 pi = sc.formation[static_cast<std::size_t>(i)];
         for (int e = offset_[i]; e < offset_[i + 1]; ++e) {
             const Vec2 pj = sc.formation[static_cast<std::size_t>(nbr_[e])];
+            rowOf_[e] = i;
             rx_[e] = pi.x - pj.x;  // r_ij, the same rounding as the reference
             ry_[e] = pi.y - pj.y;
         }
@@ -112,33 +114,37 @@ void FastStepper::desiredVelocity(const LoopState& s, Vec2 d1, StepInputs& out) 
     const double* yy = s.yy.data();
     double* ux = out.ux.data();
     double* uy = out.uy.data();
+    // One flat pass over the edges of the followers (CSR order, so each sum
+    // is accumulated in the reference's order, from 0.0) instead of a loop
+    // per robot whose varying trip count the branch predictor misses.
+    std::fill(ux + 1, ux + n_, 0.0);
+    std::fill(uy + 1, uy + n_, 0.0);
+    const int* nbr = nbr_.data();
+    const int* row = rowOf_.data();
+    const double* rx = rx_.data();
+    const double* ry = ry_.data();
+    const int e1 = offset_[n_];
+    if (law_ == Law::Proposed) {
+        // (9): (1/|N_i|) sum_j (y_j - kappa (x_i - x_j - r_ij))
+        for (int e = offset_[1]; e < e1; ++e) {
+            const int i = row[e], j = nbr[e];
+            ux[i] += yx[j] - kappa_ * (x[i] - x[j] - rx[e]);
+            uy[i] += yy[j] - kappa_ * (y[i] - y[j] - ry[e]);
+        }
+        for (int i = 1; i < n_; ++i) {  // degree_ is 1 for |N_i| = 0: 0 / 1 = 0 like the reference
+            ux[i] /= degree_[i];
+            uy[i] /= degree_[i];
+        }
+    } else {
+        // (5): -k sum_j (x_i - x_j - r_ij)
+        for (int e = offset_[1]; e < e1; ++e) {
+            const int i = row[e], j = nbr[e];
+            ux[i] -= k_ * (x[i] - x[j] - rx[e]);
+            uy[i] -= k_ * (y[i] - y[j] - ry[e]);
+        }
+    }
     ux[0] = d1.x;  // leader: u-tilde_1 = d_1(t), in-edges ignored (9)
     uy[0] = d1.y;
-    const bool proposed = law_ == Law::Proposed;
-    for (int i = 1; i < n_; ++i) {
-        const int e0 = offset_[i], e1 = offset_[i + 1];
-        double ax = 0.0, ay = 0.0;
-        if (e0 != e1) {
-            const double xi = x[i], yi = y[i];
-            if (proposed) {  // (9)
-                for (int e = e0; e < e1; ++e) {
-                    const int j = nbr_[e];
-                    ax += yx[j] - kappa_ * (xi - x[j] - rx_[e]);
-                    ay += yy[j] - kappa_ * (yi - y[j] - ry_[e]);
-                }
-                ax /= degree_[i];
-                ay /= degree_[i];
-            } else {  // (5)
-                for (int e = e0; e < e1; ++e) {
-                    const int j = nbr_[e];
-                    ax -= k_ * (xi - x[j] - rx_[e]);
-                    ay -= k_ * (yi - y[j] - ry_[e]);
-                }
-            }
-        }
-        ux[i] = ax;
-        uy[i] = ay;
-    }
 }
 
 void FastStepper::addAvoidance(const LoopState& s, StepInputs& out) {

@@ -53,7 +53,8 @@ private:
     double kappaPhi_ = 0.0, radius_ = 0.0;
     std::vector<int> offset_, nbr_;    ///< CSR of N_i
     std::vector<double> rx_, ry_;      ///< r_ij = p_i - p_j per CSR entry
-    std::vector<double> degree_;       ///< |N_i| as double
+    std::vector<int> rowOf_;           ///< i of each CSR entry
+    std::vector<double> degree_;       ///< max(1, |N_i|) as double
     static constexpr int kQ = 8;       ///< squared steps of q tabulated
     double qLo_[kQ] = {}, qHi_[kQ] = {}, qMax_ = 0.0;
     bool useTable_ = false;
