@@ -188,7 +188,12 @@ int run(int argc, char** argv) {
         g.robots = static_cast<int>(*a.robots);
         if (a.seed) g.seed = static_cast<unsigned long long>(*a.seed);
         if (a.degree) g.degree = static_cast<int>(*a.degree);
-        std::cout << toJson(generateScenario(g));
+        try {
+            std::cout << toJson(generateScenario(g));
+        } catch (const InputError& e) {
+            std::cerr << "error: generate: " << printable(e.what()) << "\n";
+            return 2;
+        }
         return std::cout ? 0 : 1;
     }
     try {
