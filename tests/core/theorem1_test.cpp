@@ -29,8 +29,10 @@ double bruteForceSum(const Scenario& s, int terms) {
     const Eigen::MatrixXd i2 = Eigen::MatrixXd::Identity(2, 2);
     const Eigen::MatrixXd in = Eigen::MatrixXd::Identity(n, n);
     Eigen::MatrixXd f = Eigen::MatrixXd::Zero(4 * n, 4 * n);
-    f.topLeftCorner(2 * n, 2 * n) = Eigen::kroneckerProduct(in + d * a - s.controller.kappa * d * l, i2);
-    f.topRightCorner(2 * n, 2 * n) = -Eigen::kroneckerProduct(d * a, i2);
+    const Eigen::MatrixXd top = in + d * a - s.controller.kappa * d * l;  // concrete: kroneckerProduct
+    const Eigen::MatrixXd da = d * a;                                      // takes plain matrices
+    f.topLeftCorner(2 * n, 2 * n) = Eigen::kroneckerProduct(top, i2);
+    f.topRightCorner(2 * n, 2 * n) = -Eigen::kroneckerProduct(da, i2);
     f.bottomLeftCorner(2 * n, 2 * n) = Eigen::MatrixXd::Identity(2 * n, 2 * n);
     Eigen::MatrixXd p = Eigen::MatrixXd::Identity(4 * n, 4 * n);
     double sum = 0.0;
