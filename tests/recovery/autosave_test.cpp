@@ -22,6 +22,8 @@
 #include <cstdlib>
 #include <memory>
 
+#include <sys/resource.h>
+
 using fd::AutoSaver;
 using fd::Document;
 using formation::Scenario;
@@ -50,6 +52,8 @@ int crashChild(const QString& dir, const QString& original) {
     AutoSaver saver(&doc);
     saver.setDirectory(dir);
     if (!saver.saveNow()) return 3;
+    const rlimit noCore{0, 0};
+    setrlimit(RLIMIT_CORE, &noCore);  // crash without leaving a core file
     std::abort();
 }
 
