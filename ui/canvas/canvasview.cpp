@@ -175,6 +175,11 @@ void CanvasView::drawBackground(QPainter* p, const QRectF& rect) {
     p->drawLine(QPointF(0, rect.top()), QPointF(0, rect.bottom()));
 }
 
+namespace {
+/// A grid label: shortest form (2.5 stays 2.5; the grid step may be 2.5 m), no "-0".
+QString metres(double v) { return QString::number(std::fabs(v) < 1e-9 ? 0.0 : v, 'g', 6); }
+} // namespace
+
 void CanvasView::drawForeground(QPainter* p, const QRectF&) {
     // Metric labels of the major grid lines along the top and left edges.
     const double stepM = gridStepMetres() * 5;
@@ -186,14 +191,13 @@ void CanvasView::drawForeground(QPainter* p, const QRectF&) {
     f.setPixelSize(10);
     p->setFont(f);
     p->setPen(QColor(0x6b, 0x75, 0x82));
-    const int prec = stepM < 0.1 ? 2 : (stepM < 1 ? 1 : 0);
     for (double x = std::ceil(vis.left() / step) * step; x <= vis.right(); x += step) {
         const QPoint v = mapFromScene(QPointF(x, 0));
-        p->drawText(v.x() + 3, 12, QString::number(x / kUnitsPerMetre + 0.0, 'f', prec) + " m");
+        p->drawText(v.x() + 3, 12, metres(x / kUnitsPerMetre) + " m");
     }
     for (double y = std::ceil(vis.top() / step) * step; y <= vis.bottom(); y += step) {
         const QPoint v = mapFromScene(QPointF(0, y));
-        if (v.y() > 20) p->drawText(3, v.y() - 3, QString::number(-y / kUnitsPerMetre + 0.0, 'f', prec) + " m");
+        if (v.y() > 20) p->drawText(3, v.y() - 3, metres(-y / kUnitsPerMetre) + " m");
     }
     if (scene_->document()->scenario().robots.empty()) {
         // First-run hint on an empty design.

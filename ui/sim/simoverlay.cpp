@@ -48,6 +48,14 @@ void SimOverlay::onResult(const SimResultPtr& r) {
 }
 
 void SimOverlay::onTime(int t) {
+    // Once the run has left t = 0 the design (start poses, graph, targets) is
+    // only context: dim it so the simulated robots stand out.
+    if (root_ && root_->scene() && (t > 0) != designDimmed_) {
+        designDimmed_ = t > 0;
+        for (QGraphicsItem* it : root_->scene()->items())
+            if (it->type() == canvas::RobotType || it->type() == canvas::TargetType || it->type() == canvas::EdgeType)
+                it->setOpacity(designDimmed_ ? 0.3 : 1.0);
+    }
     robotsItem_->setTimes({t});
     robotsItem_->update();
     if (twin_) {

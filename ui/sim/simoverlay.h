@@ -56,6 +56,7 @@ private:
 
     SimulationModel* model_;
     OverlayRoot* root_;
+    bool designDimmed_ = false;  ///< design items shown at low opacity (t > 0)
     SimPathItem* desiredPath_;
     SimTrailsItem* trailsItem_;
     SimRobotsItem* twinItem_;
