@@ -17,6 +17,7 @@ add_library(formation_core STATIC
   src/analysis.cpp
   src/theorem1.cpp
   src/theorem1_reference.cpp
+  src/theorem1_series.cpp
   src/report_json.cpp
   src/generate.cpp
 )

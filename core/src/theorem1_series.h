@@ -1,0 +1,52 @@
+#pragma once
+// Internal to theorem1.cpp and theorem1_reference.cpp: the recurrence both
+// iterate and the bookkeeping of the certified stop rule (see theorem1.cpp's
+// header comment for why it is sound). One copy, so the fast sum and its
+// reference cannot drift apart.
+
+#include "formation/analysis.h"
+#include "formation/controller.h"
+
+#include <Eigen/Sparse>
+
+#include <string>
+#include <vector>
+
+namespace formation::detail {
+
+using SparseRows = Eigen::SparseMatrix<double, Eigen::RowMajor>;
+
+/// U_{l+1} = B U_l - C U_{l-1} on the top block row of E_l = G^l - Pi:
+/// B = I + DA - kappa DL, C = DA (proposed law, 2n columns); B = I - k L with
+/// the leader row zero and C = 0 (existing law, Remark 1, n columns).
+struct Recurrence {
+    SparseRows b, c;
+    bool proposed = true;
+    int cols = 0;
+};
+Recurrence buildRecurrence(const Scenario& scenario, const Topology& topology);
+
+/// True (with the "not computed" reason in `result`) when n is above
+/// kMaxDenseAnalysisSize.
+bool tooLarge(const Scenario& scenario, Theorem1Result& result);
+
+/// Sums ||P_l|| term by term and decides when to stop.
+class SeriesStopRule {
+public:
+    SeriesStopRule(const Theorem1Options& options, double e0Norm) : opt_(options), eNorm_{e0Norm} {}
+
+    enum class Verdict { Continue, Done };
+    /// Adds term l (= ||P_l||) with en = ||E_{l+1}||. Done means `result` is
+    /// final (converged with a certified tail, or diverged). May throw
+    /// Cancelled through the progress callback.
+    Verdict add(int l, double term, double en, Theorem1Result& result);
+    /// The result when maxTerms ran out without a certificate.
+    void giveUp(Theorem1Result& result) const;
+
+private:
+    const Theorem1Options& opt_;
+    std::vector<double> prefix_{0.0};  ///< prefix_[l] = sum of the first l terms
+    std::vector<double> eNorm_;        ///< eNorm_[l] = ||E_l||
+};
+
+} // namespace formation::detail
