@@ -6,4 +6,7 @@ if(FD_BUILD_GUI)
   add_executable(formation-designer designer_main.cpp)
   target_link_libraries(formation-designer PRIVATE formation_ui)
   install(TARGETS formation-designer RUNTIME DESTINATION bin)
+  install(FILES ${PROJECT_SOURCE_DIR}/resources/formation-designer.desktop DESTINATION share/applications)
+  install(FILES ${PROJECT_SOURCE_DIR}/resources/formation-designer.svg
+          DESTINATION share/icons/hicolor/scalable/apps)
 endif()
