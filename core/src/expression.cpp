@@ -13,21 +13,7 @@ namespace formation {
 namespace {
 
 /// The expression as quoted in messages: control characters (NUL too) escaped.
-std::string shown(const std::string& text) {
-    std::string out;
-    for (const char ch : text) {
-        const auto c = static_cast<unsigned char>(ch);
-        if (c >= 0x20 && c != 0x7f) {
-            out += ch;
-            continue;
-        }
-        static const char* hex = "0123456789abcdef";
-        out += "\\x";
-        out += hex[c >> 4];
-        out += hex[c & 15];
-    }
-    return out;
-}
+std::string shown(const std::string& text) { return escapeControlCharacters(text, "\\x"); }
 
 /// Index of an assignment operator ('=', '+=', ...) in `text`, else npos.
 /// muparser would let an expression assign to t; comparisons stay allowed.

@@ -24,21 +24,7 @@ std::string typeName(const json& v) {
 
 /// A key as it appears in a path or message: control characters (NUL too)
 /// escaped as in JSON, so that what() stays one complete line.
-std::string displayKey(const std::string& key) {
-    std::string out;
-    for (const char ch : key) {
-        const auto c = static_cast<unsigned char>(ch);
-        if (c >= 0x20 && c != 0x7f) {
-            out += ch;
-            continue;
-        }
-        static const char* hex = "0123456789abcdef";
-        out += "\\u00";
-        out += hex[c >> 4];
-        out += hex[c & 15];
-    }
-    return out;
-}
+std::string displayKey(const std::string& key) { return escapeControlCharacters(key, "\\u00"); }
 
 /// Reads one object, remembering which keys were consumed so that the rest
 /// can be reported as unknown.

@@ -8,6 +8,25 @@
 
 namespace formation {
 
+/// `text` for a one-line message: each control character (NUL too) becomes
+/// `prefix` followed by two hex digits (`\x` for expressions, `\u00` as in
+/// JSON for keys).
+inline std::string escapeControlCharacters(const std::string& text, const char* prefix) {
+    static const char* hex = "0123456789abcdef";
+    std::string out;
+    for (const char ch : text) {
+        const auto c = static_cast<unsigned char>(ch);
+        if (c >= 0x20 && c != 0x7f) {
+            out += ch;
+            continue;
+        }
+        out += prefix;
+        out += hex[c >> 4];
+        out += hex[c & 15];
+    }
+    return out;
+}
+
 class InputError : public std::runtime_error {
 public:
     InputError(std::string path, std::string message)
