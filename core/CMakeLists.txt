@@ -27,5 +27,9 @@ target_link_libraries(formation_core
   PRIVATE Boost::boost nlohmann_json::nlohmann_json PkgConfig::MUPARSER)
 set_target_properties(formation_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The hot loops (simulation step, Theorem 1 blocks) vectorise at -O3; the
-# arithmetic is the same (no fast-math, no FMA contraction in ISO mode).
-set_source_files_properties(src/fast_stepper.cpp src/theorem1.cpp PROPERTIES COMPILE_OPTIONS "-O3")
+# arithmetic is the same (no fast-math, no FMA contraction in ISO mode;
+# -fno-math-errno and -fno-trapping-math only drop errno and exception-flag
+# semantics so that sqrt is one instruction and selects need no branch:
+# every value stays the same, which the equality tests check).
+set_source_files_properties(src/theorem1.cpp PROPERTIES COMPILE_OPTIONS "-O3")
+set_source_files_properties(src/fast_stepper.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno;-fno-trapping-math;-ffp-contract=off")

@@ -1,21 +1,19 @@
 #include "formation/fast_stepper.h"
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 
 namespace formation {
 
 namespace {
 
-constexpr double kSign[2] = {1.0, -1.0};
-constexpr double kU2[2] = {0.0, kPi / 4.0};  // u_i2 of the rows of (8)
 constexpr double kC8 = 0.92387953251128673848;  // cos(pi/8)
 constexpr double kS8 = 0.38268343236508978178;  // sin(pi/8)
-/// Sign pattern (bit k: d_{k+1} > 0) to the row of (8); -1 for patterns that
-/// no angle produces. Octants counter-clockwise from [-pi/8, pi/8): patterns
-/// 0, 1, 3, 7, 15, 14, 12, 8 are rows 0, 2, 4, 6, 7, 5, 1, 3.
-constexpr int kPatternRow[16] = {0, 2, -1, 4, -1, -1, -1, 6, 3, -1, -1, -1, 1, -1, 5, 7};
-
+/// The trig cache of a robot: 40 doubles (5 cache lines when aligned):
+/// theta of its 8 slots (NaN: empty), then per slot cos, sin of theta + 0 and
+/// of theta + pi/4 (the angles displacement() of (1) evaluates).
+constexpr std::int64_t kBlock = 40, kValues = 8;
 [[gnu::noinline]] int referenceSector(double vx, double vy, double theta) {
     return sectorOfK3(subcontrollerK2({vx, vy}, theta).w2);
 }
@@ -27,6 +25,15 @@ inline double clampVbar(double v, double c) {
     return t <= c ? t : c;
 }
 
+/// What K_i2 (7) and K_i3 (8) decide for v and a heading with cosine c and
+/// sine s, when it can be decided without atan2 (clear = true).
+struct Decision {
+    bool clear;  ///< false: within ~1e-9 rad of a sector boundary, v = 0 or NaN
+    bool neg;    ///< the sign of u_i1 is -1 (rows 4..7 of (8))
+    bool turn;   ///< u_i2 = pi/4 (rows 2, 3, 5, 6)
+    bool u3;     ///< u_i3 = 1 (rows 1, 3, 4, 6)
+};
+
 // (a, b) = R(-theta) v has the angle alpha = atan2(v) - theta. The sector
 // boundaries of (8) lie on the four lines at beta = pi/8, 3pi/8, 5pi/8,
 // 7pi/8; d_k = b cos(beta_k) - a sin(beta_k) = |v| sin(alpha - beta_k)
@@ -34,20 +41,157 @@ inline double clampVbar(double v, double c) {
 // both within ~1e-14 |v| of exact, so when every |d_k| > 1e-9 (|vx|+|vy|)
 // (i.e. alpha is more than ~1e-9 rad from every boundary) both agree;
 // otherwise (also for v = 0 and NaN) the reference expression decides.
-inline int sectorInline(double vx, double vy, double theta, double c, double s) {
+// With b_k = (d_k > 0), the octants counter-clockwise from [-pi/8, pi/8) give
+// the patterns b4 b3 b2 b1 = 0000, 0001, 0011, 0111, 1111, 1110, 1100, 1000
+// for the rows 0, 2, 4, 6, 7, 5, 1, 3; so sign -1 <=> b2, u2 = pi/4 <=> an odd
+// number of b_k, u3 = 1 <=> b2 xor b4, and a pattern is one of these eight
+// exactly when b1 b2 b3 b4 (not b1) changes value once. No branch, no table:
+// the loops that use it vectorise.
+inline Decision decide(double vx, double vy, double c, double s) {
     const double a = vx * c + vy * s, b = vy * c - vx * s;
     const double d1 = b * kC8 - a * kS8, d2 = b * kS8 - a * kC8;
     const double d3 = -b * kS8 - a * kC8, d4 = -b * kC8 - a * kS8;
     const double tol = 1e-9 * (std::fabs(vx) + std::fabs(vy));
-    const bool clear = (std::fabs(d1) > tol) & (std::fabs(d2) > tol) & (std::fabs(d3) > tol) & (std::fabs(d4) > tol);
-    const int row = kPatternRow[(d1 > 0.0) | (d2 > 0.0) << 1 | (d3 > 0.0) << 2 | (d4 > 0.0) << 3];
-    if (!clear || row < 0) [[unlikely]] return referenceSector(vx, vy, theta);
-    return row;
+    const bool far = (std::fabs(d1) > tol) & (std::fabs(d2) > tol) & (std::fabs(d3) > tol) & (std::fabs(d4) > tol);
+    const bool b1 = d1 > 0.0, b2 = d2 > 0.0, b3 = d3 > 0.0, b4 = d4 > 0.0;
+    const int changes = (b1 != b2) + (b2 != b3) + (b3 != b4) + (b4 == b1);
+    return {far && changes == 1, b2, static_cast<bool>(b1 ^ b2 ^ b3 ^ b4), b2 != b4};
+}
+
+/// q(+-||v||_2) / s of (8) as floor(z), z = +-sqrt(w2) / s + 1/2, without
+/// libm or conversions: ok = false when z is within 1e-9 of an integer, |z| >= 1e6 or NaN
+/// (there the reference expression decides). Elsewhere this floor(z) equals
+/// floor(+-hypot(v) / s + 1/2) of the reference: the two z differ by a few
+/// ulps (< 1e-9 for |z| < 1e6).
+inline double stepsOfQ(double w2, bool neg, double invStep, bool& ok) {
+    // Conditions only select constants: a floating-point operation under a
+    // condition (it "may trap") would keep the loop from being vectorised.
+    const double z = (neg ? -1.0 : 1.0) * (std::sqrt(w2) * invStep) + 0.5;
+    constexpr double kRound = 6755399441055744.0;  // 1.5 * 2^52: z + kRound has no fraction bits
+    const double t = (z + kRound) - kRound;        // an integer next to z for |z| < 2^51 (+0 near 0)
+    const double fz = t - (t > z ? 1.0 : 0.0);  // floor(z) there; garbage (caught by ok) elsewhere
+    const double fr = z - fz;
+    ok = (fr > 1e-9) & (fr < 1.0 - 1e-9) & (std::fabs(z) < 1e6);
+    return fz;
+}
+
+/// Rows of (8) by (neg, turn, u3).
+constexpr int kRowOf[8] = {0, 1, 2, 3, 7, 4, 5, 6};
+
+/// Per-robot arrays of the quantized pass (all of size n).
+struct QuantArrays {
+    const double *ex, *ey, *ux, *uy, *theta;  // xi_i1(t), u-tilde_i(t), theta_i(t)
+    const double* trig;                       // kBlock doubles per robot (FastStepper::trig_)
+    std::int64_t* slot;                       // in: slot of theta_i(t-1); out: of theta_i(t)
+    double *vx, *vy, *u1, *u2, *gx, *gy;      // outputs
+    std::int64_t* code;                       // bit 0: sat, bit 1: u_i3, bit 2: slow (see kSlow)
+};
+
+constexpr std::int64_t kSlow = 4;  // the reference expressions must decide this robot
+
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define FD_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
+#define FD_IVDEP _Pragma("GCC ivdep")
+#else
+#define FD_VECTOR_CLONES
+#define FD_IVDEP
+#endif
+
+/// K_i1 (6), K_i2 (7), K_i3 (8) and g(theta_i, u_i) of (1) for every robot,
+/// branch-free so that it vectorises (an AVX2 copy is picked at run time where
+/// the CPU has it; no FMA, so the arithmetic is the reference's, operation by
+/// operation). Robots it cannot decide exactly get slow[i] = 1.
+FD_VECTOR_CLONES std::int64_t quantizedPass(int n, double vbar, double step, double invStep, const QuantArrays& q) {
+    // Local restrict copies: the compiler may keep the pointers in registers
+    // and needs no run-time overlap checks (the arrays are distinct vectors).
+    const double *__restrict ex = q.ex, *__restrict ey = q.ey, *__restrict ux = q.ux, *__restrict uy = q.uy;
+    const double *__restrict theta = q.theta, *__restrict trig = q.trig;
+    std::int64_t* __restrict slots = q.slot;
+    double *__restrict vxs = q.vx, *__restrict vys = q.vy, *__restrict u1s = q.u1, *__restrict u2s = q.u2;
+    double *__restrict gxs = q.gx, *__restrict gys = q.gy;
+    std::int64_t* __restrict code = q.code;
+    std::int64_t anySlow = 0;
+    // Every array is of doubles or 64-bit integers, so that a vector holds the
+    // same number of robots for all of them.
+    FD_IVDEP
+    for (int i = 0; i < n; ++i) {
+        // K_i1 (6): v_i = sat_vbar(-xi_i1 + u-tilde_i)
+        const double rx = -ex[i] + ux[i], ry = -ey[i] + uy[i];
+        const double vx = clampVbar(rx, vbar), vy = clampVbar(ry, vbar);
+        vxs[i] = vx;
+        vys[i] = vy;
+        // cos/sin of theta_i: its slot is the last one or (after a turn) the next.
+        const double th = theta[i];
+        const std::int64_t k = slots[i], kn = (k + 1) & 7;
+        const std::int64_t blk = i * kBlock;
+        const bool same = trig[blk + k] == th, hit = same | (trig[blk + kn] == th);
+        const std::int64_t b = blk + kValues + 4 * (same ? k : kn) - 1;  // b + 1: cos theta
+        slots[i] = hit & !same ? kn : k;  // on a miss loadTrig() searches from k
+        const double c = trig[b + 1], s = trig[b + 2];
+        const Decision d = decide(vx, vy, c, s);  // (7), (8)
+        bool qok;
+        const double u1 = step * stepsOfQ(vx * vx + vy * vy, d.neg, invStep, qok);
+        const std::int64_t slow = !(d.clear & qok & hit);
+        anySlow |= slow;
+        code[i] = static_cast<std::int64_t>((vx != rx) | (vy != ry)) | static_cast<std::int64_t>(d.u3) << 1 |
+                  slow << 2;
+        u1s[i] = u1;
+        u2s[i] = d.turn ? kPi / 4.0 : 0.0;
+        // g(theta, u) of (1), the same expression as displacement().
+        const std::int64_t bp = b + 1 + 2 * static_cast<std::int64_t>(d.turn);  // cos/sin of theta + u2 (an index, not a select: no masked load)
+        const double cp = trig[bp], sp = trig[bp + 1];
+        const double a = d.u3 ? 0.0 : 1.0, bb = d.u3 ? 1.0 : 0.0;
+        gxs[i] = u1 * (a * cp + bb * sp);
+        gys[i] = u1 * (a * sp - bb * cp);
+    }
+    return anySlow;
+}
+
+struct AdvanceArrays {
+    double *x, *y, *theta, *ex, *ey, *yx, *yy;       // the state, updated in place
+    const double *gx, *gy, *u2, *vx, *vy;            // the inputs of the step
+};
+
+/// x(t+1) = x + g, wrap(theta + u2) of (1) for theta + u2 < 3 pi (the others
+/// are left for wrapAngle); xi_i1(t+1) = g - v (6); xi_i0(t+1) = g (9).
+/// Returns bit 0: some theta is left outside (-pi, pi]; bit 1: some
+/// position or xi_i1 is not finite. (Reductions as wide as a double lane.)
+FD_VECTOR_CLONES std::int64_t advancePass(int n, const AdvanceArrays& a) {
+    double *__restrict x = a.x, *__restrict y = a.y, *__restrict th = a.theta;
+    double *__restrict ex = a.ex, *__restrict ey = a.ey, *__restrict yx = a.yx, *__restrict yy = a.yy;
+    const double *__restrict gxs = a.gx, *__restrict gys = a.gy, *__restrict u2 = a.u2;
+    const double *__restrict vx = a.vx, *__restrict vy = a.vy;
+    std::int64_t outside = 0, bad = 0;
+    FD_IVDEP
+    for (int i = 0; i < n; ++i) {
+        const double gx = gxs[i], gy = gys[i];
+        const double xi = x[i] + gx, yi = y[i] + gy, t = th[i] + u2[i];
+        x[i] = xi;
+        y[i] = yi;
+        // wrap(t) for t in (pi, 3 pi): wrapAngle's fmod(t + pi, 2 pi) is then
+        // exactly (t + pi) - 2 pi (Sterbenz), so these are its operations.
+        const double w = (t + kPi) - 2.0 * kPi, wr = (w <= 0.0 ? w + 2.0 * kPi : w) - kPi;
+        const bool in = (t > -kPi) & (t <= kPi), once = (t > kPi) & (t + kPi < 4.0 * kPi);
+        th[i] = once ? wr : t;
+        outside |= static_cast<std::int64_t>(!(in | once));
+        const double e = gx - vx[i], f = gy - vy[i];
+        ex[i] = e;  // xi_i1(t+1) = g - v (6)
+        ey[i] = f;
+        yx[i] = gx; // xi_i0(t+1) = g (9)
+        yy[i] = gy;
+        bad |= static_cast<std::int64_t>(!((std::fabs(xi) <= DBL_MAX) & (std::fabs(yi) <= DBL_MAX) &
+                                           (std::fabs(e) <= DBL_MAX) & (std::fabs(f) <= DBL_MAX)));
+    }
+    return outside | (bad << 1);
 }
 
 } // namespace
 
-int sectorFast(double vx, double vy, double theta, double c, double s) { return sectorInline(vx, vy, theta, c, s); }
+int sectorFast(double vx, double vy, double theta, double c, double s) {
+    const Decision d = decide(vx, vy, c, s);
+    if (!d.clear) return referenceSector(vx, vy, theta);
+    return kRowOf[d.neg * 4 + d.turn * 2 + d.u3];
+}
 
 FastStepper::FastStepper(const Scenario& sc) {
     const FormationController reference(sc);  // validation and the CSR of N_i
@@ -59,13 +203,6 @@ FastStepper::FastStepper(const Scenario& sc) {
     vbar_ = sc.controller.vbar;
     step_ = sc.controller.step;
     invStep_ = 1.0 / step_;
-    for (int k = 0; k < kQ; ++k) {
-        const double h = (k + 0.5) * step_;
-        qLo_[k] = h * h * (1.0 - 1e-9);
-        qHi_[k] = h * h * (1.0 + 1e-9);
-    }
-    qMax_ = qLo_[kQ - 1];
-    useTable_ = 2.0 * vbar_ * vbar_ * (1.0 + 1e-6) < qMax_;  // |v| <= sqrt(2) vbar never reaches the last step
     avoid_ = sc.avoidance.enabled;
     kappaPhi_ = sc.avoidance.kappaPhi;
     radius_ = sc.avoidance.radius;
@@ -85,26 +222,35 @@ FastStepper::FastStepper(const Scenario& sc) {
             ry_[e] = pi.y - pj.y;
         }
     }
-    // NaN never equals a theta, so every slot is filled on first use.
-    slots_.assign(static_cast<std::size_t>(n_) * 8, TrigSlot{std::nan(""), {0.0, 0.0, 0.0, 0.0}});
-    slot_.assign(static_cast<std::size_t>(n_), 0);
+    // NaN never equals a theta, so every slot (and the current trig) is filled on first use.
+    const auto m = static_cast<std::size_t>(n_);
+    trig_.assign(m * kBlock + 8, 0.0);  // + 8: room to start the blocks on a 64-byte boundary
+    const auto addr = reinterpret_cast<std::uintptr_t>(trig_.data());
+    trigStart_ = static_cast<std::size_t>(((64 - addr % 64) % 64) / sizeof(double));
+    for (std::size_t i = 0; i < m; ++i)
+        for (std::size_t k = 0; k < 8; ++k) trig_[trigStart_ + i * kBlock + k] = std::nan("");
+    slot_.assign(m, 0);
+    code_.assign(m, 0);
     close_.reserve(64);
 }
 
-const FastStepper::TrigSlot& FastStepper::trigSlow(int i, double theta) {
-    TrigSlot* robot = &slots_[static_cast<std::size_t>(i) * 8];
-    const int k = slot_[i];
-    for (int m = 1; m < 8; ++m) {  // out of step (another state, or a new cycle value)
-        const int j = (k + m) & 7;
-        if (robot[j].theta == theta) {
-            slot_[i] = static_cast<std::uint8_t>(j);
-            return robot[j];
-        }
+void FastStepper::loadTrig(int i, double theta) {
+    double* robot = &trig_[trigStart_ + static_cast<std::size_t>(i) * kBlock];
+    const auto k = static_cast<int>(slot_[i]);
+    int j = (k + 1) & 7;  // u2 >= 0: theta moves forward through the slots
+    for (int m = 0; m < 8 && !(robot[j] == theta); ++m) j = (j + 1) & 7;
+    if (!(robot[j] == theta)) {
+        // A new value: exactly the angles displacement() of (1) evaluates,
+        // theta + u2 with u2 in {0, pi/4}.
+        j = (k + 1) & 7;
+        robot[j] = theta;
+        double* t = robot + kValues + 4 * j;
+        t[0] = std::cos(theta + 0.0);
+        t[1] = std::sin(theta + 0.0);
+        t[2] = std::cos(theta + kPi / 4.0);
+        t[3] = std::sin(theta + kPi / 4.0);
     }
-    // Exactly the angles displacement() of (1) evaluates: theta + u2, u2 in {0, pi/4}.
-    TrigSlot& t = robot[k];
-    t = {theta, {std::cos(theta + 0.0), std::sin(theta + 0.0), std::cos(theta + kPi / 4.0), std::sin(theta + kPi / 4.0)}};
-    return t;
+    slot_[i] = j;
 }
 
 void FastStepper::desiredVelocity(const LoopState& s, Vec2 d1, StepInputs& out) {
@@ -195,83 +341,62 @@ void FastStepper::computeInputs(const LoopState& s, Vec2 d1, bool quantized, Ste
     out.resize(n_);
     desiredVelocity(s, d1, out);
     if (avoid_) addAvoidance(s, out);
-    const double c = vbar_;
-    const double* th = s.theta.data();
-    for (int i = 0; i < n_; ++i) {
-        // K_i1 (6): v_i = sat_vbar(-xi_i1 + u-tilde_i)
-        const double rx = -s.ex[i] + out.ux[i], ry = -s.ey[i] + out.uy[i];
-        const double vx = clampVbar(rx, c), vy = clampVbar(ry, c);
-        out.vx[i] = vx;
-        out.vy[i] = vy;
-        out.sat[i] = static_cast<std::uint8_t>((vx != rx) | (vy != ry));
-        if (!quantized) {  // the unquantized twin: g = v
+    if (!quantized) {  // the unquantized twin: g = v
+        for (int i = 0; i < n_; ++i) {
+            // K_i1 (6): v_i = sat_vbar(-xi_i1 + u-tilde_i)
+            const double rx = -s.ex[i] + out.ux[i], ry = -s.ey[i] + out.uy[i];
+            const double vx = clampVbar(rx, vbar_), vy = clampVbar(ry, vbar_);
+            out.vx[i] = vx;
+            out.vy[i] = vy;
+            out.sat[i] = static_cast<std::uint8_t>((vx != rx) | (vy != ry));
             out.u1[i] = std::hypot(vx, vy);
             out.u2[i] = 0.0;
             out.u3[i] = 0;
             out.gx[i] = vx;
             out.gy[i] = vy;
-            continue;
         }
-        const double theta = th[i];
-        const TrigSlot* tr = &slots_[static_cast<std::size_t>(i) * 8 + slot_[i]];
-        if (!(tr->theta == theta)) [[unlikely]] tr = &trigSlow(i, theta);
-        const int r = sectorInline(vx, vy, theta, tr->cs[0], tr->cs[1]);  // (7), (8)
-        const int neg = r >> 2;  // rows 4..7 have the sign -1 (table lookups, no branch)
-        const double sign = kSign[neg];
-        const int turn = (0x6c >> r) & 1;  // rows 2, 3, 5, 6 have u2 = pi/4
-        const int u3 = (0x5a >> r) & 1;    // rows 1, 3, 4, 6 have u3 = 1
-        // q(sign * ||v||_2) = s floor(sign ||v|| / s + 1/2) = s * sign * m with
-        // m = #{k >= 1 : ||v||^2 > ((k - 1/2) s)^2} (for either sign, away from
-        // the half-integers). Counting against thresholds 1e-9 below and above
-        // each ((k - 1/2) s)^2 gives m unless ||v||^2 is that close to one;
-        // there (and for NaN) the reference expression decides. Without the
-        // table (vbar / s large) sqrt is used, with the same kind of fallback.
-        double fz;
-        const double w2 = vx * vx + vy * vy;
-        if (useTable_) {
-            int mLo = 0, mHi = 0;
-            for (int k = 0; k < kQ; ++k) {
-                mLo += w2 >= qHi_[k];
-                mHi += w2 >= qLo_[k];
-            }
-            fz = static_cast<double>((mLo ^ -neg) + neg);  // +-m, and +0 for m = 0 like floor
-            if (mLo != mHi || !(w2 <= qMax_)) [[unlikely]]
-                fz = std::floor(sign * std::hypot(vx, vy) / step_ + 0.5);
-        } else {
-            const double z = sign * std::sqrt(w2) * invStep_ + 0.5;
-            fz = std::floor(z);
-            if (!(z - fz > 1e-9 && z - fz < 1.0 - 1e-9 && std::fabs(z) < 1e6)) [[unlikely]]
-                fz = std::floor(sign * std::hypot(vx, vy) / step_ + 0.5);
-        }
-        const double u1 = step_ * fz;
-        out.u1[i] = u1;
-        out.u2[i] = kU2[turn];
-        out.u3[i] = static_cast<std::int8_t>(u3);
-        // g(theta, u) of (1), the same expression as displacement().
-        const double cp = tr->cs[2 * turn], sp = tr->cs[2 * turn + 1];
-        const double a = 1.0 - u3, b = static_cast<double>(u3);
-        out.gx[i] = u1 * (a * cp + b * sp);
-        out.gy[i] = u1 * (a * sp - b * cp);
-        slot_[i] = static_cast<std::uint8_t>((slot_[i] + turn) & 7);  // where theta(t+1) will be
+        return;
+    }
+    const double* th = s.theta.data();
+    const QuantArrays q{s.ex.data(),   s.ey.data(),   out.ux.data(), out.uy.data(), th,
+                        trig_.data() + trigStart_, slot_.data(),  out.vx.data(), out.vy.data(), out.u1.data(),
+                        out.u2.data(), out.gx.data(), out.gy.data(), code_.data()};
+    const bool anySlow = quantizedPass(n_, vbar_, step_, invStep_, q) != 0;
+    const std::int64_t* code = code_.data();
+    std::uint8_t* sat = out.sat.data();
+    std::int8_t* u3 = out.u3.data();
+    for (int i = 0; i < n_; ++i) {
+        sat[i] = static_cast<std::uint8_t>(code[i] & 1);
+        u3[i] = static_cast<std::int8_t>((code[i] >> 1) & 1);
+    }
+    if (!anySlow) return;
+    for (int i = 0; i < n_; ++i) {
+        if (!(code[i] & kSlow)) [[likely]] continue;
+        // Near a boundary of (8) or a step of q (or v = 0, NaN), or theta_i not
+        // in the slots looked at: the reference expressions, and the slot for next time.
+        loadTrig(i, th[i]);
+        const Vec2 v{out.vx[i], out.vy[i]};
+        const Input u = subcontrollerK3(subcontrollerK2(v, th[i]), step_);
+        const Vec2 g = displacement(th[i], u);
+        out.u1[i] = u.u1;
+        out.u2[i] = u.u2;
+        out.u3[i] = static_cast<std::int8_t>(u.u3);
+        out.gx[i] = g.x;
+        out.gy[i] = g.y;
     }
 }
 
 bool FastStepper::advance(LoopState& s, const StepInputs& in) {
     const int n = s.size();
-    double acc = 0.0;
-    for (int i = 0; i < n; ++i) {
-        const double gx = in.gx[i], gy = in.gy[i];
-        s.x[i] += gx;
-        s.y[i] += gy;
-        const double th = s.theta[i] + in.u2[i];
-        s.theta[i] = (th > -kPi && th <= kPi) ? th : wrapAngle(th);
-        s.ex[i] = gx - in.vx[i];  // xi_i1(t+1) = g - v (6)
-        s.ey[i] = gy - in.vy[i];
-        s.yx[i] = gx;             // xi_i0(t+1) = g (9)
-        s.yy[i] = gy;
-        acc += s.x[i] + s.y[i] + s.ex[i] + s.ey[i];
+    const AdvanceArrays a{s.x.data(), s.y.data(), s.theta.data(), s.ex.data(), s.ey.data(), s.yx.data(),
+                          s.yy.data(), in.gx.data(), in.gy.data(), in.u2.data(), in.vx.data(), in.vy.data()};
+    const std::int64_t flags = advancePass(n, a);
+    if (flags & 1) {  // wrap(theta + u2) of (1); wrapAngle returns in-range angles unchanged
+        double* th = s.theta.data();
+        for (int i = 0; i < n; ++i)
+            if (!(th[i] > -kPi && th[i] <= kPi)) th[i] = wrapAngle(th[i]);
     }
-    return std::isfinite(acc);
+    return !(flags & 2);
 }
 
 } // namespace formation

@@ -5,12 +5,13 @@
 //  - in-neighbour offsets r_ij precomputed per edge (CSR, structure of arrays);
 //  - theta_i only changes by u_i2 = pi/4 (eq. (8)), so it cycles through (about)
 //    8 values: cos/sin of theta_i and theta_i + pi/4 are kept per robot in 8
-//    slots keyed by the exact value of theta_i (bit-identical to computing them);
+//    slots keyed by the exact value of theta_i (bit-identical to computing them),
+//    and those of the current theta_i in flat arrays read by the step;
 //  - the row of (8) found by the signs of four dot products instead of atan2,
-//    falling back to the reference expression within 1e-9 of a boundary
-//    (so the row is always the one sectorOfK3(wrap(atan2(v) - theta)) gives);
-//  - q(+-||v||_2) by counting squared steps (no sqrt), falling back to the
-//    reference expression within 1e-9 of a step of q;
+//    q(+-||v||_2) by a floor without libm, in one branch-free loop over the
+//    robots that vectorises; within 1e-9 of a boundary of (8) or of a step of
+//    q the reference expressions decide (so the inputs are always those
+//    sectorOfK3(wrap(atan2(v) - theta)) and q(.) give);
 //  - the neighbours N'_i(x) of (11) from a uniform grid (O(n) per step),
 //    summed in increasing j like the reference;
 //  - no allocation inside a step once the buffers have their size.
@@ -40,11 +41,8 @@ public:
 private:
     void desiredVelocity(const LoopState& s, Vec2 d1, StepInputs& out);
     void addAvoidance(const LoopState& s, StepInputs& out);
-    struct TrigSlot {
-        double theta;   ///< the key: exact theta_i; NaN when empty
-        double cs[4];   ///< cos, sin of theta + 0 and of theta + pi/4 (the u2 of (8))
-    };
-    const TrigSlot& trigSlow(int i, double theta);
+    /// Points slot_[i] at theta's slot of robot i (found, or filled with its cos/sin).
+    void loadTrig(int i, double theta);
 
     int n_ = 0;
     Law law_ = Law::Proposed;
@@ -55,11 +53,13 @@ private:
     std::vector<double> rx_, ry_;      ///< r_ij = p_i - p_j per CSR entry
     std::vector<int> rowOf_;           ///< i of each CSR entry
     std::vector<double> degree_;       ///< max(1, |N_i|) as double
-    static constexpr int kQ = 8;       ///< squared steps of q tabulated
-    double qLo_[kQ] = {}, qHi_[kQ] = {}, qMax_ = 0.0;
-    bool useTable_ = false;
-    std::vector<TrigSlot> slots_;      ///< 8 per robot
-    std::vector<std::uint8_t> slot_;   ///< the slot of the current theta_i (a hint)
+    /// 8 slots per robot for the values theta_i takes: their theta (NaN: empty),
+    /// then cos, sin of theta + 0 and of theta + pi/4 (the u2 of (8)) per slot;
+    /// robot i's block starts at trigStart_ + 40 i (64-byte aligned).
+    std::vector<double> trig_;
+    std::size_t trigStart_ = 0;
+    std::vector<std::int64_t> slot_;   ///< the slot of theta_i at the last step
+    std::vector<std::int64_t> code_;   ///< scratch: sat, u_i3 and "slow" bits per robot
     NeighbourGrid grid_;
     std::vector<int> close_;           ///< scratch: N'_i(x) of one robot
 };
