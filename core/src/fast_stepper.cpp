@@ -1,8 +1,10 @@
 #include "formation/fast_stepper.h"
 
 #include <algorithm>
+#include <bit>
 #include <cfloat>
 #include <cmath>
+#include <cstring>
 
 namespace formation {
 
@@ -75,19 +77,47 @@ inline double stepsOfQ(double w2, bool neg, double invStep, bool& ok) {
     return fz;
 }
 
+/// mask ? a : b for mask all ones or all zeros, bit by bit.
+inline double pick(std::uint64_t mask, double a, double b) {
+    return std::bit_cast<double>((std::bit_cast<std::uint64_t>(a) & mask) | (std::bit_cast<std::uint64_t>(b) & ~mask));
+}
+
 /// Rows of (8) by (neg, turn, u3).
 constexpr int kRowOf[8] = {0, 1, 2, 3, 7, 4, 5, 6};
 
 /// Per-robot arrays of the quantized pass (all of size n).
 struct QuantArrays {
-    const double *ex, *ey, *ux, *uy, *theta;  // xi_i1(t), u-tilde_i(t), theta_i(t)
-    const double* trig;                       // kBlock doubles per robot (FastStepper::trig_)
-    std::int64_t* slot;                       // in: slot of theta_i(t-1); out: of theta_i(t)
+    const double *ex, *ey, *ux, *uy;          // xi_i1(t), u-tilde_i(t)
+    const double* cur;                        // 4 per robot: cos, sin of theta_i and of theta_i + pi/4
     double *vx, *vy, *u1, *u2, *gx, *gy;      // outputs
-    std::int64_t* code;                       // bit 0: sat, bit 1: u_i3, bit 2: slow (see kSlow)
+    std::int64_t* code;                       // in: kSlow or 0; out: + bit 0: sat, bit 1: u_i3
+    std::int64_t* slot;                       // in: slot of theta_i(t); out: of theta_i(t+1)
 };
 
 constexpr std::int64_t kSlow = 4;  // the reference expressions must decide this robot
+
+/// Copies the cos/sin of theta_i (4 doubles) from robot i's trig block to
+/// cur[4i..4i+3], from slot slots[i] (the slot of theta_i(t-1), plus one
+/// after a turn). Sets code[i] = kSlow when that slot does not hold theta_i
+/// (loadTrig() will find or fill it). Scalar and branch-free (as a vector
+/// loop it would need gathers).
+[[gnu::optimize("no-tree-vectorize")]] void fetchTrig(int n, const double* __restrict theta,
+                                                      const double* __restrict trig, std::int64_t* __restrict slots,
+                                                      double* __restrict cur, std::int64_t* __restrict code) {
+    constexpr int kAhead = 8;  // the blocks are not in cache at large n: ask for them early
+    for (int i = 0; i < n; ++i) {
+        if (i + kAhead < n) {
+            const double* ahead = trig + static_cast<std::ptrdiff_t>(i + kAhead) * kBlock;
+            __builtin_prefetch(ahead);
+            __builtin_prefetch(ahead + kValues + 4 * slots[i + kAhead]);
+        }
+        const double th = theta[i];
+        const double* blk = trig + static_cast<std::ptrdiff_t>(i) * kBlock;
+        const std::int64_t k = slots[i];
+        std::memcpy(cur + 4 * static_cast<std::ptrdiff_t>(i), blk + kValues + 4 * k, 4 * sizeof(double));
+        code[i] = blk[k] == th ? 0 : kSlow;
+    }
+}
 
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
 #define FD_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
@@ -105,11 +135,10 @@ FD_VECTOR_CLONES std::int64_t quantizedPass(int n, double vbar, double step, dou
     // Local restrict copies: the compiler may keep the pointers in registers
     // and needs no run-time overlap checks (the arrays are distinct vectors).
     const double *__restrict ex = q.ex, *__restrict ey = q.ey, *__restrict ux = q.ux, *__restrict uy = q.uy;
-    const double *__restrict theta = q.theta, *__restrict trig = q.trig;
-    std::int64_t* __restrict slots = q.slot;
+    const double* __restrict cur = q.cur;
     double *__restrict vxs = q.vx, *__restrict vys = q.vy, *__restrict u1s = q.u1, *__restrict u2s = q.u2;
     double *__restrict gxs = q.gx, *__restrict gys = q.gy;
-    std::int64_t* __restrict code = q.code;
+    std::int64_t *__restrict code = q.code, *__restrict slots = q.slot;
     std::int64_t anySlow = 0;
     // Every array is of doubles or 64-bit integers, so that a vector holds the
     // same number of robots for all of them.
@@ -120,26 +149,22 @@ FD_VECTOR_CLONES std::int64_t quantizedPass(int n, double vbar, double step, dou
         const double vx = clampVbar(rx, vbar), vy = clampVbar(ry, vbar);
         vxs[i] = vx;
         vys[i] = vy;
-        // cos/sin of theta_i: its slot is the last one or (after a turn) the next.
-        const double th = theta[i];
-        const std::int64_t k = slots[i], kn = (k + 1) & 7;
-        const std::int64_t blk = i * kBlock;
-        const bool same = trig[blk + k] == th, hit = same | (trig[blk + kn] == th);
-        const std::int64_t b = blk + kValues + 4 * (same ? k : kn) - 1;  // b + 1: cos theta
-        slots[i] = hit & !same ? kn : k;  // on a miss loadTrig() searches from k
-        const double c = trig[b + 1], s = trig[b + 2];
+        const double c = cur[4 * i], s = cur[4 * i + 1], cq = cur[4 * i + 2], sq = cur[4 * i + 3];
         const Decision d = decide(vx, vy, c, s);  // (7), (8)
         bool qok;
         const double u1 = step * stepsOfQ(vx * vx + vy * vy, d.neg, invStep, qok);
-        const std::int64_t slow = !(d.clear & qok & hit);
+        const std::int64_t slow = !(d.clear & qok) ? kSlow : code[i];
         anySlow |= slow;
-        code[i] = static_cast<std::int64_t>((vx != rx) | (vy != ry)) | static_cast<std::int64_t>(d.u3) << 1 |
-                  slow << 2;
+        code[i] = static_cast<std::int64_t>((vx != rx) | (vy != ry)) | static_cast<std::int64_t>(d.u3) << 1 | slow;
         u1s[i] = u1;
         u2s[i] = d.turn ? kPi / 4.0 : 0.0;
+        // wrap(theta + pi/4) is in the next slot (slow robots: set by the reference path)
+        slots[i] = (slots[i] + static_cast<std::int64_t>(d.turn & !slow)) & 7;
         // g(theta, u) of (1), the same expression as displacement().
-        const std::int64_t bp = b + 1 + 2 * static_cast<std::int64_t>(d.turn);  // cos/sin of theta + u2 (an index, not a select: no masked load)
-        const double cp = trig[bp], sp = trig[bp + 1];
+        // cos/sin of theta + u2 picked by bits: a select of loaded values would
+        // be turned into masked loads, which keep the loop from vectorising.
+        const std::uint64_t m = 0 - static_cast<std::uint64_t>(d.turn);
+        const double cp = pick(m, cq, c), sp = pick(m, sq, s);
         const double a = d.u3 ? 0.0 : 1.0, bb = d.u3 ? 1.0 : 0.0;
         gxs[i] = u1 * (a * cp + bb * sp);
         gys[i] = u1 * (a * sp - bb * cp);
@@ -231,18 +256,19 @@ FastStepper::FastStepper(const Scenario& sc) {
         for (std::size_t k = 0; k < 8; ++k) trig_[trigStart_ + i * kBlock + k] = std::nan("");
     slot_.assign(m, 0);
     code_.assign(m, 0);
+    cur_.assign(4 * m, 0.0);
     close_.reserve(64);
 }
 
 void FastStepper::loadTrig(int i, double theta) {
     double* robot = &trig_[trigStart_ + static_cast<std::size_t>(i) * kBlock];
-    const auto k = static_cast<int>(slot_[i]);
-    int j = (k + 1) & 7;  // u2 >= 0: theta moves forward through the slots
+    const auto k = static_cast<int>(slot_[i]);  // where theta was expected
+    int j = k;
     for (int m = 0; m < 8 && !(robot[j] == theta); ++m) j = (j + 1) & 7;
     if (!(robot[j] == theta)) {
         // A new value: exactly the angles displacement() of (1) evaluates,
         // theta + u2 with u2 in {0, pi/4}.
-        j = (k + 1) & 7;
+        j = k;
         robot[j] = theta;
         double* t = robot + kValues + 4 * j;
         t[0] = std::cos(theta + 0.0);
@@ -358,9 +384,10 @@ void FastStepper::computeInputs(const LoopState& s, Vec2 d1, bool quantized, Ste
         return;
     }
     const double* th = s.theta.data();
-    const QuantArrays q{s.ex.data(),   s.ey.data(),   out.ux.data(), out.uy.data(), th,
-                        trig_.data() + trigStart_, slot_.data(),  out.vx.data(), out.vy.data(), out.u1.data(),
-                        out.u2.data(), out.gx.data(), out.gy.data(), code_.data()};
+    fetchTrig(n_, th, trig_.data() + trigStart_, slot_.data(), cur_.data(), code_.data());
+    const QuantArrays q{s.ex.data(),   s.ey.data(),   out.ux.data(), out.uy.data(), cur_.data(),   out.vx.data(),
+                        out.vy.data(), out.u1.data(), out.u2.data(), out.gx.data(), out.gy.data(), code_.data(),
+                        slot_.data()};
     const bool anySlow = quantizedPass(n_, vbar_, step_, invStep_, q) != 0;
     const std::int64_t* code = code_.data();
     std::uint8_t* sat = out.sat.data();
@@ -383,6 +410,7 @@ void FastStepper::computeInputs(const LoopState& s, Vec2 d1, bool quantized, Ste
         out.u3[i] = static_cast<std::int8_t>(u.u3);
         out.gx[i] = g.x;
         out.gy[i] = g.y;
+        slot_[i] = (slot_[i] + (u.u2 != 0.0)) & 7;
     }
 }
 

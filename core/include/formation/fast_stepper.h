@@ -41,7 +41,8 @@ public:
 private:
     void desiredVelocity(const LoopState& s, Vec2 d1, StepInputs& out);
     void addAvoidance(const LoopState& s, StepInputs& out);
-    /// Points slot_[i] at theta's slot of robot i (found, or filled with its cos/sin).
+    /// Points slot_[i] at theta's slot of robot i (found from slot_[i] on, or
+    /// filled there with its cos/sin).
     void loadTrig(int i, double theta);
 
     int n_ = 0;
@@ -58,8 +59,9 @@ private:
     /// robot i's block starts at trigStart_ + 40 i (64-byte aligned).
     std::vector<double> trig_;
     std::size_t trigStart_ = 0;
-    std::vector<std::int64_t> slot_;   ///< the slot of theta_i at the last step
+    std::vector<std::int64_t> slot_;   ///< the slot where theta_i is expected at the next step
     std::vector<std::int64_t> code_;   ///< scratch: sat, u_i3 and "slow" bits per robot
+    std::vector<double> cur_;          ///< scratch: the trig values of theta_i, 4 per robot
     NeighbourGrid grid_;
     std::vector<int> close_;           ///< scratch: N'_i(x) of one robot
 };
