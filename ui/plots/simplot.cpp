@@ -73,6 +73,10 @@ SimPlot::SimPlot(Kind kind, QWidget* parent) : QCustomPlot(parent), kind_(kind) 
                 connect(a->axis(QCPAxis::atBottom), qOverload<const QCPRange&>(&QCPAxis::rangeChanged),
                         b->axis(QCPAxis::atBottom), qOverload<const QCPRange&>(&QCPAxis::setRange));
     setMinimumHeight(kind == Kind::Inputs ? 260 : 150);
+    // The time cursors have a layer of their own with its own paint buffer:
+    // a new t redraws that layer only, not the (possibly long) graphs.
+    addLayer(QStringLiteral("cursor"), layer(QStringLiteral("main")), limAbove);
+    layer(QStringLiteral("cursor"))->setMode(QCPLayer::lmBuffered);
     rebuild();
 }
 
@@ -104,7 +108,7 @@ void SimPlot::setTime(int t) {
         c->point1->setCoords(t, 0);
         c->point2->setCoords(t, 1);
     }
-    replot(rpQueuedReplot);
+    layer(QStringLiteral("cursor"))->replot();  // a full replot when the buffers are not yet valid
 }
 
 QCPGraph* SimPlot::addLine(QCPAxisRect* rect, const QString& name, const QVector<double>& t,
@@ -125,6 +129,7 @@ QCPGraph* SimPlot::addLevel(QCPAxisRect* rect, const QString& name, double level
 
 void SimPlot::addCursor(QCPAxisRect* rect) {
     auto* c = new QCPItemStraightLine(this);
+    c->setLayer(QStringLiteral("cursor"));
     c->setClipAxisRect(rect);
     c->point1->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
     c->point2->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
@@ -135,6 +140,10 @@ void SimPlot::addCursor(QCPAxisRect* rect) {
 }
 
 void SimPlot::rebuild() {
+    // The legends are ours (not QCustomPlot::legend): clearGraphs() would
+    // leave their items pointing at the deleted graphs.
+    for (QCPAxisRect* rect : rects_)
+        if (auto* legend = qobject_cast<QCPLegend*>(rect->insetLayout()->elementAt(0))) legend->clearItems();
     clearGraphs();
     clearItems();
     cursors_.clear();
