@@ -1,8 +1,15 @@
 # Google Benchmark programs (built by default, not run by ctest):
 #   bench_simulation  one step and whole runs, FastStepper vs FormationController
 #   bench_analysis    Theorem 1 sum, (C1)/(C2) check
+#   bench_ui          designer frames while playing, mouse moves while dragging (GUI only)
 find_package(benchmark REQUIRED)
 foreach(name bench_simulation bench_analysis)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE formation_core benchmark::benchmark)
 endforeach()
+
+# bench_ui needs the designer library, so it is built only with FD_BUILD_GUI.
+if(TARGET formation_ui)
+  add_executable(bench_ui bench_ui.cpp)
+  target_link_libraries(bench_ui PRIVATE formation_ui benchmark::benchmark)
+endif()

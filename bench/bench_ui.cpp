@@ -1,0 +1,169 @@
+// UI benchmarks of the designer at scale (issue 5), with the real main window
+// the app shows (canvas, simulation overlay, Checks dock, plot docks) at
+// 1280 x 800 on the offscreen platform, for `formation-cli generate --robots N
+// --seed 42 --degree 2` scenarios.
+//
+// BM_PlayFrame/N: one frame of Play: the time cursor advances one step the way
+// the play timer does (SimulationModel::step), everything that listens runs
+// (overlay items, plot cursors and queued replots, toolbar), and the window's
+// dirty region is painted synchronously. Counters: ms/frame, frames/s, and
+// paints/frame (viewport paint events per frame, must be 1). The frame time
+// depends on t (trails grow), so the loop plays 0..N over and over (the
+// rewind to t = 0 is not timed).
+//
+// BM_DragRobot/N: one mouse move of a drag with the select tool on a robot
+// (Shift: no snapping, so every move changes the design): undo command
+// merge, Document::changed, scene sync, the recompute request to the worker,
+// whatever results the worker delivers meanwhile, and the repaint. Counters:
+// ms/move (mean), max_ms (the slowest move: a stutter), results (simulation
+// results that arrived and were shown during the drag).
+//
+// Times: wall ("Time") and the UI thread's CPU ("CPU"); the worker threads
+// are not in CPU. Run: QT_QPA_PLATFORM=offscreen (set here when unset)
+//   build/bench/bench_ui --benchmark_repetitions=3
+
+#include "canvas/canvasview.h"
+#include "canvas/formationscene.h"
+#include "canvas/robotitem.h"
+#include "document.h"
+#include "formation/generate.h"
+#include "mainwindow.h"
+#include "sim/simulationdocks.h"
+#include "sim/simulationmodel.h"
+
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QMouseEvent>
+#include <QStyleFactory>
+#include <QUndoStack>
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <memory>
+
+namespace {
+
+/// Counts paint events of a widget.
+class PaintCounter : public QObject {
+public:
+    long long paints = 0;
+    bool eventFilter(QObject*, QEvent* e) override {
+        if (e->type() == QEvent::Paint) ++paints;
+        return false;
+    }
+};
+
+struct Designer {
+    std::unique_ptr<fd::MainWindow> window;
+    fd::SimulationDocks* docks = nullptr;
+    PaintCounter counter;
+
+    explicit Designer(int n) : window(std::make_unique<fd::MainWindow>(false)) {
+        docks = new fd::SimulationDocks(window.get());
+        formation::GenerateOptions g;
+        g.robots = n;
+        g.seed = 42;
+        g.degree = 2;
+        window->document()->reset(formation::generateScenario(g));
+        window->resize(1280, 800);
+        window->show();
+        QApplication::processEvents();
+        window->view()->fitDesign();
+        window->view()->viewport()->installEventFilter(&counter);
+    }
+    fd::SimulationModel* model() const { return docks->model(); }
+    fd::canvas::CanvasView* view() const { return window->view(); }
+    /// Waits for the complete result (simulation and analysis) and shows t.
+    bool settle(int t) { return docks->showTime(t, 120000); }
+    /// Lets the event loop run what is queued, then paints what is still dirty
+    /// synchronously (as the next screen update would).
+    void flush() {
+        QApplication::processEvents();
+        QEvent request(QEvent::UpdateRequest);
+        QApplication::sendEvent(window.get(), &request);
+    }
+};
+
+void BM_PlayFrame(benchmark::State& st) {
+    Designer d(static_cast<int>(st.range(0)));
+    if (!d.settle(0)) return st.SkipWithError("the simulation did not finish");
+    fd::SimulationModel* m = d.model();
+    d.flush();
+    const long long paints0 = d.counter.paints;
+    long long frames = 0;
+    for (auto _ : st) {
+        if (m->time() >= m->steps()) {
+            st.PauseTiming();
+            m->reset();
+            d.flush();
+            ++frames;  // the rewind paints once too
+            st.ResumeTiming();
+        }
+        m->step();
+        d.flush();
+        ++frames;
+    }
+    st.counters["paints/frame"] = double(d.counter.paints - paints0) / std::max(1LL, frames);
+    st.counters["frames/s"] = benchmark::Counter(double(st.iterations()), benchmark::Counter::kIsRate);
+    st.counters["ms/frame"] =
+        benchmark::Counter(double(st.iterations()) * 1e-3, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+void BM_DragRobot(benchmark::State& st) {
+    const int n = static_cast<int>(st.range(0));
+    Designer d(n);
+    if (!d.settle(0)) return st.SkipWithError("the simulation did not finish");
+    d.window->setTool(0);  // select
+    QWidget* vp = d.view()->viewport();
+    fd::canvas::RobotItem* robot = d.window->scene()->robotItem(n / 2);
+    const QPoint start = d.view()->mapFromScene(robot->pos());
+    auto send = [&](QEvent::Type type, QPoint at, Qt::MouseButton button, Qt::MouseButtons buttons) {
+        QMouseEvent e(type, QPointF(at), QPointF(vp->mapToGlobal(at)), button, buttons, Qt::ShiftModifier);
+        QApplication::sendEvent(vp, &e);
+    };
+    send(QEvent::MouseButtonPress, start, Qt::LeftButton, Qt::LeftButton);
+    d.flush();
+    int results = 0;
+    QObject::connect(d.model(), &fd::SimulationModel::resultChanged, d.model(), [&results] { ++results; });
+    const std::uint64_t gen0 = d.model()->worker()->generation();
+    double worst = 0;
+    long long k = 0;
+    QElapsedTimer clock;
+    for (auto _ : st) {
+        clock.start();
+        // A circle of radius 40 px around the press point, 64 moves a turn.
+        const double a = 2 * M_PI * double(k++ % 64) / 64.0;
+        const QPoint at = start + QPoint(int(std::lround(40 * std::cos(a))), int(std::lround(40 * std::sin(a))));
+        send(QEvent::MouseMove, at + QPoint(4, 0), Qt::NoButton, Qt::LeftButton);
+        d.flush();
+        worst = std::max(worst, clock.nsecsElapsed() * 1e-6);
+    }
+    send(QEvent::MouseButtonRelease, start, Qt::LeftButton, Qt::NoButton);
+    const std::uint64_t requests = d.model()->worker()->generation() - gen0;
+    st.counters["max_ms"] = worst;
+    st.counters["results"] = results;
+    st.counters["requests/move"] = double(requests) / std::max<long long>(1, st.iterations());
+    st.counters["undo_steps"] = d.window->document()->undoStack()->count();
+    st.counters["ms/move"] =
+        benchmark::Counter(double(st.iterations()) * 1e-3, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+    d.settle(0);  // let the worker finish before the window goes
+}
+
+} // namespace
+
+BENCHMARK(BM_PlayFrame)->Arg(5)->Arg(200)->Arg(500)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_DragRobot)->Arg(200)->Arg(500)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+int main(int argc, char** argv) {
+    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+    QApplication app(argc, argv);
+    QApplication::setStyle(QStyleFactory::create("Fusion"));
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}
