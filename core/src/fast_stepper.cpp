@@ -210,6 +210,49 @@ FD_VECTOR_CLONES std::int64_t advancePass(int n, const AdvanceArrays& a) {
     return outside | (bad << 1);
 }
 
+struct EdgeArrays {
+    const int *offset, *nbr;                // CSR of N_i (nbr padded by 2 entries)
+    const double *rx, *ry;                  // r_ij per CSR entry (padded)
+    const double *x, *y, *yx, *yy;          // x_j(t), xi_j0(t)
+    const double* degree;
+    double *ux, *uy;                        // out: the sums over the first two in-neighbours
+};
+
+/// The sums of (9), sum_j (y_j - kappa (x_i - x_j - r_ij)), or of (5),
+/// -k sum_j (x_i - x_j - r_ij), over the first two in-neighbours of every
+/// follower, accumulated from 0.0 in CSR order like the reference. A missing
+/// neighbour adds (subtracts) +0.0, which changes no sum (0.0 + t and 0.0 - t
+/// are never -0), so there is no branch, and no scatter (one robot per iteration).
+template <bool Proposed>
+[[gnu::always_inline]] inline void firstTwoEdgesOf(int n, double gain, const EdgeArrays& a) {
+    const int *__restrict offset = a.offset, *__restrict nbr = a.nbr;
+    const double *__restrict rx = a.rx, *__restrict ry = a.ry, *__restrict x = a.x, *__restrict y = a.y;
+    const double *__restrict yx = a.yx, *__restrict yy = a.yy;
+    double *__restrict ux = a.ux, *__restrict uy = a.uy;
+    FD_IVDEP
+    for (int i = 1; i < n; ++i) {
+        const int o = offset[i], deg = offset[i + 1] - o;
+        const int ja = nbr[o], jb = nbr[o + 1];
+        const std::uint64_t ma = 0 - static_cast<std::uint64_t>(deg >= 1), mb = 0 - static_cast<std::uint64_t>(deg >= 2);
+        const double dxa = x[i] - x[ja] - rx[o], dya = y[i] - y[ja] - ry[o];
+        const double dxb = x[i] - x[jb] - rx[o + 1], dyb = y[i] - y[jb] - ry[o + 1];
+        if constexpr (Proposed) {  // (9): + (y_j - kappa d)
+            const double txa = yx[ja] - gain * dxa, tya = yy[ja] - gain * dya;
+            const double txb = yx[jb] - gain * dxb, tyb = yy[jb] - gain * dyb;
+            ux[i] = (0.0 + pick(ma, txa, 0.0)) + pick(mb, txb, 0.0);
+            uy[i] = (0.0 + pick(ma, tya, 0.0)) + pick(mb, tyb, 0.0);
+        } else {  // (5): - k d
+            ux[i] = (0.0 - pick(ma, gain * dxa, 0.0)) - pick(mb, gain * dxb, 0.0);
+            uy[i] = (0.0 - pick(ma, gain * dya, 0.0)) - pick(mb, gain * dyb, 0.0);
+        }
+    }
+}
+
+FD_VECTOR_CLONES void firstTwoEdges(int n, bool proposed, double gain, const EdgeArrays& a) {
+    if (proposed) firstTwoEdgesOf<true>(n, gain, a);
+    else firstTwoEdgesOf<false>(n, gain, a);
+}
+
 } // namespace
 
 int sectorFast(double vx, double vy, double theta, double c, double s) {
@@ -233,16 +276,16 @@ FastStepper::FastStepper(const Scenario& sc) {
     radius_ = sc.avoidance.radius;
     offset_ = topo.offset;
     nbr_ = topo.neighbours;
-    rx_.resize(nbr_.size());
-    rowOf_.resize(nbr_.size());
-    ry_.resize(nbr_.size());
+    nbr_.resize(nbr_.size() + 2, 0);  // firstTwoEdges() reads two entries per robot
+    rx_.assign(nbr_.size(), 0.0);
+    ry_.assign(nbr_.size(), 0.0);
     degree_.resize(static_cast<std::size_t>(n_));
     for (int i = 0; i < n_; ++i) {
         degree_[i] = static_cast<double>(std::max(1, topo.degree(i)));
+        if (i > 0 && topo.degree(i) > 2) heavy_.push_back(i);
         const Vec2 pi = sc.formation[static_cast<std::size_t>(i)];
         for (int e = offset_[i]; e < offset_[i + 1]; ++e) {
             const Vec2 pj = sc.formation[static_cast<std::size_t>(nbr_[e])];
-            rowOf_[e] = i;
             rx_[e] = pi.x - pj.x;  // r_ij, the same rounding as the reference
             ry_[e] = pi.y - pj.y;
         }
@@ -280,43 +323,34 @@ void FastStepper::loadTrig(int i, double theta) {
 }
 
 void FastStepper::desiredVelocity(const LoopState& s, Vec2 d1, StepInputs& out) {
-    const double* x = s.x.data();
-    const double* y = s.y.data();
-    const double* yx = s.yx.data();
-    const double* yy = s.yy.data();
-    double* ux = out.ux.data();
-    double* uy = out.uy.data();
-    // One flat pass over the edges of the followers (CSR order, so each sum
-    // is accumulated in the reference's order, from 0.0) instead of a loop
-    // per robot whose varying trip count the branch predictor misses.
-    std::fill(ux + 1, ux + n_, 0.0);
-    std::fill(uy + 1, uy + n_, 0.0);
-    const int* nbr = nbr_.data();
-    const int* row = rowOf_.data();
-    const double* rx = rx_.data();
-    const double* ry = ry_.data();
-    const int e1 = offset_[n_];
-    if (law_ == Law::Proposed) {
-        // (9): (1/|N_i|) sum_j (y_j - kappa (x_i - x_j - r_ij))
-        for (int e = offset_[1]; e < e1; ++e) {
-            const int i = row[e], j = nbr[e];
-            ux[i] += yx[j] - kappa_ * (x[i] - x[j] - rx[e]);
-            uy[i] += yy[j] - kappa_ * (y[i] - y[j] - ry[e]);
+    const EdgeArrays e{offset_.data(), nbr_.data(), rx_.data(), ry_.data(), s.x.data(),   s.y.data(),
+                       s.yx.data(),    s.yy.data(), degree_.data(), out.ux.data(), out.uy.data()};
+    const bool proposed = law_ == Law::Proposed;
+    firstTwoEdges(n_, proposed, proposed ? kappa_ : k_, e);
+    // The third and later in-neighbours, in CSR order (the reference's order).
+    for (const int i : heavy_) {
+        double ax = out.ux[i], ay = out.uy[i];
+        for (int k = offset_[i] + 2; k < offset_[i + 1]; ++k) {
+            const int j = nbr_[k];
+            const double dx = s.x[i] - s.x[j] - rx_[k], dy = s.y[i] - s.y[j] - ry_[k];
+            if (proposed) {
+                ax += s.yx[j] - kappa_ * dx;
+                ay += s.yy[j] - kappa_ * dy;
+            } else {
+                ax -= k_ * dx;
+                ay -= k_ * dy;
+            }
         }
-        for (int i = 1; i < n_; ++i) {  // degree_ is 1 for |N_i| = 0: 0 / 1 = 0 like the reference
-            ux[i] /= degree_[i];
-            uy[i] /= degree_[i];
-        }
-    } else {
-        // (5): -k sum_j (x_i - x_j - r_ij)
-        for (int e = offset_[1]; e < e1; ++e) {
-            const int i = row[e], j = nbr[e];
-            ux[i] -= k_ * (x[i] - x[j] - rx[e]);
-            uy[i] -= k_ * (y[i] - y[j] - ry[e]);
-        }
+        out.ux[i] = ax;
+        out.uy[i] = ay;
     }
-    ux[0] = d1.x;  // leader: u-tilde_1 = d_1(t), in-edges ignored (9)
-    uy[0] = d1.y;
+    if (proposed)
+        for (int i = 1; i < n_; ++i) {  // degree_ is 1 for |N_i| = 0: 0 / 1 = 0 like the reference
+            out.ux[i] /= degree_[i];
+            out.uy[i] /= degree_[i];
+        }
+    out.ux[0] = d1.x;  // leader: u-tilde_1 = d_1(t), in-edges ignored (9)
+    out.uy[0] = d1.y;
 }
 
 void FastStepper::addAvoidance(const LoopState& s, StepInputs& out) {

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -193,6 +194,58 @@ TEST(FastStepper, QuantizerStepsAndSectorBoundariesOfTheLeader) {
                     ASSERT_EQ(ia.gx[0], ib.gx[0]);
                     ASSERT_EQ(ia.gy[0], ib.gy[0]);
                 }
+            }
+        }
+    }
+}
+
+TEST(FastStepper, InDegreesZeroToSixLeaderInEdgesAndForeignStates) {
+    // Robot 1 (the leader) has in-edges (ignored), robot 3 none, robot 7 six
+    // (more than the two handled without a loop); a second, unrelated state
+    // is stepped with the same FastStepper every other step (its trig cache
+    // must not hand one state's cos/sin to the other), and v-bar / s = 40
+    // makes |z| of q large. Everything equal to the reference, bit for bit.
+    GenerateOptions g;
+    g.robots = 9;
+    g.seed = 3;
+    Scenario base = generateScenario(g);
+    base.edges.erase(std::remove_if(base.edges.begin(), base.edges.end(), [](const Edge& e) { return e.to == 2; }),
+                     base.edges.end());
+    base.edges.push_back({4, 0});
+    for (int j : {0, 1, 2, 3, 4, 5}) base.edges.push_back({j, 6});
+    for (Law law : {Law::Proposed, Law::Existing}) {
+        for (double step : {0.05, 0.00375}) {
+            Scenario sc = base;
+            sc.controller.law = law;
+            sc.controller.step = step;
+            const FormationController ref(sc);
+            FastStepper fast(sc);
+            LoopState a(sc.robots), b(sc.robots), c(sc.robots), d(sc.robots);
+            for (auto& th : c.theta) th = wrapAngle(th + 1.0);
+            d.theta = c.theta;
+            StepInputs ia, ib;
+            for (int t = 0; t < 300; ++t) {
+                const Vec2 d1{0.03, 0.02 * std::cos(0.05 * t)};
+                LoopState& r = t % 2 ? a : c;
+                LoopState& f = t % 2 ? b : d;
+                ref.computeInputs(r, d1, true, ia);
+                fast.computeInputs(f, d1, true, ib);
+                for (int i = 0; i < sc.robotCount(); ++i) {
+                    ASSERT_EQ(ia.ux[i], ib.ux[i]) << "t " << t << " robot " << i + 1;
+                    ASSERT_EQ(ia.uy[i], ib.uy[i]) << "t " << t << " robot " << i + 1;
+                    ASSERT_EQ(ia.u1[i], ib.u1[i]) << "t " << t << " robot " << i + 1;
+                    ASSERT_EQ(ia.u2[i], ib.u2[i]);
+                    ASSERT_EQ(ia.u3[i], ib.u3[i]);
+                    ASSERT_EQ(ia.sat[i], ib.sat[i]);
+                    ASSERT_EQ(ia.gx[i], ib.gx[i]);
+                    ASSERT_EQ(ia.gy[i], ib.gy[i]);
+                }
+                FormationController::advance(r, ia);
+                ASSERT_TRUE(FastStepper::advance(f, ib));
+                ASSERT_EQ(r.x, f.x);
+                ASSERT_EQ(r.theta, f.theta);
+                ASSERT_EQ(r.ex, f.ex);
+                ASSERT_EQ(r.yx, f.yx);
             }
         }
     }

@@ -50,9 +50,9 @@ private:
     double kappa_ = 0.0, k_ = 0.0, vbar_ = 0.0, step_ = 0.0, invStep_ = 0.0;
     bool avoid_ = false;
     double kappaPhi_ = 0.0, radius_ = 0.0;
-    std::vector<int> offset_, nbr_;    ///< CSR of N_i
-    std::vector<double> rx_, ry_;      ///< r_ij = p_i - p_j per CSR entry
-    std::vector<int> rowOf_;           ///< i of each CSR entry
+    std::vector<int> offset_, nbr_;    ///< CSR of N_i (nbr_ padded by two zeros)
+    std::vector<double> rx_, ry_;      ///< r_ij = p_i - p_j per CSR entry (padded)
+    std::vector<int> heavy_;           ///< followers with more than two in-neighbours
     std::vector<double> degree_;       ///< max(1, |N_i|) as double
     /// 8 slots per robot for the values theta_i takes: their theta (NaN: empty),
     /// then cos, sin of theta + 0 and of theta + pi/4 (the u2 of (8)) per slot;
