@@ -12,10 +12,11 @@ namespace {
 
 constexpr double kC8 = 0.92387953251128673848;  // cos(pi/8)
 constexpr double kS8 = 0.38268343236508978178;  // sin(pi/8)
-/// The trig cache of a robot: 40 doubles (5 cache lines when aligned):
-/// theta of its 8 slots (NaN: empty), then per slot cos, sin of theta + 0 and
-/// of theta + pi/4 (the angles displacement() of (1) evaluates).
-constexpr std::int64_t kBlock = 40, kValues = 8;
+/// The trig cache of a robot: 8 slots of 8 doubles, one cache line each when
+/// aligned: theta (NaN: empty), cos, sin of theta + 0 and of theta + pi/4
+/// (the angles displacement() of (1) evaluates), 3 unused (one line is read
+/// per robot and step).
+constexpr std::int64_t kBlock = 64, kSlotSize = 8;
 [[gnu::noinline]] int referenceSector(double vx, double vy, double theta) {
     return sectorOfK3(subcontrollerK2({vx, vy}, theta).w2);
 }
@@ -104,18 +105,17 @@ constexpr std::int64_t kSlow = 4;  // the reference expressions must decide this
 [[gnu::optimize("no-tree-vectorize")]] void fetchTrig(int n, const double* __restrict theta,
                                                       const double* __restrict trig, std::int64_t* __restrict slots,
                                                       double* __restrict cur, std::int64_t* __restrict code) {
-    constexpr int kAhead = 8;  // the blocks are not in cache at large n: ask for them early
+    constexpr int kAhead = 16;  // the blocks are not in cache at large n: ask for them early
     for (int i = 0; i < n; ++i) {
         if (i + kAhead < n) {
             const double* ahead = trig + static_cast<std::ptrdiff_t>(i + kAhead) * kBlock;
-            __builtin_prefetch(ahead);
-            __builtin_prefetch(ahead + kValues + 4 * slots[i + kAhead]);
+            __builtin_prefetch(ahead + kSlotSize * slots[i + kAhead]);
         }
         const double th = theta[i];
         const double* blk = trig + static_cast<std::ptrdiff_t>(i) * kBlock;
         const std::int64_t k = slots[i];
-        std::memcpy(cur + 4 * static_cast<std::ptrdiff_t>(i), blk + kValues + 4 * k, 4 * sizeof(double));
-        code[i] = blk[k] == th ? 0 : kSlow;
+        std::memcpy(cur + 4 * static_cast<std::ptrdiff_t>(i), blk + kSlotSize * k + 1, 4 * sizeof(double));
+        code[i] = blk[kSlotSize * k] == th ? 0 : kSlow;
     }
 }
 
@@ -224,14 +224,16 @@ struct EdgeArrays {
 /// neighbour adds (subtracts) +0.0, which changes no sum (0.0 + t and 0.0 - t
 /// are never -0), so there is no branch, and no scatter (one robot per iteration).
 template <bool Proposed>
-[[gnu::always_inline]] inline void firstTwoEdgesOf(int n, double gain, const EdgeArrays& a) {
+[[gnu::always_inline]] inline void firstTwoEdgesOf(int n, double gain, bool divide, const EdgeArrays& a) {
     const int *__restrict offset = a.offset, *__restrict nbr = a.nbr;
     const double *__restrict rx = a.rx, *__restrict ry = a.ry, *__restrict x = a.x, *__restrict y = a.y;
     const double *__restrict yx = a.yx, *__restrict yy = a.yy;
     double *__restrict ux = a.ux, *__restrict uy = a.uy;
+    const double* __restrict degree = a.degree;
     FD_IVDEP
     for (int i = 1; i < n; ++i) {
         const int o = offset[i], deg = offset[i + 1] - o;
+        const double q = divide ? degree[i] : 1.0;  // x / 1.0 == x
         const int ja = nbr[o], jb = nbr[o + 1];
         const std::uint64_t ma = 0 - static_cast<std::uint64_t>(deg >= 1), mb = 0 - static_cast<std::uint64_t>(deg >= 2);
         const double dxa = x[i] - x[ja] - rx[o], dya = y[i] - y[ja] - ry[o];
@@ -239,8 +241,8 @@ template <bool Proposed>
         if constexpr (Proposed) {  // (9): + (y_j - kappa d)
             const double txa = yx[ja] - gain * dxa, tya = yy[ja] - gain * dya;
             const double txb = yx[jb] - gain * dxb, tyb = yy[jb] - gain * dyb;
-            ux[i] = (0.0 + pick(ma, txa, 0.0)) + pick(mb, txb, 0.0);
-            uy[i] = (0.0 + pick(ma, tya, 0.0)) + pick(mb, tyb, 0.0);
+            ux[i] = ((0.0 + pick(ma, txa, 0.0)) + pick(mb, txb, 0.0)) / q;  // (9): / |N_i| (1 when empty)
+            uy[i] = ((0.0 + pick(ma, tya, 0.0)) + pick(mb, tyb, 0.0)) / q;
         } else {  // (5): - k d
             ux[i] = (0.0 - pick(ma, gain * dxa, 0.0)) - pick(mb, gain * dxb, 0.0);
             uy[i] = (0.0 - pick(ma, gain * dya, 0.0)) - pick(mb, gain * dyb, 0.0);
@@ -248,9 +250,10 @@ template <bool Proposed>
     }
 }
 
-FD_VECTOR_CLONES void firstTwoEdges(int n, bool proposed, double gain, const EdgeArrays& a) {
-    if (proposed) firstTwoEdgesOf<true>(n, gain, a);
-    else firstTwoEdgesOf<false>(n, gain, a);
+/// divide: also / |N_i| of (9) (when no follower has more than two in-neighbours).
+FD_VECTOR_CLONES void firstTwoEdges(int n, bool proposed, double gain, bool divide, const EdgeArrays& a) {
+    if (proposed) firstTwoEdgesOf<true>(n, gain, divide, a);
+    else firstTwoEdgesOf<false>(n, gain, false, a);
 }
 
 } // namespace
@@ -296,7 +299,7 @@ FastStepper::FastStepper(const Scenario& sc) {
     const auto addr = reinterpret_cast<std::uintptr_t>(trig_.data());
     trigStart_ = static_cast<std::size_t>(((64 - addr % 64) % 64) / sizeof(double));
     for (std::size_t i = 0; i < m; ++i)
-        for (std::size_t k = 0; k < 8; ++k) trig_[trigStart_ + i * kBlock + k] = std::nan("");
+        for (std::size_t k = 0; k < 8; ++k) trig_[trigStart_ + i * kBlock + k * kSlotSize] = std::nan("");
     slot_.assign(m, 0);
     code_.assign(m, 0);
     cur_.assign(4 * m, 0.0);
@@ -307,17 +310,17 @@ void FastStepper::loadTrig(int i, double theta) {
     double* robot = &trig_[trigStart_ + static_cast<std::size_t>(i) * kBlock];
     const auto k = static_cast<int>(slot_[i]);  // where theta was expected
     int j = k;
-    for (int m = 0; m < 8 && !(robot[j] == theta); ++m) j = (j + 1) & 7;
-    if (!(robot[j] == theta)) {
+    for (int m = 0; m < 8 && !(robot[j * kSlotSize] == theta); ++m) j = (j + 1) & 7;
+    if (!(robot[j * kSlotSize] == theta)) {
         // A new value: exactly the angles displacement() of (1) evaluates,
         // theta + u2 with u2 in {0, pi/4}.
         j = k;
-        robot[j] = theta;
-        double* t = robot + kValues + 4 * j;
-        t[0] = std::cos(theta + 0.0);
-        t[1] = std::sin(theta + 0.0);
-        t[2] = std::cos(theta + kPi / 4.0);
-        t[3] = std::sin(theta + kPi / 4.0);
+        double* t = robot + j * kSlotSize;
+        t[0] = theta;
+        t[1] = std::cos(theta + 0.0);
+        t[2] = std::sin(theta + 0.0);
+        t[3] = std::cos(theta + kPi / 4.0);
+        t[4] = std::sin(theta + kPi / 4.0);
     }
     slot_[i] = j;
 }
@@ -326,7 +329,8 @@ void FastStepper::desiredVelocity(const LoopState& s, Vec2 d1, StepInputs& out) 
     const EdgeArrays e{offset_.data(), nbr_.data(), rx_.data(), ry_.data(), s.x.data(),   s.y.data(),
                        s.yx.data(),    s.yy.data(), degree_.data(), out.ux.data(), out.uy.data()};
     const bool proposed = law_ == Law::Proposed;
-    firstTwoEdges(n_, proposed, proposed ? kappa_ : k_, e);
+    const bool divideNow = proposed && heavy_.empty();
+    firstTwoEdges(n_, proposed, proposed ? kappa_ : k_, divideNow, e);
     // The third and later in-neighbours, in CSR order (the reference's order).
     for (const int i : heavy_) {
         double ax = out.ux[i], ay = out.uy[i];
@@ -344,7 +348,7 @@ void FastStepper::desiredVelocity(const LoopState& s, Vec2 d1, StepInputs& out) 
         out.ux[i] = ax;
         out.uy[i] = ay;
     }
-    if (proposed)
+    if (proposed && !divideNow)
         for (int i = 1; i < n_; ++i) {  // degree_ is 1 for |N_i| = 0: 0 / 1 = 0 like the reference
             out.ux[i] /= degree_[i];
             out.uy[i] /= degree_[i];

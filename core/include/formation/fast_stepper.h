@@ -54,9 +54,9 @@ private:
     std::vector<double> rx_, ry_;      ///< r_ij = p_i - p_j per CSR entry (padded)
     std::vector<int> heavy_;           ///< followers with more than two in-neighbours
     std::vector<double> degree_;       ///< max(1, |N_i|) as double
-    /// 8 slots per robot for the values theta_i takes: their theta (NaN: empty),
-    /// then cos, sin of theta + 0 and of theta + pi/4 (the u2 of (8)) per slot;
-    /// robot i's block starts at trigStart_ + 40 i (64-byte aligned).
+    /// 8 slots per robot for the values theta_i takes, 8 doubles each: theta
+    /// (NaN: empty), cos, sin of theta + 0 and of theta + pi/4 (the u2 of (8));
+    /// robot i's block starts at trigStart_ + 64 i (64-byte aligned).
     std::vector<double> trig_;
     std::size_t trigStart_ = 0;
     std::vector<std::int64_t> slot_;   ///< the slot where theta_i is expected at the next step
