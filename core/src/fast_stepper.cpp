@@ -97,12 +97,22 @@ struct QuantArrays {
 
 constexpr std::int64_t kSlow = 4;  // the reference expressions must decide this robot
 
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define FD_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
+#define FD_IVDEP _Pragma("GCC ivdep")
+#define FD_SCALAR __attribute__((optimize("no-tree-vectorize")))
+#else
+#define FD_VECTOR_CLONES
+#define FD_IVDEP
+#define FD_SCALAR
+#endif
+
 /// Copies the cos/sin of theta_i (4 doubles) from robot i's trig block to
 /// cur[4i..4i+3], from slot slots[i] (the slot of theta_i(t-1), plus one
 /// after a turn). Sets code[i] = kSlow when that slot does not hold theta_i
 /// (loadTrig() will find or fill it). Scalar and branch-free (as a vector
 /// loop it would need gathers).
-[[gnu::optimize("no-tree-vectorize")]] void fetchTrig(int n, const double* __restrict theta,
+FD_SCALAR void fetchTrig(int n, const double* __restrict theta,
                                                       const double* __restrict trig, std::int64_t* __restrict slots,
                                                       double* __restrict cur, std::int64_t* __restrict code) {
     constexpr int kAhead = 16;  // the blocks are not in cache at large n: ask for them early
@@ -119,13 +129,6 @@ constexpr std::int64_t kSlow = 4;  // the reference expressions must decide this
     }
 }
 
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-#define FD_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
-#define FD_IVDEP _Pragma("GCC ivdep")
-#else
-#define FD_VECTOR_CLONES
-#define FD_IVDEP
-#endif
 
 /// K_i1 (6), K_i2 (7), K_i3 (8) and g(theta_i, u_i) of (1) for every robot,
 /// branch-free so that it vectorises (an AVX2 copy is picked at run time where
