@@ -226,8 +226,8 @@ struct EdgeArrays {
 /// follower, accumulated from 0.0 in CSR order like the reference. A missing
 /// neighbour adds (subtracts) +0.0, which changes no sum (0.0 + t and 0.0 - t
 /// are never -0), so there is no branch, and no scatter (one robot per iteration).
-template <bool Proposed>
-[[gnu::always_inline]] inline void firstTwoEdgesOf(int n, double gain, bool divide, const EdgeArrays& a) {
+template <bool Proposed, bool Divide>
+[[gnu::always_inline]] inline void firstTwoEdgesOf(int n, double gain, const EdgeArrays& a) {
     const int *__restrict offset = a.offset, *__restrict nbr = a.nbr;
     const double *__restrict rx = a.rx, *__restrict ry = a.ry, *__restrict x = a.x, *__restrict y = a.y;
     const double *__restrict yx = a.yx, *__restrict yy = a.yy;
@@ -236,7 +236,7 @@ template <bool Proposed>
     FD_IVDEP
     for (int i = 1; i < n; ++i) {
         const int o = offset[i], deg = offset[i + 1] - o;
-        const double q = divide ? degree[i] : 1.0;  // x / 1.0 == x
+        const double q = Divide ? degree[i] : 1.0;  // x / 1.0 == x
         const int ja = nbr[o], jb = nbr[o + 1];
         const std::uint64_t ma = 0 - static_cast<std::uint64_t>(deg >= 1), mb = 0 - static_cast<std::uint64_t>(deg >= 2);
         const double dxa = x[i] - x[ja] - rx[o], dya = y[i] - y[ja] - ry[o];
@@ -255,8 +255,9 @@ template <bool Proposed>
 
 /// divide: also / |N_i| of (9) (when no follower has more than two in-neighbours).
 FD_VECTOR_CLONES void firstTwoEdges(int n, bool proposed, double gain, bool divide, const EdgeArrays& a) {
-    if (proposed) firstTwoEdgesOf<true>(n, gain, divide, a);
-    else firstTwoEdgesOf<false>(n, gain, false, a);
+    if (proposed && divide) firstTwoEdgesOf<true, true>(n, gain, a);
+    else if (proposed) firstTwoEdgesOf<true, false>(n, gain, a);
+    else firstTwoEdgesOf<false, false>(n, gain, a);
 }
 
 } // namespace
