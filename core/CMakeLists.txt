@@ -11,6 +11,7 @@ add_library(formation_core STATIC
   src/expression.cpp
   src/controller.cpp
   src/fast_stepper.cpp
+  src/step_kernels.cpp
   src/neighbour_grid.cpp
   src/simulator.cpp
   src/history.cpp
@@ -32,4 +33,5 @@ set_target_properties(formation_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # semantics so that sqrt is one instruction and selects need no branch:
 # every value stays the same, which the equality tests check).
 set_source_files_properties(src/theorem1.cpp PROPERTIES COMPILE_OPTIONS "-O3")
-set_source_files_properties(src/fast_stepper.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
+set_source_files_properties(src/fast_stepper.cpp PROPERTIES COMPILE_OPTIONS "-O3")
+set_source_files_properties(src/step_kernels.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
