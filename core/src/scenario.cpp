@@ -66,7 +66,7 @@ void requireHorizonWithinLimits(const Scenario& scenario, int steps) {
     if (!d.message.empty()) throw InputError(d.path, d.message);
 }
 
-std::vector<Diagnostic> validate(const Scenario& sc) {
+std::vector<Diagnostic> validate(const Scenario& sc, bool expressions) {
     Collector c;
     const std::size_t n = sc.robots.size();
     if (n == 0) c.error("robots", "needs at least one robot (robot 1 is the leader)");
@@ -149,6 +149,7 @@ std::vector<Diagnostic> validate(const Scenario& sc) {
     const int horizon = (sc.steps >= 1 && sc.steps <= Limits::kMaxSteps) ? sc.steps : 1;
     for (auto [name, text] : {std::pair{"leader_velocity.x", &sc.leaderVelocity.x},
                               std::pair{"leader_velocity.y", &sc.leaderVelocity.y}}) {
+        if (!expressions) break;
         const std::string err = checkExpression(name, *text, horizon);
         if (!err.empty()) {
             // checkExpression returns "path: message"; keep the path separate.
@@ -161,8 +162,8 @@ std::vector<Diagnostic> validate(const Scenario& sc) {
     return c.out;
 }
 
-std::vector<Diagnostic> requireValid(const Scenario& scenario) {
-    std::vector<Diagnostic> all = validate(scenario);
+std::vector<Diagnostic> requireValid(const Scenario& scenario, bool expressions) {
+    std::vector<Diagnostic> all = validate(scenario, expressions);
     std::vector<Diagnostic> warnings;
     for (const Diagnostic& d : all) {
         if (d.severity == Diagnostic::Severity::Error) throw InputError(d.path, d.message);

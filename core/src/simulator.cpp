@@ -78,16 +78,17 @@ void run(Stepper& stepper, const Scenario& scenario, const SimulationOptions& op
 
 void simulate(const Scenario& scenario, const SimulationOptions& options,
               std::vector<SimulationObserver*> observers) {
-    requireValid(scenario);
+    // d_1(t) is evaluated once, by sampleLeaderVelocity below (the same errors
+    // as validate() would give, for the horizon actually simulated).
+    requireValid(scenario, false);
     const int steps = options.steps < 0 ? scenario.steps : options.steps;
     requireHorizonWithinLimits(scenario, steps);  // also for an override of scenario.steps
+    const std::vector<Vec2> d1 = sampleLeaderVelocity(scenario.leaderVelocity, steps);
     if (options.reference) {
         const FormationController controller(scenario);
-        const std::vector<Vec2> d1 = sampleLeaderVelocity(scenario.leaderVelocity, steps);
         run(controller, scenario, options, steps, d1, observers);
     } else {
         FastStepper stepper(scenario);
-        const std::vector<Vec2> d1 = sampleLeaderVelocity(scenario.leaderVelocity, steps);
         run(stepper, scenario, options, steps, d1, observers);
     }
 }

@@ -95,10 +95,12 @@ struct Diagnostic {
 /// Checks everything the simulation and analysis rely on (sizes, ranges,
 /// finiteness, edges, expressions over the horizon). Duplicate edges are
 /// warnings; everything else is an error. Returns all problems, errors first.
-std::vector<Diagnostic> validate(const Scenario& scenario);
+/// With expressions = false the d_1(t) expressions are not evaluated (for a
+/// caller that samples them next, with the same errors: sampleLeaderVelocity).
+std::vector<Diagnostic> validate(const Scenario& scenario, bool expressions = true);
 
 /// Throws InputError for the first error of validate(); returns the warnings.
-std::vector<Diagnostic> requireValid(const Scenario& scenario);
+std::vector<Diagnostic> requireValid(const Scenario& scenario, bool expressions = true);
 
 /// Throws InputError when a run of `steps` steps (e.g. a --steps override of
 /// scenario.steps) is outside 0..Limits::kMaxSteps or exceeds the robots x
