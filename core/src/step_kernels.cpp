@@ -16,12 +16,15 @@ constexpr double kS8 = 0.38268343236508978178;  // sin(pi/8)
 
 /// What K_i2 (7) and K_i3 (8) decide for v and a heading with cosine c and
 /// sine s, when it can be decided without atan2 (clear = true).
+/// Each 0 or 1, as wide as a double so that vector lanes need no repacking.
 struct Decision {
-    bool clear;  ///< false: within ~1e-9 rad of a sector boundary, v = 0 or NaN
-    bool neg;    ///< the sign of u_i1 is -1 (rows 4..7 of (8))
-    bool turn;   ///< u_i2 = pi/4 (rows 2, 3, 5, 6)
-    bool u3;     ///< u_i3 = 1 (rows 1, 3, 4, 6)
+    std::int64_t clear;  ///< 0: within ~1e-9 rad of a sector boundary, v = 0 or NaN
+    std::int64_t neg;    ///< the sign of u_i1 is -1 (rows 4..7 of (8))
+    std::int64_t turn;   ///< u_i2 = pi/4 (rows 2, 3, 5, 6)
+    std::int64_t u3;     ///< u_i3 = 1 (rows 1, 3, 4, 6)
 };
+
+inline double smaller(double a, double b) { return a < b ? a : b; }
 
 // (a, b) = R(-theta) v has the angle alpha = atan2(v) - theta. The sector
 // boundaries of (8) lie on the four lines at beta = pi/8, 3pi/8, 5pi/8,
@@ -41,10 +44,12 @@ inline Decision decide(double vx, double vy, double c, double s) {
     const double d1 = b * kC8 - a * kS8, d2 = b * kS8 - a * kC8;
     const double d3 = -b * kS8 - a * kC8, d4 = -b * kC8 - a * kS8;
     const double tol = 1e-9 * (std::fabs(vx) + std::fabs(vy));
-    const bool far = (std::fabs(d1) > tol) & (std::fabs(d2) > tol) & (std::fabs(d3) > tol) & (std::fabs(d4) > tol);
-    const bool b1 = d1 > 0.0, b2 = d2 > 0.0, b3 = d3 > 0.0, b4 = d4 > 0.0;
-    const int changes = (b1 != b2) + (b2 != b3) + (b3 != b4) + (b4 == b1);
-    return {far && changes == 1, b2, static_cast<bool>(b1 ^ b2 ^ b3 ^ b4), b2 != b4};
+    // tol is NaN when v is; the trig values are finite.
+    const double nearest = smaller(smaller(std::fabs(d1), std::fabs(d2)), smaller(std::fabs(d3), std::fabs(d4)));
+    const std::int64_t far = nearest > tol;
+    const std::int64_t b1 = d1 > 0.0, b2 = d2 > 0.0, b3 = d3 > 0.0, b4 = d4 > 0.0;
+    const std::int64_t changes = (b1 ^ b2) + (b2 ^ b3) + (b3 ^ b4) + (b4 ^ b1 ^ 1);
+    return {far & static_cast<std::int64_t>(changes == 1), b2, b1 ^ b2 ^ b3 ^ b4, b2 ^ b4};
 }
 
 /// q(+-||v||_2) / s of (8) as floor(z), z = +-sqrt(w2) / s + 1/2, without
@@ -52,7 +57,7 @@ inline Decision decide(double vx, double vy, double c, double s) {
 /// (there the reference expression decides). Elsewhere this floor(z) equals
 /// floor(+-hypot(v) / s + 1/2) of the reference: the two z differ by a few
 /// ulps (< 1e-9 for |z| < 1e6).
-inline double stepsOfQ(double w2, bool neg, double invStep, bool& ok) {
+inline double stepsOfQ(double w2, std::int64_t neg, double invStep, std::int64_t& ok) {
     // Conditions only select constants: a floating-point operation under a
     // condition (it "may trap") would keep the loop from being vectorised.
     const double z = (neg ? -1.0 : 1.0) * (std::sqrt(w2) * invStep) + 0.5;
@@ -60,7 +65,8 @@ inline double stepsOfQ(double w2, bool neg, double invStep, bool& ok) {
     const double t = (z + kRound) - kRound;        // an integer next to z for |z| < 2^51 (+0 near 0)
     const double fz = t - (t > z ? 1.0 : 0.0);  // floor(z) there; garbage (caught by ok) elsewhere
     const double fr = z - fz;
-    ok = (fr > 1e-9) & (fr < 1.0 - 1e-9) & (std::fabs(z) < 1e6);
+    ok = static_cast<std::int64_t>(fr > 1e-9) & static_cast<std::int64_t>(fr < 1.0 - 1e-9) &
+         static_cast<std::int64_t>(std::fabs(z) < 1e6);
     return fz;
 }
 
@@ -130,19 +136,19 @@ FD_VECTOR_CLONES std::int64_t quantizedPass(int n, double vbar, double step, dou
         vys[i] = vy;
         const double c = cur[4 * i], s = cur[4 * i + 1], cq = cur[4 * i + 2], sq = cur[4 * i + 3];
         const Decision d = decide(vx, vy, c, s);  // (7), (8)
-        bool qok;
+        std::int64_t qok;
         const double u1 = step * stepsOfQ(vx * vx + vy * vy, d.neg, invStep, qok);
         const std::int64_t slow = !(d.clear & qok) ? kSlow : code[i];
         anySlow |= slow;
-        code[i] = static_cast<std::int64_t>((vx != rx) | (vy != ry)) | static_cast<std::int64_t>(d.u3) << 1 | slow;
+        code[i] = static_cast<std::int64_t>((vx != rx) | (vy != ry)) | d.u3 << 1 | slow;
         u1s[i] = u1;
         u2s[i] = d.turn ? kPi / 4.0 : 0.0;
         // wrap(theta + pi/4) is in the next slot (slow robots: set by the reference path)
-        slots[i] = (slots[i] + static_cast<std::int64_t>(d.turn & !slow)) & 7;
+        slots[i] = (slots[i] + (slow ? 0 : d.turn)) & 7;
         // g(theta, u) of (1), the same expression as displacement().
         // cos/sin of theta + u2 picked by bits: a select of loaded values would
         // be turned into masked loads, which keep the loop from vectorising.
-        const std::uint64_t m = 0 - static_cast<std::uint64_t>(d.turn);
+        const std::uint64_t m = 0 - static_cast<std::uint64_t>(d.turn);  // all ones for a turn
         const double cp = pick(m, cq, c), sp = pick(m, sq, s);
         const double a = d.u3 ? 0.0 : 1.0, bb = d.u3 ? 1.0 : 0.0;
         gxs[i] = u1 * (a * cp + bb * sp);
