@@ -198,9 +198,22 @@ void FastStepper::computeInputs(const LoopState& s, Vec2 d1, bool quantized, Ste
     if (!anySlow) return;
     for (int i = 0; i < n_; ++i) {
         if (!(code[i] & kSlow)) [[likely]] continue;
-        // Near a boundary of (8) or a step of q (or v = 0, NaN), or theta_i not
-        // in the slots looked at: the reference expressions, and the slot for next time.
+        // theta_i was not in the expected slot: find or fill its slot, then the
+        // same pass for this robot alone.
         loadTrig(i, th[i]);
+        std::memcpy(&cur_[4 * static_cast<std::size_t>(i)],
+                    &trig_[trigStart_ + static_cast<std::size_t>(i) * kBlock + static_cast<std::size_t>(slot_[i]) * kSlotSize + 1],
+                    4 * sizeof(double));
+        code_[i] = 0;
+        const std::size_t k = static_cast<std::size_t>(i);
+        const QuantArrays one{&s.ex[k],  &s.ey[k],  &out.ux[k], &out.uy[k], &cur_[4 * k], &out.vx[k], &out.vy[k],
+                              &out.u1[k], &out.u2[k], &out.gx[k], &out.gy[k], &code_[k],    &slot_[k]};
+        const bool stillSlow = quantizedPass(1, vbar_, step_, invStep_, one) != 0;
+        sat[i] = static_cast<std::uint8_t>(code[i] & 1);
+        u3[i] = static_cast<std::int8_t>((code[i] >> 1) & 1);
+        if (!stillSlow) continue;
+        // Near a boundary of (8) or a step of q (or v = 0, NaN): the reference
+        // expressions (the slot then moves with their u_i2).
         const Vec2 v{out.vx[i], out.vy[i]};
         const Input u = subcontrollerK3(subcontrollerK2(v, th[i]), step_);
         const Vec2 g = displacement(th[i], u);
