@@ -3,7 +3,7 @@
 //
 // Coordinates: one scene unit is one centimetre and the scene's y axis points
 // down, so a model point (x, y) in metres is at scene (100 x, -100 y). A
-// heading theta (counter-clockwise from +x, radians) is an item rotation of
+// heading theta (counter-clockwise from +x, radians) is a painter rotation of
 // -theta in degrees.
 //
 // Z order of scene items (overlays from other modules pick a free band):
@@ -16,6 +16,11 @@
 // Overlay items should set no ItemIsSelectable flag and accept no buttons so
 // the tools keep working; the document-mirroring items are rebuilt by
 // FormationScene::syncWithModel() and must not be deleted by others.
+// Robots, targets and edges paint from a DeviceCoordinateCache pixmap, so a
+// frame of the simulation overlay above them costs a blit per item; they call
+// update() (or prepareGeometryChange()) whenever their look changes. They are
+// never rotated items (Qt rebuilds the cache of a rotated item on every
+// paint): a RobotItem draws its body rotated by the heading.
 
 #include "formation/types.h"
 

@@ -14,6 +14,7 @@ constexpr double kHeadWidth = 5.0;
 EdgeItem::EdgeItem(int edgeIndex, int from, int to) : edgeIndex_(edgeIndex), from_(from), to_(to) {
     setFlag(ItemIsSelectable);
     setZValue(ZEdges);
+    setCacheMode(DeviceCoordinateCache);
     setAcceptHoverEvents(true);
     setToolTip(QObject::tr("<b>Edge %1 \u2192 %2</b><br>Robot %2 observes robot %1 (%1 \u2208 N<sub>%2</sub>)."
                            "<br>Click to select, Delete removes.")
@@ -22,19 +23,23 @@ EdgeItem::EdgeItem(int edgeIndex, int from, int to) : edgeIndex_(edgeIndex), fro
 }
 
 void EdgeItem::setEnds(QPointF fromScene, QPointF toScene, bool offset) {
-    prepareGeometryChange();
-    QPointF d = toScene - fromScene;
+    QPointF a = fromScene, b = fromScene;
+    const QPointF d = toScene - fromScene;
     const double len = std::hypot(d.x(), d.y());
-    if (len < 1e-9) {
-        a_ = b_ = fromScene;
-        return;
+    if (len >= 1e-9) {
+        const QPointF u = d / len;
+        const QPointF n(-u.y(), u.x());
+        const QPointF shift = offset ? n * 4.0 : QPointF();
+        const double trim = std::min(kRobotRadius + 3, len / 2 - 1);
+        a = fromScene + u * trim + shift;
+        b = toScene - u * trim + shift;
     }
-    const QPointF u = d / len;
-    const QPointF n(-u.y(), u.x());
-    const QPointF shift = offset ? n * 4.0 : QPointF();
-    const double trim = std::min(kRobotRadius + 3, len / 2 - 1);
-    a_ = fromScene + u * trim + shift;
-    b_ = toScene - u * trim + shift;
+    if (placed_ && a == a_ && b == b_) return;  // unchanged: the scene syncs every edge on each edit
+    prepareGeometryChange();
+    placed_ = true;
+    a_ = a;
+    b_ = b;
+    cached_ = false;
 }
 
 QPolygonF EdgeItem::arrowHead() const {
@@ -47,9 +52,13 @@ QPolygonF EdgeItem::arrowHead() const {
     return QPolygonF({b_, base + n * kHeadWidth, base - n * kHeadWidth});
 }
 
-QRectF EdgeItem::boundingRect() const { return shape().boundingRect().adjusted(-2, -2, 2, 2); }
+QRectF EdgeItem::boundingRect() const {
+    if (!cached_) shape();
+    return bounds_;
+}
 
 QPainterPath EdgeItem::shape() const {
+    if (cached_) return shape_;
     QPainterPath line;
     line.moveTo(a_);
     line.lineTo(b_);
@@ -60,7 +69,10 @@ QPainterPath EdgeItem::shape() const {
     QPainterPath head;
     head.addPolygon(arrowHead());
     head.closeSubpath();
-    return s.united(head);
+    shape_ = s.united(head);
+    bounds_ = shape_.boundingRect().adjusted(-2, -2, 2, 2);
+    cached_ = true;
+    return shape_;
 }
 
 void EdgeItem::paint(QPainter* p, const QStyleOptionGraphicsItem*, QWidget*) {

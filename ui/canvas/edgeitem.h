@@ -6,6 +6,7 @@
 #include "canvas/canvas.h"
 
 #include <QGraphicsItem>
+#include <QPainterPath>
 
 namespace fd::canvas {
 
@@ -27,6 +28,11 @@ private:
     QPolygonF arrowHead() const;
     int edgeIndex_, from_, to_;
     QPointF a_, b_;  ///< shaft start (near j) and arrow tip (near i)
+    bool placed_ = false;
+    // shape() and boundingRect() of the current ends, computed on first use.
+    mutable QPainterPath shape_;
+    mutable QRectF bounds_;
+    mutable bool cached_ = false;
 };
 
 } // namespace fd::canvas

@@ -125,7 +125,13 @@ void FormationScene::selectAllRobots() {
 
 QRectF FormationScene::designRect() const {
     QRectF r;
-    for (RobotItem* i : robots_) r = r.united(i->sceneBoundingRect());
+    const auto& robots = doc_->scenario().robots;
+    for (std::size_t k = 0; k < robots_.size(); ++k) {
+        // The bounds of the body rotated by the heading, as fit-to-view always used.
+        const double theta = k < robots.size() ? robots[k].theta : 0.0;
+        r = r.united(QTransform().translate(robots_[k]->x(), robots_[k]->y()).rotate(-radToDeg(theta))
+                         .mapRect(robots_[k]->boundingRect()));
+    }
     for (TargetItem* t : targets_) r = r.united(t->mapRectToScene(QRectF(-14, -14, 28, 28)));
     return r;
 }

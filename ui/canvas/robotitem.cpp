@@ -3,6 +3,8 @@
 #include <QPainter>
 #include <QStyleOptionGraphicsItem>
 
+#include <cmath>
+
 namespace fd::canvas {
 
 namespace {
@@ -12,7 +14,7 @@ const QColor kOutline(0x1d, 0x26, 0x33);
 const QColor kSelection(0xff, 0x6a, 0x00);
 
 // Body in local coordinates: nose at +x (the heading), length 26, width 16.
-QPainterPath bodyPath() {
+QPainterPath makeBodyPath() {
     QPainterPath p;
     p.moveTo(14, 0);
     p.lineTo(6, -8);
@@ -22,6 +24,11 @@ QPainterPath bodyPath() {
     p.quadTo(-14, 8, -11, 8);
     p.lineTo(6, 8);
     p.closeSubpath();
+    return p;
+}
+
+const QPainterPath& bodyPath() {
+    static const QPainterPath p = makeBodyPath();
     return p;
 }
 } // namespace
@@ -54,17 +61,24 @@ void RotateHandle::paint(QPainter* p, const QStyleOptionGraphicsItem*, QWidget*)
 RobotItem::RobotItem(int index) : index_(index), handle_(new RotateHandle(this)) {
     setFlag(ItemIsSelectable);
     setZValue(ZRobots);
+    // The item is never rotated (the heading is drawn rotated): Qt rebuilds the
+    // pixmap cache of a rotated item on every paint.
+    setCacheMode(DeviceCoordinateCache);
     setAcceptHoverEvents(true);
     setCursor(Qt::SizeAllCursor);
     updateToolTip();
 }
 
 void RobotItem::setPose(double x, double y, double theta) {
+    // The scene syncs every robot on each edit: the unchanged ones cost nothing.
+    if (x == x_ && y == y_ && theta == theta_ && pos() == toScene(x, y)) return;
     x_ = x;
     y_ = y;
     theta_ = theta;
     setPos(toScene(x, y));
-    setRotation(-radToDeg(theta));
+    // The handle sits on the heading ray, its own x axis along the heading.
+    handle_->setPos(RotateHandle::kDistance * std::cos(theta), -RotateHandle::kDistance * std::sin(theta));
+    handle_->setRotation(-radToDeg(theta));
     updateToolTip();
     update();
 }
@@ -111,10 +125,12 @@ void RobotItem::paint(QPainter* p, const QStyleOptionGraphicsItem* option, QWidg
         p->setBrush(highlighted_ ? QColor(0x3c, 0xb3, 0x71, 110) : QColor(0xff, 0x6a, 0x00, 90));
         p->drawEllipse(QPointF(0, 0), 17, 17);
     }
+    p->save();
+    p->rotate(-radToDeg(theta_));  // nose along the heading
     // Four legs (short strokes at the corners).
+    static const QLineF legs[4] = {{-9, -8, -6, -12}, {-9, 8, -6, 12}, {4, -8, 7, -12}, {4, 8, 7, 12}};
     p->setPen(QPen(kOutline, 2.2, Qt::SolidLine, Qt::RoundCap));
-    for (double lx : {-9.0, 4.0})
-        for (double ly : {-1.0, 1.0}) p->drawLine(QPointF(lx, ly * 8), QPointF(lx + 3, ly * 12));
+    p->drawLines(legs, 4);  // one stroke for the four
     p->setPen(QPen(kOutline, lod < 0.4 ? 0 : 1.2));
     p->setBrush(fill);
     p->drawPath(bodyPath());
@@ -126,10 +142,10 @@ void RobotItem::paint(QPainter* p, const QStyleOptionGraphicsItem* option, QWidg
         p->setBrush(Qt::NoBrush);
         p->drawEllipse(QPointF(0, 0), 15.5, 15.5);
     }
+    p->restore();
     if (lod > 0.25) {
         // The number stays upright whatever the heading.
         p->save();
-        p->rotate(-rotation());
         QFont f = p->font();
         f.setPixelSize(10);
         f.setBold(true);

@@ -11,6 +11,7 @@ const QColor kGhost(0x55, 0x62, 0x75);
 
 TargetItem::TargetItem(int index) : index_(index) {
     setZValue(ZTargets);
+    setCacheMode(DeviceCoordinateCache);
     setIndex(index);
 }
 
@@ -23,6 +24,8 @@ void TargetItem::setIndex(int index) {
 }
 
 void TargetItem::setPlacement(QPointF ghostScene, QPointF robotScene, formation::Vec2 offset) {
+    if (ghostScene == pos() && robotScene - ghostScene == robotLocal_ && offset.x == offset_.x && offset.y == offset_.y)
+        return;  // unchanged (the scene syncs every target on each edit)
     prepareGeometryChange();
     setPos(ghostScene);
     robotLocal_ = robotScene - ghostScene;
