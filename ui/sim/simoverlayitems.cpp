@@ -61,6 +61,7 @@ OverlayRoot::OverlayRoot() {
 
 SimPathItem::SimPathItem(QGraphicsItem* parent) : QGraphicsPathItem(parent) {
     setUp(this, 1);
+    setCacheMode(DeviceCoordinateCache);  // fixed for a result: a blit per frame
     QPen pen(QColor(220, 20, 20, 200), 4.0);
     pen.setCosmetic(true);
     pen.setCapStyle(Qt::RoundCap);
@@ -86,6 +87,7 @@ void SimTrailsItem::setResult(const SimResultPtr& r) {
     bounds_ = r ? trajectoryBounds(*r) : QRectF();
     paths_.clear();
     built_ = -1;
+    cachedT_ = -1;
     setTime(0);
 }
 
@@ -105,16 +107,63 @@ void SimTrailsItem::setTime(int t) {
     update();
 }
 
-void SimTrailsItem::paint(QPainter* p, const QStyleOptionGraphicsItem*, QWidget*) {
-    const bool many = paths_.size() > 100;
+namespace {
+bool manyTrails(int n) { return n > 100; }
+} // namespace
+
+/// The trails from step `from` to `to` (from = 0: the whole paths).
+void SimTrailsItem::drawPaths(QPainter* p, int from, int to) const {
+    const bool many = manyTrails(paths_.size());
     p->setRenderHint(QPainter::Antialiasing, !many);
     QPen pen(kFollower.lighter(130), many ? 0.0 : 1.3);  // width 0: 1-pixel cosmetic fast path
     pen.setCosmetic(true);
+    const formation::History& h = *r_->history;
+    QPolygonF line;
     for (int i = 0; i < paths_.size(); ++i) {
         pen.setColor(i == 0 ? kLeader : QColor(kFollower.red(), kFollower.green(), kFollower.blue(), 170));
         p->setPen(pen);
-        p->drawPath(paths_[i]);
+        if (from == 0) {
+            p->drawPath(paths_[i]);
+            continue;
+        }
+        line.resize(to - from + 1);
+        for (int k = from; k <= to; ++k) line[k - from] = toScene(h.position(k, i));
+        p->drawPolyline(line);
     }
+}
+
+bool SimTrailsItem::paintCached(QPainter* p, QWidget* widget) {
+    // Only for a view's viewport (not scene->render() exports) and 1-pixel lines.
+    if (!widget || !manyTrails(paths_.size()) || !r_ || !r_->history || built_ < 0) return false;
+    const qreal dpr = widget->devicePixelRatioF();
+    const QSize size = widget->size() * dpr;
+    if (size.isEmpty()) return false;
+    const QTransform xf = p->worldTransform();
+    if (cachedT_ < 0 || cachedT_ > built_ || widget != cacheWidget_ || xf != cacheTransform_ ||
+        cache_.size() != size) {
+        cache_ = QImage(size, QImage::Format_ARGB32_Premultiplied);
+        cache_.setDevicePixelRatio(dpr);
+        cacheWidget_ = widget;
+        cacheTransform_ = xf;
+        cachedT_ = -1;
+    }
+    if (cachedT_ != built_) {
+        if (cachedT_ < 0) cache_.fill(Qt::transparent);
+        QPainter cp(&cache_);
+        cp.setTransform(xf);
+        drawPaths(&cp, cachedT_ < 0 ? 0 : cachedT_, built_);
+        cachedT_ = built_;
+    }
+    p->save();
+    p->resetTransform();
+    p->drawImage(QPointF(0, 0), cache_);
+    p->restore();
+    return true;
+}
+
+void SimTrailsItem::paint(QPainter* p, const QStyleOptionGraphicsItem*, QWidget* widget) {
+    if (paths_.isEmpty() || paintCached(p, widget)) return;
+    drawPaths(p, 0, built_);
 }
 
 SimRobotsItem::SimRobotsItem(Mode mode, QGraphicsItem* parent) : QGraphicsItem(parent), mode_(mode) {

@@ -5,6 +5,7 @@
 #include "sim/simresult.h"
 
 #include <QGraphicsPathItem>
+#include <QImage>
 #include <QVector>
 
 namespace fd {
@@ -25,7 +26,10 @@ public:
 };
 
 /// Trails of the past trajectory x_i(0..t), one QPainterPath per robot,
-/// extended when t grows and rebuilt only when t goes back.
+/// extended when t grows and rebuilt only when t goes back. With many robots
+/// (1-pixel lines) a view paints them from an image of its viewport that only
+/// gets the new segments when t grows; a new view transform, size or result
+/// redraws it whole.
 class SimTrailsItem : public QGraphicsItem {
 public:
     explicit SimTrailsItem(QGraphicsItem* parent);
@@ -35,10 +39,18 @@ public:
     void paint(QPainter* p, const QStyleOptionGraphicsItem*, QWidget*) override;
 
 private:
+    void drawPaths(QPainter* p, int from, int to) const;
+    bool paintCached(QPainter* p, QWidget* widget);
+
     SimResultPtr r_;
     QVector<QPainterPath> paths_;
     int built_ = -1;
     QRectF bounds_;
+    // Viewport image of the trails up to cachedT_, drawn with cacheTransform_.
+    QImage cache_;
+    QTransform cacheTransform_;
+    const QWidget* cacheWidget_ = nullptr;
+    int cachedT_ = -1;
 };
 
 /// Robots at one or more times: bodies with headings (Robots, Snapshots) or
