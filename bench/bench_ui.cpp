@@ -3,13 +3,14 @@
 // 1280 x 800 on the offscreen platform, for `formation-cli generate --robots N
 // --seed 42 --degree 2` scenarios.
 //
-// BM_PlayFrame/N: one frame of Play: the time cursor advances one step the way
-// the play timer does (SimulationModel::step), everything that listens runs
-// (overlay items, plot cursors and queued replots, toolbar), and the window's
-// dirty region is painted synchronously. Counters: ms/frame, frames/s, and
-// paints/frame (viewport paint events per frame, must be 1). The frame time
-// depends on t (trails grow), so the loop plays 0..N over and over (the
-// rewind to t = 0 is not timed).
+// BM_PlayFrame/N/T0: one frame of Play from t = T0 on: the time cursor
+// advances one step the way the play timer does (SimulationModel::step),
+// everything that listens runs (overlay items, plot cursors and queued
+// replots, toolbar), and the window's dirty region is painted synchronously.
+// Counters: ms/frame, frames/s, and paints/frame (viewport paint events per
+// frame, must be 1). The frame time grows with t (longer trails): T0 = 0 is
+// the start of a run, T0 = 900 its end (N = 1000); at t = N the loop goes
+// back to T0 untimed.
 //
 // BM_DragRobot/N: one mouse move of a drag with the select tool on a robot
 // (Shift: no snapping, so every move changes the design): undo command
@@ -32,6 +33,7 @@
 #include "sim/simulationmodel.h"
 
 #include <QApplication>
+#include <qcustomplot.h>
 #include <QElapsedTimer>
 #include <QMouseEvent>
 #include <QStyleFactory>
@@ -89,15 +91,18 @@ struct Designer {
 
 void BM_PlayFrame(benchmark::State& st) {
     Designer d(static_cast<int>(st.range(0)));
-    if (!d.settle(0)) return st.SkipWithError("the simulation did not finish");
+    const int t0 = static_cast<int>(st.range(1));
+    if (!d.settle(t0)) return st.SkipWithError("the simulation did not finish");
     fd::SimulationModel* m = d.model();
     d.flush();
     const long long paints0 = d.counter.paints;
-    long long frames = 0;
+    long long frames = 0, replots = 0;
+    for (QCustomPlot* plot : d.window->findChildren<QCustomPlot*>())
+        QObject::connect(plot, &QCustomPlot::beforeReplot, plot, [&replots] { ++replots; });
     for (auto _ : st) {
         if (m->time() >= m->steps()) {
             st.PauseTiming();
-            m->reset();
+            m->setTime(t0);
             d.flush();
             ++frames;  // the rewind paints once too
             st.ResumeTiming();
@@ -107,6 +112,7 @@ void BM_PlayFrame(benchmark::State& st) {
         ++frames;
     }
     st.counters["paints/frame"] = double(d.counter.paints - paints0) / std::max(1LL, frames);
+    st.counters["replots/frame"] = double(replots) / std::max(1LL, frames);  // full plot redraws
     st.counters["frames/s"] = benchmark::Counter(double(st.iterations()), benchmark::Counter::kIsRate);
     st.counters["ms/frame"] =
         benchmark::Counter(double(st.iterations()) * 1e-3, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
@@ -154,7 +160,9 @@ void BM_DragRobot(benchmark::State& st) {
 
 } // namespace
 
-BENCHMARK(BM_PlayFrame)->Arg(5)->Arg(200)->Arg(500)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_PlayFrame)
+    ->Args({5, 0})->Args({200, 0})->Args({500, 0})->Args({200, 900})->Args({500, 900})
+    ->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_DragRobot)->Arg(200)->Arg(500)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 int main(int argc, char** argv) {
