@@ -19,6 +19,10 @@
 // ms/move (mean), max_ms (the slowest move: a stutter), results (simulation
 // results that arrived and were shown during the drag).
 //
+// BM_ShowResult/N: what the UI thread does when the worker delivers a result
+// (e.g. when the user pauses during a drag): the overlay, plots, Checks dock
+// and toolbar take the new result, then the repaint. Counter: ms/result.
+//
 // Times: wall ("Time") and the UI thread's CPU ("CPU"); the worker threads
 // are not in CPU. Run: QT_QPA_PLATFORM=offscreen (set here when unset)
 //   build/bench/bench_ui --benchmark_repetitions=3
@@ -158,12 +162,26 @@ void BM_DragRobot(benchmark::State& st) {
     d.settle(0);  // let the worker finish before the window goes
 }
 
+void BM_ShowResult(benchmark::State& st) {
+    Designer d(static_cast<int>(st.range(0)));
+    if (!d.settle(0)) return st.SkipWithError("the simulation did not finish");
+    const fd::SimResultPtr result = d.model()->result();
+    d.flush();
+    for (auto _ : st) {
+        emit d.model()->worker()->resultReady(result);  // as the worker delivers it
+        d.flush();
+    }
+    st.counters["ms/result"] =
+        benchmark::Counter(double(st.iterations()) * 1e-3, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
 } // namespace
 
 BENCHMARK(BM_PlayFrame)
     ->Args({5, 0})->Args({200, 0})->Args({500, 0})->Args({200, 900})->Args({500, 900})
     ->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_DragRobot)->Arg(200)->Arg(500)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_ShowResult)->Arg(200)->Arg(500)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 int main(int argc, char** argv) {
     if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");

@@ -77,6 +77,7 @@ SimPlot::SimPlot(Kind kind, QWidget* parent) : QCustomPlot(parent), kind_(kind) 
     // a new t redraws that layer only, not the (possibly long) graphs.
     addLayer(QStringLiteral("cursor"), layer(QStringLiteral("main")), limAbove);
     layer(QStringLiteral("cursor"))->setMode(QCPLayer::lmBuffered);
+    connect(this, &QCustomPlot::afterReplot, this, [this] { fullReplotDue_ = false; });
     rebuild();
 }
 
@@ -108,7 +109,13 @@ void SimPlot::setTime(int t) {
         c->point1->setCoords(t, 0);
         c->point2->setCoords(t, 1);
     }
-    layer(QStringLiteral("cursor"))->replot();  // a full replot when the buffers are not yet valid
+    // The queued full replot of new graphs draws the cursor too.
+    if (!fullReplotDue_) layer(QStringLiteral("cursor"))->replot();
+}
+
+void SimPlot::showEvent(QShowEvent* e) {
+    QCustomPlot::showEvent(e);
+    if (fullReplotDue_) replot(rpQueuedReplot);
 }
 
 QCPGraph* SimPlot::addLine(QCPAxisRect* rect, const QString& name, const QVector<double>& t,
@@ -155,6 +162,9 @@ void SimPlot::rebuild() {
     const formation::Report* rep = result_ && result_->hasReport ? &result_->report : nullptr;
     auto rect0 = rects_.front();
     auto yAxis0 = rect0->axis(QCPAxis::atLeft);
+    // Long runs: lines as segments without join geometry (a third of the
+    // replot time at N = 1000, where the step plots are dense anyway).
+    setPlottingHint(QCP::phFastPolylines, hs.steps() > 300);
 
     switch (kind_) {
     case Kind::Inputs: {
@@ -258,7 +268,9 @@ void SimPlot::rebuild() {
         rect->axis(QCPAxis::atBottom)->setRange(0, n);
         addCursor(rect);
     }
-    replot(rpQueuedReplot);
+    // Hidden plots (other tabs) replot when shown, not for every result.
+    fullReplotDue_ = true;
+    if (isVisible()) replot(rpQueuedReplot);
 }
 
 void SimPlot::resetRange() { rebuild(); }

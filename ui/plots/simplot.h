@@ -40,6 +40,7 @@ protected:
     void mousePressEvent(QMouseEvent* e) override;
     void mouseReleaseEvent(QMouseEvent* e) override;
     void mouseDoubleClickEvent(QMouseEvent* e) override;
+    void showEvent(QShowEvent* e) override;
 
 private:
     void rebuild();
@@ -53,6 +54,7 @@ private:
     int robot_ = 1;
     int t_ = 0;
     QPoint pressPos_;
+    bool fullReplotDue_ = false;  ///< graphs changed: one full replot is queued or waits for show
     QList<QCPItemStraightLine*> cursors_;
     QList<QCPAxisRect*> rects_;
     QCPTextElement* heading_ = nullptr;
