@@ -17,7 +17,8 @@
 // merge, Document::changed, scene sync, the recompute request to the worker,
 // whatever results the worker delivers meanwhile, and the repaint. Counters:
 // ms/move (mean), max_ms (the slowest move: a stutter), results (simulation
-// results that arrived and were shown during the drag).
+// results that arrived and were shown during the drag), busy (fraction of
+// moves after which the worker was still computing: the move did not wait).
 //
 // BM_ShowResult/N: what the UI thread does when the worker delivers a result
 // (e.g. when the user pauses during a drag): the overlay, plots, Checks dock
@@ -140,7 +141,7 @@ void BM_DragRobot(benchmark::State& st) {
     QObject::connect(d.model(), &fd::SimulationModel::resultChanged, d.model(), [&results] { ++results; });
     const std::uint64_t gen0 = d.model()->worker()->generation();
     double worst = 0;
-    long long k = 0;
+    long long k = 0, busy = 0;
     QElapsedTimer clock;
     for (auto _ : st) {
         clock.start();
@@ -150,11 +151,13 @@ void BM_DragRobot(benchmark::State& st) {
         send(QEvent::MouseMove, at + QPoint(4, 0), Qt::NoButton, Qt::LeftButton);
         d.flush();
         worst = std::max(worst, clock.nsecsElapsed() * 1e-6);
+        busy += d.model()->worker()->isBusy();
     }
     send(QEvent::MouseButtonRelease, start, Qt::LeftButton, Qt::NoButton);
     const std::uint64_t requests = d.model()->worker()->generation() - gen0;
     st.counters["max_ms"] = worst;
     st.counters["results"] = results;
+    st.counters["busy"] = double(busy) / std::max<long long>(1, st.iterations());
     st.counters["requests/move"] = double(requests) / std::max<long long>(1, st.iterations());
     st.counters["undo_steps"] = d.window->document()->undoStack()->count();
     st.counters["ms/move"] =
