@@ -83,7 +83,8 @@ constexpr int kRowOf[8] = {0, 1, 2, 3, 7, 4, 5, 6};
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
 #define FD_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
 #define FD_IVDEP _Pragma("GCC ivdep")
-#define FD_SCALAR __attribute__((optimize("no-tree-vectorize")))
+// FD_SCALAR: not vectorised (it would need gathers), but an AVX2 copy for its 32-byte moves.
+#define FD_SCALAR __attribute__((target_clones("avx2", "default"), optimize("no-tree-vectorize")))
 #else
 #define FD_VECTOR_CLONES
 #define FD_IVDEP
