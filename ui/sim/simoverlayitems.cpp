@@ -154,9 +154,12 @@ bool SimTrailsItem::paintCached(QPainter* p, QWidget* widget) {
         drawPaths(&cp, cachedT_ < 0 ? 0 : cachedT_, built_);
         cachedT_ = built_;
     }
+    // Only the part of the viewport the trajectories can cover.
+    const QRect area = xf.mapRect(bounds_).toAlignedRect().adjusted(-2, -2, 2, 2) & QRect(QPoint(), widget->size());
     p->save();
     p->resetTransform();
-    p->drawImage(QPointF(0, 0), cache_);
+    if (!area.isEmpty())
+        p->drawImage(QRectF(area), cache_, QRectF(QPointF(area.topLeft()) * dpr, QSizeF(area.size()) * dpr));
     p->restore();
     return true;
 }
@@ -211,15 +214,16 @@ void SimRobotsItem::paint(QPainter* p, const QStyleOptionGraphicsItem* o, QWidge
         p->setPen(pen);
         const QPolygonF& body = bodyPolygon();
         QPolygonF poly(body.size());
+        QColor leaderFill = kLeader, followerFill = kFollower;
+        leaderFill.setAlpha(snapshot ? 70 : 235);
+        followerFill.setAlpha(snapshot ? 70 : 235);
         for (int i = 0; i < n; ++i) {
-            QColor fill = i == 0 ? kLeader : kFollower;
-            fill.setAlpha(snapshot ? 70 : 235);
             const QPointF at = toScene(h.position(t, i));
             // Rotate the body by -theta (scene y points down) without a painter transform.
             const double c = std::cos(h.theta(t, i)), s = std::sin(h.theta(t, i));
             for (int k = 0; k < body.size(); ++k)
                 poly[k] = QPointF(at.x() + c * body[k].x() + s * body[k].y(), at.y() - s * body[k].x() + c * body[k].y());
-            p->setBrush(fill);
+            if (i <= 1) p->setBrush(i == 0 ? leaderFill : followerFill);  // one brush change per item
             p->drawPolygon(poly);
             if (!snapshot && n <= 60 && lod > 0.6) {
                 p->setPen(Qt::white);
