@@ -38,10 +38,14 @@ QPointF SimOverlay::robotScenePos(int i) const {
 
 void SimOverlay::onResult(const SimResultPtr& r) {
     desiredPath_->setResult(r);
-    trailsItem_->setResult(r);
-    snapshotItem_->setResult(r);
-    twinItem_->setResult(r);
-    robotsItem_->setResult(r);
+    // One pass over the history for the bounds of all items (n x N states).
+    const bool states = r && r->history && r->history->robotCount() > 0;
+    const QRectF trajectory = states ? trajectoryBounds(*r, 0.0) : QRectF();
+    const QRectF* bounds = states ? &trajectory : nullptr;
+    trailsItem_->setResult(r, bounds);
+    snapshotItem_->setResult(r, bounds);
+    twinItem_->setResult(r, bounds);
+    robotsItem_->setResult(r, bounds);
     marks_->setResult(r);
     setHighlightedRobots(highlighted_);
     onTime(model_->time());

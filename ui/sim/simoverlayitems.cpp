@@ -81,10 +81,10 @@ void SimPathItem::setResult(const SimResultPtr& r) {
 
 SimTrailsItem::SimTrailsItem(QGraphicsItem* parent) : QGraphicsItem(parent) { setUp(this, 2); }
 
-void SimTrailsItem::setResult(const SimResultPtr& r) {
+void SimTrailsItem::setResult(const SimResultPtr& r, const QRectF* trajectory) {
     prepareGeometryChange();
     r_ = r;
-    bounds_ = r ? trajectoryBounds(*r) : QRectF();
+    bounds_ = r && trajectory ? trajectory->adjusted(-20, -20, 20, 20) : QRectF();  // trajectoryBounds(*r)
     paths_.clear();
     built_ = -1;
     cachedT_ = -1;
@@ -173,10 +173,10 @@ SimRobotsItem::SimRobotsItem(Mode mode, QGraphicsItem* parent) : QGraphicsItem(p
     setUp(this, mode == Mode::Robots ? 10 : mode == Mode::Twin ? 6 : 4);
 }
 
-void SimRobotsItem::setResult(const SimResultPtr& r) {
+void SimRobotsItem::setResult(const SimResultPtr& r, const QRectF* trajectory) {
     prepareGeometryChange();
     r_ = r;
-    bounds_ = r ? trajectoryBounds(*r, 30.0) : QRectF();
+    bounds_ = r && trajectory ? trajectory->adjusted(-30, -30, 30, 30) : QRectF();  // trajectoryBounds(*r, 30)
     update();
 }
 

@@ -33,7 +33,8 @@ public:
 class SimTrailsItem : public QGraphicsItem {
 public:
     explicit SimTrailsItem(QGraphicsItem* parent);
-    void setResult(const SimResultPtr& r);
+    /// `trajectory`: trajectoryBounds(*r, 0), null without a history (computed once per result).
+    void setResult(const SimResultPtr& r, const QRectF* trajectory);
     void setTime(int t);
     QRectF boundingRect() const override { return bounds_; }
     void paint(QPainter* p, const QStyleOptionGraphicsItem*, QWidget*) override;
@@ -59,7 +60,7 @@ class SimRobotsItem : public QGraphicsItem {
 public:
     enum class Mode { Robots, Snapshots, Twin };
     SimRobotsItem(Mode mode, QGraphicsItem* parent);
-    void setResult(const SimResultPtr& r);
+    void setResult(const SimResultPtr& r, const QRectF* trajectory);  ///< as SimTrailsItem
     void setTimes(const QVector<int>& times);
     const QVector<int>& times() const { return times_; }
     QRectF boundingRect() const override { return bounds_; }
