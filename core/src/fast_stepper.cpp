@@ -68,22 +68,18 @@ FastStepper::FastStepper(const Scenario& sc) {
 }
 
 void FastStepper::loadTrig(int i, double theta) {
-    double* robot = &trig_[trigStart_ + static_cast<std::size_t>(i) * kBlock];
-    const auto k = static_cast<int>(slot_[i]);  // where theta was expected
-    int j = k;
-    for (int m = 0; m < 8 && !(robot[j * kSlotSize] == theta); ++m) j = (j + 1) & 7;
-    if (!(robot[j * kSlotSize] == theta)) {
-        // A new value: exactly the angles displacement() of (1) evaluates,
-        // theta + u2 with u2 in {0, pi/4}.
-        j = k;
-        double* t = robot + j * kSlotSize;
-        t[0] = theta;
-        t[1] = std::cos(theta + 0.0);
-        t[2] = std::sin(theta + 0.0);
-        t[3] = std::cos(theta + kPi / 4.0);
-        t[4] = std::sin(theta + kPi / 4.0);
-    }
-    slot_[i] = j;
+    // The expected slot (slot_[i]) did not hold theta: a new value (the first
+    // steps, or one ulp off after a wrap) or a state this stepper has not
+    // stepped. Fill that slot; searching the other seven would read seven more
+    // cache lines and rarely find it. Exactly the angles displacement() of (1)
+    // evaluates: theta + u2 with u2 in {0, pi/4}.
+    double* t = &trig_[trigStart_ + static_cast<std::size_t>(i) * kBlock + static_cast<std::size_t>(slot_[i]) * kSlotSize];
+    if (t[0] == theta) return;
+    t[0] = theta;
+    t[1] = std::cos(theta + 0.0);
+    t[2] = std::sin(theta + 0.0);
+    t[3] = std::cos(theta + kPi / 4.0);
+    t[4] = std::sin(theta + kPi / 4.0);
 }
 
 void FastStepper::desiredVelocity(const LoopState& s, Vec2 d1, StepInputs& out) {

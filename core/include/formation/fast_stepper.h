@@ -41,8 +41,7 @@ public:
 private:
     void desiredVelocity(const LoopState& s, Vec2 d1, StepInputs& out);
     void addAvoidance(const LoopState& s, StepInputs& out);
-    /// Points slot_[i] at theta's slot of robot i (found from slot_[i] on, or
-    /// filled there with its cos/sin).
+    /// Makes slot slot_[i] of robot i hold theta and its cos/sin.
     void loadTrig(int i, double theta);
 
     int n_ = 0;
