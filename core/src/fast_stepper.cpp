@@ -182,7 +182,7 @@ void FastStepper::computeInputs(const LoopState& s, Vec2 d1, bool quantized, Ste
     }
     const double* th = s.theta.data();
     // cur_ keeps the cos/sin of key_: only robots whose heading changed fetch them.
-    if (n_ <= kFewRobots || markStale(n_, th, key_.data(), code_.data()) != 0)
+    if (markStale(n_, th, key_.data(), code_.data()) != 0)
         fetchTrig(n_, th, trig_.data() + trigStart_, slot_.data(), cur_.data(), key_.data(), code_.data(),
                   list_.data());
     const QuantArrays q{s.ex.data(),   s.ey.data(),   out.ux.data(), out.uy.data(), cur_.data(),   out.vx.data(),

@@ -107,14 +107,9 @@ FD_SCALAR void fetchTrig(int n, const double* __restrict theta, const double* __
                          const std::int64_t* __restrict slots, double* __restrict cur, double* __restrict key,
                          std::int64_t* __restrict code, std::int32_t* __restrict list) {
     int m = 0;
-    if (n <= kFewRobots) {  // all of them: cheaper than marking and listing a few robots
-        for (int i = 0; i < n; ++i) list[i] = i;
-        m = n;
-    } else {
-        for (int i = 0; i < n; ++i) {  // the robots whose heading changed, without a branch
-            list[m] = i;
-            m += code[i] != 0;
-        }
+    for (int i = 0; i < n; ++i) {  // the robots whose heading changed, without a branch
+        list[m] = i;
+        m += code[i] != 0;
     }
     constexpr int kAhead = 8;  // the blocks are not in cache at large n: ask for them early
     for (int k = 0; k < m; ++k) {

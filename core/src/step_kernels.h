@@ -33,15 +33,12 @@ struct QuantArrays {
     std::int64_t* slot;                       // in: slot of theta_i(t); out: of theta_i(t+1)
 };
 
-/// Teams up to this size fetch every robot's trig values each step (no markStale).
-constexpr int kFewRobots = 32;
-
 /// code[i] = kSlow where key[i] != theta[i] (cur holds the cos/sin of key),
 /// else 0; returns how many.
 std::int64_t markStale(int n, const double* theta, const double* key, std::int64_t* code);
 
 /// For the robots marked by markStale (theta_i changed: a turn, or another
-/// state; every robot when n <= kFewRobots): cur[4i..4i+3] = cos/sin from slot slots[i] of robot i's trig block
+/// state): cur[4i..4i+3] = cos/sin from slot slots[i] of robot i's trig block
 /// and key[i] = theta_i, or code[i] stays kSlow when that slot does not hold
 /// theta_i (loadTrig() will fill it). list: scratch of n entries.
 void fetchTrig(int n, const double* theta, const double* trig, const std::int64_t* slots, double* cur, double* key,
