@@ -64,8 +64,6 @@ FastStepper::FastStepper(const Scenario& sc) {
     slot_.assign(m, 0);
     code_.assign(m, 0);
     cur_.assign(4 * m, 0.0);
-    key_.assign(m, std::nan(""));
-    list_.assign(m, 0);
     close_.reserve(64);
 }
 
@@ -181,10 +179,7 @@ void FastStepper::computeInputs(const LoopState& s, Vec2 d1, bool quantized, Ste
         return;
     }
     const double* th = s.theta.data();
-    // cur_ keeps the cos/sin of key_: only robots whose heading changed fetch them.
-    if (markStale(n_, th, key_.data(), code_.data()) != 0)
-        fetchTrig(n_, th, trig_.data() + trigStart_, slot_.data(), cur_.data(), key_.data(), code_.data(),
-                  list_.data());
+    fetchTrig(n_, th, trig_.data() + trigStart_, slot_.data(), cur_.data(), code_.data());
     const QuantArrays q{s.ex.data(),   s.ey.data(),   out.ux.data(), out.uy.data(), cur_.data(),   out.vx.data(),
                         out.vy.data(), out.u1.data(), out.u2.data(), out.gx.data(), out.gy.data(), code_.data(),
                         slot_.data()};
@@ -206,7 +201,6 @@ void FastStepper::computeInputs(const LoopState& s, Vec2 d1, bool quantized, Ste
                     &trig_[trigStart_ + static_cast<std::size_t>(i) * kBlock + static_cast<std::size_t>(slot_[i]) * kSlotSize + 1],
                     4 * sizeof(double));
         code_[i] = 0;
-        key_[i] = th[i];
         const std::size_t k = static_cast<std::size_t>(i);
         const QuantArrays one{&s.ex[k],  &s.ey[k],  &out.ux[k], &out.uy[k], &cur_[4 * k], &out.vx[k], &out.vy[k],
                               &out.u1[k], &out.u2[k], &out.gx[k], &out.gy[k], &code_[k],    &slot_[k]};

@@ -91,39 +91,24 @@ constexpr int kRowOf[8] = {0, 1, 2, 3, 7, 4, 5, 6};
 #define FD_SCALAR
 #endif
 
-FD_VECTOR_CLONES std::int64_t markStale(int n, const double* __restrict theta, const double* __restrict key,
-                                        std::int64_t* __restrict code) {
-    std::int64_t stale = 0;
-    FD_IVDEP
-    for (int i = 0; i < n; ++i) {
-        const std::int64_t s = !(key[i] == theta[i]);
-        code[i] = s ? kSlow : 0;
-        stale += s;
-    }
-    return stale;
-}
-
+/// Copies the cos/sin of theta_i (4 doubles) from robot i's trig block to
+/// cur[4i..4i+3], from slot slots[i] (the slot of theta_i(t-1), plus one
+/// after a turn). Sets code[i] = kSlow when that slot does not hold theta_i
+/// (loadTrig() will find or fill it). Scalar and branch-free (as a vector
+/// loop it would need gathers).
 FD_SCALAR void fetchTrig(int n, const double* __restrict theta, const double* __restrict trig,
-                         const std::int64_t* __restrict slots, double* __restrict cur, double* __restrict key,
-                         std::int64_t* __restrict code, std::int32_t* __restrict list) {
-    int m = 0;
-    for (int i = 0; i < n; ++i) {  // the robots whose heading changed, without a branch
-        list[m] = i;
-        m += code[i] != 0;
-    }
-    constexpr int kAhead = 8;  // the blocks are not in cache at large n: ask for them early
-    for (int k = 0; k < m; ++k) {
-        if (k + kAhead < m) {
-            const std::int32_t a = list[k + kAhead];
-            __builtin_prefetch(trig + static_cast<std::ptrdiff_t>(a) * kBlock + kSlotSize * slots[a]);
+                         const std::int64_t* __restrict slots, double* __restrict cur, std::int64_t* __restrict code) {
+    constexpr int kAhead = 16;  // the blocks are not in cache at large n: ask for them early
+    for (int i = 0; i < n; ++i) {
+        if (i + kAhead < n) {
+            const double* ahead = trig + static_cast<std::ptrdiff_t>(i + kAhead) * kBlock;
+            __builtin_prefetch(ahead + kSlotSize * slots[i + kAhead]);
         }
-        const std::int32_t i = list[k];
         const double th = theta[i];
-        const double* slot = trig + static_cast<std::ptrdiff_t>(i) * kBlock + kSlotSize * slots[i];
-        std::memcpy(cur + 4 * static_cast<std::ptrdiff_t>(i), slot + 1, 4 * sizeof(double));
-        const bool hit = slot[0] == th;
-        code[i] = hit ? 0 : kSlow;
-        key[i] = hit ? th : std::nan("");
+        const double* blk = trig + static_cast<std::ptrdiff_t>(i) * kBlock;
+        const std::int64_t k = slots[i];
+        std::memcpy(cur + 4 * static_cast<std::ptrdiff_t>(i), blk + kSlotSize * k + 1, 4 * sizeof(double));
+        code[i] = blk[kSlotSize * k] == th ? 0 : kSlow;
     }
 }
 

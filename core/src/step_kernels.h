@@ -33,16 +33,11 @@ struct QuantArrays {
     std::int64_t* slot;                       // in: slot of theta_i(t); out: of theta_i(t+1)
 };
 
-/// code[i] = kSlow where key[i] != theta[i] (cur holds the cos/sin of key),
-/// else 0; returns how many.
-std::int64_t markStale(int n, const double* theta, const double* key, std::int64_t* code);
-
-/// For the robots marked by markStale (theta_i changed: a turn, or another
-/// state): cur[4i..4i+3] = cos/sin from slot slots[i] of robot i's trig block
-/// and key[i] = theta_i, or code[i] stays kSlow when that slot does not hold
-/// theta_i (loadTrig() will fill it). list: scratch of n entries.
-void fetchTrig(int n, const double* theta, const double* trig, const std::int64_t* slots, double* cur, double* key,
-               std::int64_t* code, std::int32_t* list);
+/// Copies the cos/sin of theta_i (4 doubles) from robot i's trig block to
+/// cur[4i..4i+3], from slot slots[i]; code[i] = kSlow when that slot does not
+/// hold theta_i, else 0.
+void fetchTrig(int n, const double* theta, const double* trig, const std::int64_t* slots, double* cur,
+               std::int64_t* code);
 
 /// K_i1 (6), K_i2 (7), K_i3 (8) and g of (1) for every robot; returns
 /// nonzero when some robot needs the reference expressions (code & kSlow).

@@ -60,9 +60,7 @@ private:
     std::size_t trigStart_ = 0;
     std::vector<std::int64_t> slot_;   ///< the slot where theta_i is expected at the next step
     std::vector<std::int64_t> code_;   ///< scratch: sat, u_i3 and "slow" bits per robot
-    std::vector<double> cur_;          ///< cos/sin of key_[i] and of key_[i] + pi/4, 4 per robot
-    std::vector<double> key_;          ///< the theta_i cur_ belongs to (NaN: none)
-    std::vector<std::int32_t> list_;   ///< scratch: robots whose heading changed
+    std::vector<double> cur_;          ///< scratch: the trig values of theta_i, 4 per robot
     NeighbourGrid grid_;
     std::vector<int> close_;           ///< scratch: N'_i(x) of one robot
 };
