@@ -3,8 +3,6 @@
 #include "step_kernels.h"
 
 #include <algorithm>
-#include <bit>
-#include <cfloat>
 #include <cmath>
 #include <cstring>
 

@@ -94,8 +94,8 @@ constexpr int kRowOf[8] = {0, 1, 2, 3, 7, 4, 5, 6};
 /// Copies the cos/sin of theta_i (4 doubles) from robot i's trig block to
 /// cur[4i..4i+3], from slot slots[i] (the slot of theta_i(t-1), plus one
 /// after a turn). Sets code[i] = kSlow when that slot does not hold theta_i
-/// (loadTrig() will find or fill it). Scalar and branch-free (as a vector
-/// loop it would need gathers).
+/// (FastStepper::loadTrig() then fills it). Scalar and branch-free (as a
+/// vector loop it would need gathers).
 FD_SCALAR void fetchTrig(int n, const double* __restrict theta, const double* __restrict trig,
                          const std::int64_t* __restrict slots, double* __restrict cur, std::int64_t* __restrict code) {
     constexpr int kAhead = 16;  // the blocks are not in cache at large n: ask for them early
@@ -112,11 +112,11 @@ FD_SCALAR void fetchTrig(int n, const double* __restrict theta, const double* __
     }
 }
 
-
 /// K_i1 (6), K_i2 (7), K_i3 (8) and g(theta_i, u_i) of (1) for every robot,
 /// branch-free so that it vectorises (an AVX2 copy is picked at run time where
 /// the CPU has it; no FMA, so the arithmetic is the reference's, operation by
-/// operation). Robots it cannot decide exactly get slow[i] = 1.
+/// operation). Robots it cannot decide exactly (or whose trig values were not
+/// found) keep or get kSlow in code[i].
 FD_VECTOR_CLONES std::int64_t quantizedPass(int n, double vbar, double step, double invStep, const QuantArrays& q) {
     // Local restrict copies: the compiler may keep the pointers in registers
     // and needs no run-time overlap checks (the arrays are distinct vectors).
@@ -158,7 +158,6 @@ FD_VECTOR_CLONES std::int64_t quantizedPass(int n, double vbar, double step, dou
     return anySlow;
 }
 
-
 /// x(t+1) = x + g, wrap(theta + u2) of (1) for theta + u2 < 3 pi (the others
 /// are left for wrapAngle); xi_i1(t+1) = g - v (6); xi_i0(t+1) = g (9).
 /// Returns bit 0: some theta is left outside (-pi, pi]; bit 1: some
@@ -191,7 +190,6 @@ FD_VECTOR_CLONES std::int64_t advancePass(int n, const AdvanceArrays& a) {
     }
     return outside | (bad << 1);
 }
-
 
 /// The sums of (9), sum_j (y_j - kappa (x_i - x_j - r_ij)), or of (5),
 /// -k sum_j (x_i - x_j - r_ij), over the first two in-neighbours of every

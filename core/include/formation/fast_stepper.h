@@ -5,13 +5,13 @@
 //  - in-neighbour offsets r_ij precomputed per edge (CSR, structure of arrays);
 //  - theta_i only changes by u_i2 = pi/4 (eq. (8)), so it cycles through (about)
 //    8 values: cos/sin of theta_i and theta_i + pi/4 are kept per robot in 8
-//    slots keyed by the exact value of theta_i (bit-identical to computing them),
-//    and those of the current theta_i in flat arrays read by the step;
+//    slots keyed by the exact value of theta_i (bit-identical to computing
+//    them); the slot expected at a step is the last one plus the last u_i2;
 //  - the row of (8) found by the signs of four dot products instead of atan2,
-//    q(+-||v||_2) by a floor without libm, in one branch-free loop over the
-//    robots that vectorises; within 1e-9 of a boundary of (8) or of a step of
-//    q the reference expressions decide (so the inputs are always those
-//    sectorOfK3(wrap(atan2(v) - theta)) and q(.) give);
+//    q(+-||v||_2) by a floor without libm, in branch-free loops over the
+//    robots that vectorise (step_kernels); within 1e-9 of a boundary of (8) or
+//    of a step of q the reference expressions decide (so the inputs are always
+//    those sectorOfK3(wrap(atan2(v) - theta)) and q(.) give);
 //  - the neighbours N'_i(x) of (11) from a uniform grid (O(n) per step),
 //    summed in increasing j like the reference;
 //  - no allocation inside a step once the buffers have their size.
