@@ -7,19 +7,12 @@
 namespace fd {
 
 /// Moves desired positions p_i of the formation; one drag = one undo step.
-class MoveTargets : public Command {
+class MoveTargets : public DragCommand<QList<int>, QList<formation::Vec2>> {
 public:
     MoveTargets(Document* doc, const QList<int>& robots, const QList<formation::Vec2>& targets, int dragId);
-    void redo() override;
-    void undo() override;
-    int id() const override { return dragId_ < 0 ? -1 : static_cast<int>(MergeId::MoveTargets); }
-    bool mergeWith(const QUndoCommand* other) override;
 
 private:
-    void apply(const QList<formation::Vec2>& p);
-    QList<int> robots_;
-    QList<formation::Vec2> old_, new_;
-    int dragId_;
+    void apply(const QList<formation::Vec2>& p) override;
 };
 
 } // namespace fd
