@@ -1,4 +1,4 @@
-add_executable(formation-cli cli_main.cpp)
+add_executable(formation-cli cli_main.cpp cli_estimate.cpp)
 target_link_libraries(formation-cli PRIVATE formation_core)
 install(TARGETS formation-cli RUNTIME DESTINATION bin)
 

@@ -2,8 +2,11 @@
 //   formation-cli simulate FILE [--steps N] [--unquantized] [--csv OUT]
 //   formation-cli analyze  FILE [--steps N]
 //   formation-cli generate --robots N [--seed S] [--degree D]
+//   formation-cli estimate ... (cli_estimate.cpp)
 // Exit 0 on success, 2 with one line on stderr for any invalid input or
 // numerical fault, 1 when an output cannot be written.
+
+#include "cli_estimate.h"
 
 #include "formation/analysis.h"
 #include "formation/error.h"
@@ -27,7 +30,10 @@ using namespace formation;
 constexpr const char* kUsage =
     "usage: formation-cli simulate FILE [--steps N] [--unquantized] [--csv OUT]\n"
     "       formation-cli analyze FILE [--steps N]\n"
-    "       formation-cli generate --robots N [--seed S] [--degree D]\n";
+    "       formation-cli generate --robots N [--seed S] [--degree D]\n"
+    "       formation-cli estimate FILE --samples N [--seed S] [--spread R] [--threads K] [--shard I/K]\n"
+    "                              [--bound B] [--write-start OUT.json]\n"
+    "       formation-cli estimate --merge A.json B.json ... [--threads K] [--write-start OUT.json]\n";
 
 struct UsageError : std::runtime_error {
     using std::runtime_error::runtime_error;
@@ -172,6 +178,7 @@ int runAnalyze(const Args& a, const Scenario& sc) {
 }
 
 int run(int argc, char** argv) {
+    if (argc >= 2 && std::string(argv[1]) == "estimate") return runEstimate(argc, argv);
     Args a;
     try {
         a = parseArgs(argc, argv);

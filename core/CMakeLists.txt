@@ -3,6 +3,7 @@ find_package(Boost 1.74 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
+find_package(TBB REQUIRED)
 
 add_library(formation_core STATIC
   src/robot_model.cpp
@@ -21,11 +22,13 @@ add_library(formation_core STATIC
   src/theorem1_series.cpp
   src/report_json.cpp
   src/generate.cpp
+  src/estimate.cpp
+  src/estimate_json.cpp
 )
 target_include_directories(formation_core PUBLIC include)
 target_link_libraries(formation_core
   PUBLIC Eigen3::Eigen
-  PRIVATE Boost::boost nlohmann_json::nlohmann_json PkgConfig::MUPARSER)
+  PRIVATE Boost::boost nlohmann_json::nlohmann_json PkgConfig::MUPARSER TBB::tbb)
 set_target_properties(formation_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The hot loops (simulation step, Theorem 1 blocks) vectorise at -O3; the
 # arithmetic is the same (no fast-math, no FMA contraction in ISO mode;

@@ -83,7 +83,11 @@ void simulate(const Scenario& scenario, const SimulationOptions& options,
     requireValid(scenario, false);
     const int steps = options.steps < 0 ? scenario.steps : options.steps;
     requireHorizonWithinLimits(scenario, steps);  // also for an override of scenario.steps
-    const std::vector<Vec2> d1 = sampleLeaderVelocity(scenario.leaderVelocity, steps);
+    std::vector<Vec2> sampled;
+    if (options.leaderVelocity && options.leaderVelocity->size() != static_cast<std::size_t>(steps))
+        throw InputError("leader_velocity", "the given samples of d_1(t) do not cover the horizon");
+    if (!options.leaderVelocity) sampled = sampleLeaderVelocity(scenario.leaderVelocity, steps);
+    const std::vector<Vec2>& d1 = options.leaderVelocity ? *options.leaderVelocity : sampled;
     if (options.reference) {
         const FormationController controller(scenario);
         run(controller, scenario, options, steps, d1, observers);

@@ -36,6 +36,11 @@ struct SimulationOptions {
     /// Use the straightforward FormationController instead of FastStepper
     /// (same results; for tests and benchmarks).
     bool reference = false;
+    /// d_1(t) for t = 0..N-1 when the caller has sampled it already with
+    /// sampleLeaderVelocity(scenario.leaderVelocity, N) (it must be exactly that;
+    /// many runs of one scenario then skip evaluating the expressions); null:
+    /// sampled here.
+    const std::vector<Vec2>* leaderVelocity = nullptr;
 };
 
 /// Runs the scenario for t = 0..N. Throws InputError for an invalid scenario

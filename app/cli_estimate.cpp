@@ -1,0 +1,189 @@
+// formation-cli estimate: an estimate of E (19) from below (docs/estimate.md).
+//   formation-cli estimate FILE --samples N [--seed S] [--spread R] [--threads K]
+//                          [--shard I/K] [--bound B] [--write-start OUT.json]
+//   formation-cli estimate --merge A.json B.json ... [--threads K] [--write-start OUT.json]
+// JSON on stdout; exit 2 with one line on stderr for bad arguments or input,
+// 1 when an output cannot be written or there is no valid start to write.
+
+#include "cli_estimate.h"
+
+#include "formation/error.h"
+#include "formation/estimate.h"
+#include "formation/scenario_io.h"
+
+#include <charconv>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+namespace {
+
+using namespace formation;
+
+struct BadArgument : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+std::string oneLine(const std::string& s) { return escapeControlCharacters(s, "\\x"); }
+
+template <class T>
+T parseNumber(const std::string& flag, const std::string& text, T lo, T hi) {
+    T v{};
+    const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+    if (r.ec != std::errc() || r.ptr != text.data() + text.size() || text.empty())
+        throw BadArgument(flag + ": expected a number, got '" + text + "'");
+    if (!(v >= lo && v <= hi)) {
+        std::ostringstream range;
+        range << lo << ".." << hi;
+        throw BadArgument(flag + ": must be in " + range.str() + ", got " + text);
+    }
+    return v;
+}
+
+struct Args {
+    std::string file;
+    std::vector<std::string> merge;
+    bool merging = false;
+    EstimateOptions options;
+    bool samplesGiven = false;
+    std::optional<std::string> writeStart;
+};
+
+Args parse(int argc, char** argv) {
+    Args a;
+    for (int i = 2; i < argc; ++i) {
+        const std::string arg = argv[i];
+        auto value = [&]() -> std::string {
+            if (i + 1 >= argc) throw BadArgument(arg + " needs a value");
+            return argv[++i];
+        };
+        if (arg == "--merge") a.merging = true;
+        else if (arg == "--samples") {
+            a.options.samples = parseNumber<long long>(arg, value(), 1, kEstimateMaxSamples);
+            a.samplesGiven = true;
+        } else if (arg == "--seed") a.options.seed = parseNumber<unsigned long long>(arg, value(), 0, ~0ULL);
+        else if (arg == "--spread") a.options.spread = parseNumber<double>(arg, value(), 0.0, kEstimateMaxSpread);
+        else if (arg == "--threads") a.options.threads = parseNumber<int>(arg, value(), 1, 1024);
+        else if (arg == "--bound") a.options.bound = parseNumber<double>(arg, value(), 0.0, 1e300);
+        else if (arg == "--write-start") a.writeStart = value();
+        else if (arg == "--shard") {
+            const std::string v = value();
+            const auto slash = v.find('/');
+            if (slash == std::string::npos) throw BadArgument("--shard: expected I/K, got '" + v + "'");
+            const int k = parseNumber<int>("--shard K", v.substr(slash + 1), 1, 1000000);
+            const int index = parseNumber<int>("--shard I", v.substr(0, slash), 1, k);
+            a.options.shardIndex = index - 1;
+            a.options.shardCount = k;
+        } else if (!arg.empty() && arg[0] == '-' && arg != "-") throw BadArgument("unknown option '" + arg + "'");
+        else if (a.merging) a.merge.push_back(arg);
+        else if (a.file.empty()) a.file = arg;
+        else throw BadArgument("unexpected argument '" + arg + "'");
+    }
+    if (a.merging) {
+        if (!a.file.empty()) throw BadArgument("--merge takes shard files only, not a scenario FILE");
+        if (a.merge.empty()) throw BadArgument("--merge needs shard files");
+        if (a.samplesGiven || a.options.shardCount != 1 || a.options.bound)
+            throw BadArgument("--merge takes the samples, seed, spread, shards and bound from the shard files");
+        return a;
+    }
+    if (a.file.empty()) throw BadArgument("missing scenario FILE");
+    if (!a.samplesGiven) throw BadArgument("estimate needs --samples N");
+    return a;
+}
+
+std::string readFile(const std::string& name) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(name, ec)) throw InputError(name, "not a readable regular file");
+    if (std::filesystem::file_size(name, ec) > static_cast<std::uintmax_t>(Limits::kMaxFileBytes))
+        throw InputError(name, "larger than the file size limit");
+    std::ifstream in(name, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    if (!in && !in.eof()) throw InputError(name, "cannot be read");
+    return s.str();
+}
+
+/// Writes `text` to `name` through a temporary file in the same directory and a rename.
+bool writeAtomically(const std::string& name, const std::string& text) {
+    const std::string tmp = name + ".tmp" + std::to_string(::getpid());
+    {
+        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+        if (!out) return false;
+        out << text;
+        out.close();
+        if (!out) {
+            std::remove(tmp.c_str());
+            return false;
+        }
+    }
+    std::error_code ec;
+    std::filesystem::rename(tmp, name, ec);
+    if (ec) std::remove(tmp.c_str());
+    return !ec;
+}
+
+int report(const EstimateResult& r, const Args& a, const Scenario& sc) {
+    std::cout << estimateToJson(r) << std::flush;
+    int rc = std::cout ? 0 : 1;
+    if (r.violations() > 0)
+        std::cerr << "warning: VIOLATION: " << r.violations() << " valid sample(s) exceed the "
+                  << (r.boundFromOption ? "--bound " : "Theorem 1 bound ") << *r.bound << "; the largest index is "
+                  << *r.estimate << " (a counterexample to the bound or a bug; its start is in the JSON)\n";
+    if (a.writeStart) {
+        if (!r.estimate) {
+            std::cerr << "error: " << oneLine(*a.writeStart) << ": not written: no valid start (sat acted in every sample)\n";
+            return 1;
+        }
+        if (!writeAtomically(*a.writeStart, toJson(withStart(sc, r.start)))) {
+            std::cerr << "error: " << oneLine(*a.writeStart) << ": cannot write\n";
+            return 1;
+        }
+    }
+    return rc;
+}
+
+} // namespace
+
+int runEstimate(int argc, char** argv) {
+    Args a;
+    try {
+        a = parse(argc, argv);
+    } catch (const BadArgument& e) {
+        std::cerr << "error: estimate: " << oneLine(e.what()) << "\n";
+        return 2;
+    }
+    std::string current = a.merging ? std::string("--merge") : a.file;
+    try {
+        if (a.merging) {
+            std::vector<EstimateResult> shards;
+            for (const std::string& name : a.merge) {
+                current = name;
+                try {
+                    shards.push_back(estimateFromJson(readFile(name)));
+                } catch (const InputError& e) {
+                    const std::string what = e.what();
+                    throw InputError(what.rfind(name, 0) == 0 ? "" : name, what);
+                }
+            }
+            current = "--merge";
+            const EstimateResult r = mergeEstimates(std::move(shards), a.options, a.merge);
+            return report(r, a, parseScenario(r.scenarioJson).scenario);
+        }
+        const LoadedScenario loaded = loadScenarioFile(a.file);
+        for (const std::string& w : loaded.warnings) std::cerr << "warning: " << oneLine(w) << "\n";
+        return report(estimateE(loaded.scenario, a.options), a, loaded.scenario);
+    } catch (const InputError& e) {
+        const std::string what = e.what();
+        const bool named = a.merging || what.rfind(current, 0) == 0 || what.rfind("--", 0) == 0;
+        std::cerr << "error: " << oneLine(named ? what : current + ": " + what) << "\n";
+    } catch (const NumericalError& e) {
+        std::cerr << "error: " << oneLine(current + ": " + e.what()) << "\n";
+    }
+    return 2;
+}
