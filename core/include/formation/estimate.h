@@ -18,7 +18,7 @@ namespace formation {
 /// Share of the budget the local search spends (budget * 10 / 100, rounded down).
 inline constexpr int kEstimateLocalPercent = 10;
 /// Hill-climbing chains of the local search, started from the best valid random starts.
-inline constexpr int kEstimateChains = 8;
+inline constexpr int kEstimateChains = 4;
 /// Fine histogram bins per e-bar of (20); the reported histogram groups them.
 inline constexpr int kEstimateFineBinsPerEbar = 1024;
 /// Bins of the reported histogram (at most).
