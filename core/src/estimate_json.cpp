@@ -145,6 +145,10 @@ EstimateResult estimateFromJson(const std::string& text) {
         throw InputError("", std::string("malformed JSON: ") + e.what());
     }
     if (!j.is_object()) throw InputError("", "expected an object (an estimate shard)");
+    if (!j.contains("shard") && j.contains("e_estimate"))
+        throw InputError("", "is a finished estimate, not a shard (--shard I/K)");
+    if (!j.contains("shard"))
+        throw InputError("", std::string("not a shard of formation-cli estimate --shard (format ") + kShardFormat + ")");
     const ordered_json& s = member(j, "", "shard");
     if (!s.is_object() || !s.contains("format") || s["format"] != kShardFormat || !s.contains("version") ||
         s["version"] != 1)

@@ -27,3 +27,7 @@ add_test(NAME cli.limits
                  ${CMAKE_CURRENT_SOURCE_DIR}/good.json ${out_dir}/limits ${sanitized})
 set_tests_properties(cli.usage PROPERTIES TIMEOUT 600 LABELS bad-input)
 set_tests_properties(cli.limits PROPERTIES TIMEOUT 1800 LABELS bad-input)
+add_test(NAME cli.estimate
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/estimate.sh $<TARGET_FILE:formation-cli>
+                 ${PROJECT_SOURCE_DIR}/examples/fig07-proposed.json ${out_dir}/estimate)
+set_tests_properties(cli.estimate PROPERTIES TIMEOUT 300)
