@@ -10,6 +10,7 @@ packages=(
   libqcustomplot-dev
   libeigen3-dev libboost-graph-dev libmuparser-dev nlohmann-json3-dev
   googletest libgtest-dev libbenchmark-dev
+  libtbb-dev
   clang libclang-rt-14-dev
 )
 missing=()
