@@ -1,6 +1,6 @@
 # Designer library (formation_ui): document, undo commands, canvas, panels,
 # main window. See docs in the headers; app/designer_main.cpp is the thin exe.
-find_package(Qt6 6.2 REQUIRED COMPONENTS Widgets Svg PrintSupport)
+find_package(Qt6 6.2 REQUIRED COMPONENTS Widgets Svg PrintSupport Concurrent)
 find_package(QCustomPlotQt6 REQUIRED)
 
 set(CMAKE_AUTOMOC ON)
@@ -33,13 +33,14 @@ add_library(formation_ui STATIC
   icons.h icons.cpp
   filecontroller.h filecontroller.cpp
   mainwindow.h mainwindow.cpp
+  estimate/estimatedialog.h estimate/estimatedialog.cpp
 )
 include(${CMAKE_CURRENT_SOURCE_DIR}/sim/sim.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/recovery/recovery.cmake OPTIONAL)
 
 target_include_directories(formation_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(formation_ui
-  PUBLIC formation_core Qt6::Widgets Qt6::Svg Qt6::PrintSupport QCustomPlotQt6::QCustomPlotQt6)
+  PUBLIC formation_core Qt6::Widgets Qt6::Svg Qt6::PrintSupport Qt6::Concurrent QCustomPlotQt6::QCustomPlotQt6)
 # Examples are found next to the installed binary (../share/formation-designer/examples)
 # and, for a build tree, in the source tree.
 target_compile_definitions(formation_ui PRIVATE FD_SOURCE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

@@ -4,6 +4,7 @@
 #include "canvas/formationscene.h"
 #include "canvas/tool.h"
 #include "document.h"
+#include "estimate/estimatedialog.h"
 #include "filecontroller.h"
 #include "icons.h"
 #include "panels/parameterpanel.h"
@@ -142,6 +143,18 @@ void MainWindow::createMenus() {
 
     QMenu* tools = menuBar()->addMenu(tr("&Tools"));
     tools->addActions(toolActions_);
+
+    QMenu* analysis = menuBar()->addMenu(tr("&Analysis"));
+    QAction* estimate = analysis->addAction(tr("&Estimate E…"), this, [this] {
+        auto* dialog = findChild<EstimateDialog*>();
+        if (!dialog) dialog = new EstimateDialog(doc_, files_, this);
+        dialog->show();
+        dialog->raise();
+        dialog->activateWindow();
+    });
+    estimate->setObjectName("estimateAction");
+    estimate->setStatusTip(tr("Estimate the performance index E (19) from below over random starts"));
+    estimate->setToolTip(estimate->statusTip());
 
     viewMenu_ = menuBar()->addMenu(tr("&View"));
     viewMenu_->addAction(zoomIn_);
