@@ -64,7 +64,18 @@ private slots:
         QCOMPARE(static_cast<long long>(shown), core.valid());
 
         QVERIFY(dialog->openWorstButton()->isEnabled());
+        const QString shots = qEnvironmentVariable("FD_SHOTS_DIR");  // optional: where to save what was shown
+        if (!shots.isEmpty()) {
+            dialog->resize(760, 640);
+            QTest::qWait(50);
+            dialog->grab().save(shots + "/estimate-dialog.png");
+        }
         QTest::mouseClick(dialog->openWorstButton(), Qt::LeftButton);
+        if (!shots.isEmpty()) {
+            window.resize(1440, 900);
+            QTest::qWait(100);
+            window.grab().save(shots + "/worst-start-opened.png");
+        }
         const formation::Scenario& opened = window.document()->scenario();
         QCOMPARE(opened.robots, core.start);
         QVERIFY(window.document()->isModified());  // a new, unsaved document

@@ -23,22 +23,35 @@ namespace fd {
 
 namespace {
 
-QCPItemStraightLine* marker(QCustomPlot* plot, const QColor& color, const QString& name) {
+/// A vertical dashed line with a label at the top; `row` staggers the labels.
+void marker(QCustomPlot* plot, const QColor& color, const QString& name, const QString& label, int row,
+            bool leftOfLine = false) {
     auto* line = new QCPItemStraightLine(plot);
     line->setPen(QPen(color, 2, Qt::DashLine));
     line->setObjectName(name);
     line->setVisible(false);
-    return line;
+    auto* text = new QCPItemText(plot);
+    text->setObjectName(name);
+    text->setText(label);
+    text->setColor(color);
+    text->setPositionAlignment((leftOfLine ? Qt::AlignRight : Qt::AlignLeft) | Qt::AlignTop);
+    text->position->setTypeX(QCPItemPosition::ptPlotCoords);
+    text->position->setTypeY(QCPItemPosition::ptAxisRectRatio);
+    text->setPadding(leftOfLine ? QMargins(0, 2 + 16 * row, 4, 0) : QMargins(4, 2 + 16 * row, 0, 0));
+    text->setVisible(false);
 }
 
 void placeMarker(QCustomPlot* plot, const QString& name, std::optional<double> x) {
     for (int i = 0; i < plot->itemCount(); ++i) {
-        auto* line = qobject_cast<QCPItemStraightLine*>(plot->item(i));
-        if (!line || line->objectName() != name) continue;
-        line->setVisible(x.has_value());
-        if (x) {
+        QCPAbstractItem* item = plot->item(i);
+        if (item->objectName() != name) continue;
+        item->setVisible(x.has_value());
+        if (!x) continue;
+        if (auto* line = qobject_cast<QCPItemStraightLine*>(item)) {
             line->point1->setCoords(*x, 0.0);
             line->point2->setCoords(*x, 1.0);
+        } else if (auto* text = qobject_cast<QCPItemText*>(item)) {
+            text->position->setCoords(*x, 0.0);
         }
     }
 }
@@ -110,9 +123,12 @@ EstimateDialog::EstimateDialog(Document* doc, FileController* files, QWidget* pa
     localBars_->setBrush(QColor(240, 150, 40, 220));
     localBars_->setPen(Qt::NoPen);
     localBars_->moveAbove(randomBars_);
-    marker(plot_, QColor(200, 30, 30), "bound");
-    marker(plot_, QColor(30, 150, 60), "file");
-    marker(plot_, QColor(90, 90, 90), "estimate");
+    marker(plot_, QColor(200, 30, 30), "bound", tr("Theorem 1 bound"), 3, true);
+    marker(plot_, QColor(30, 150, 60), "file", tr("this start"), 1);
+    marker(plot_, QColor(90, 90, 90), "estimate", tr("estimate"), 2);
+    plot_->legend->setVisible(true);
+    plot_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignHCenter | Qt::AlignTop);
+    plot_->legend->setBrush(QColor(255, 255, 255, 220));
 
     auto* form = new QFormLayout;
     form->addRow(tr("&Samples:"), samples_);
