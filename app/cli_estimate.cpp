@@ -63,15 +63,21 @@ Args parse(int argc, char** argv) {
             if (i + 1 >= argc) throw BadArgument(arg + " needs a value");
             return argv[++i];
         };
-        if (arg == "--merge") a.merging = true;
+        if (arg == "--merge")
+            a.merging = true;
         else if (arg == "--samples") {
             a.options.samples = parseNumber<long long>(arg, value(), 1, kEstimateMaxSamples);
             a.samplesGiven = true;
-        } else if (arg == "--seed") a.options.seed = parseNumber<unsigned long long>(arg, value(), 0, ~0ULL);
-        else if (arg == "--spread") a.options.spread = parseNumber<double>(arg, value(), 0.0, kEstimateMaxSpread);
-        else if (arg == "--threads") a.options.threads = parseNumber<int>(arg, value(), 1, 1024);
-        else if (arg == "--bound") a.options.bound = parseNumber<double>(arg, value(), 0.0, 1e300);
-        else if (arg == "--write-start") a.writeStart = value();
+        } else if (arg == "--seed")
+            a.options.seed = parseNumber<unsigned long long>(arg, value(), 0, ~0ULL);
+        else if (arg == "--spread")
+            a.options.spread = parseNumber<double>(arg, value(), 0.0, kEstimateMaxSpread);
+        else if (arg == "--threads")
+            a.options.threads = parseNumber<int>(arg, value(), 1, 1024);
+        else if (arg == "--bound")
+            a.options.bound = parseNumber<double>(arg, value(), 0.0, 1e300);
+        else if (arg == "--write-start")
+            a.writeStart = value();
         else if (arg == "--shard") {
             const std::string v = value();
             const auto slash = v.find('/');
@@ -80,10 +86,14 @@ Args parse(int argc, char** argv) {
             const int index = parseNumber<int>("--shard I", v.substr(0, slash), 1, k);
             a.options.shardIndex = index - 1;
             a.options.shardCount = k;
-        } else if (!arg.empty() && arg[0] == '-' && arg != "-") throw BadArgument("unknown option '" + arg + "'");
-        else if (a.merging) a.merge.push_back(arg);
-        else if (a.file.empty()) a.file = arg;
-        else throw BadArgument("unexpected argument '" + arg + "'");
+        } else if (!arg.empty() && arg[0] == '-' && arg != "-")
+            throw BadArgument("unknown option '" + arg + "'");
+        else if (a.merging)
+            a.merge.push_back(arg);
+        else if (a.file.empty())
+            a.file = arg;
+        else
+            throw BadArgument("unexpected argument '" + arg + "'");
     }
     if (a.merging) {
         if (!a.file.empty()) throw BadArgument("--merge takes shard files only, not a scenario FILE");
@@ -137,7 +147,8 @@ int report(const EstimateResult& r, const Args& a, const Scenario& sc) {
                   << *r.estimate << " (a counterexample to the bound or a bug; its start is in the JSON)\n";
     if (a.writeStart) {
         if (!r.estimate) {
-            std::cerr << "error: " << oneLine(*a.writeStart) << ": not written: no valid start (sat acted in every sample)\n";
+            std::cerr << "error: " << oneLine(*a.writeStart)
+                      << ": not written: no valid start (sat acted in every sample)\n";
             return 1;
         }
         if (!writeAtomically(*a.writeStart, toJson(withStart(sc, r.start)))) {
@@ -148,7 +159,7 @@ int report(const EstimateResult& r, const Args& a, const Scenario& sc) {
     return rc;
 }
 
-} // namespace
+}  // namespace
 
 int runEstimate(int argc, char** argv) {
     Args a;

@@ -33,7 +33,8 @@ void BM_EstimateFig07(benchmark::State& st) {
     double e = 0.0;
     for (auto _ : st) e = *estimateE(fig07(), o).estimate;
     st.counters["e_estimate"] = e;
-    st.counters["samples/s"] = benchmark::Counter(static_cast<double>(o.samples), benchmark::Counter::kIsIterationInvariantRate);
+    st.counters["samples/s"] =
+        benchmark::Counter(static_cast<double>(o.samples), benchmark::Counter::kIsIterationInvariantRate);
 }
 
 /// One sample as the estimate runs it (d_1(t) sampled once, the score observer).
@@ -64,10 +65,14 @@ void BM_SimulateFiguresFig07(benchmark::State& st) {
     }
 }
 
-} // namespace
+}  // namespace
 
 BENCHMARK(BM_AnalyzeFig07)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_EstimateFig07)->Args({10000, 0})->Args({10000, 1})->Unit(benchmark::kMillisecond)->UseRealTime()
+BENCHMARK(BM_EstimateFig07)
+    ->Args({10000, 0})
+    ->Args({10000, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
     ->Iterations(3);
 BENCHMARK(BM_OneSampleScore)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SimulateTwinFig07)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);

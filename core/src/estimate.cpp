@@ -106,8 +106,7 @@ public:
 /// made once per thread.
 class Evaluator {
 public:
-    explicit Evaluator(const Scenario& sc)
-        : scenario_(sc), d1_(sampleLeaderVelocity(sc.leaderVelocity, sc.steps)) {}
+    explicit Evaluator(const Scenario& sc) : scenario_(sc), d1_(sampleLeaderVelocity(sc.leaderVelocity, sc.steps)) {}
 
     Outcome run(const std::vector<RobotPose>& start, double& score) {
         scenario_.robots = start;
@@ -244,9 +243,12 @@ void randomPhase(const Scenario& sc, const EstimateOptions& o, EstimateResult& r
                 double score = 0.0;
                 const Outcome out = ev.run(startOf(sc, samplePoint(n, r.seed, r.spread, k)), score);
                 ++part.phase.samples;
-                if (out == Outcome::Valid) part.addValid({k, score}, r.fineWidth, r.bound);
-                else if (out == Outcome::Saturated) ++part.phase.saturated;
-                else ++part.phase.failed;
+                if (out == Outcome::Valid)
+                    part.addValid({k, score}, r.fineWidth, r.bound);
+                else if (out == Outcome::Saturated)
+                    ++part.phase.saturated;
+                else
+                    ++part.phase.failed;
                 if (o.progress) o.progress->fetch_add(1, std::memory_order_relaxed);
             }
         });
@@ -371,7 +373,7 @@ void finish(const Scenario& sc, const EstimateOptions& o, EstimateResult& r) {
     r.shardCount = 1;
 }
 
-} // namespace
+}  // namespace
 
 std::vector<RobotPose> estimateSampleStart(const Scenario& sc, std::uint64_t seed, double spread, long long index) {
     return startOf(sc, samplePoint(sc.robotCount(), seed, spread, index));
@@ -393,7 +395,8 @@ Scenario withStart(const Scenario& sc, const std::vector<RobotPose>& start) {
 EstimateResult estimateE(const Scenario& sc, const EstimateOptions& o) {
     EstimateResult r = prepare(sc, o);
     randomPhase(sc, o, r);
-    if (o.shardCount == 1) finish(sc, o, r);
+    if (o.shardCount == 1)
+        finish(sc, o, r);
     else if (!r.top.empty()) {  // a shard reports its best random start
         r.estimate = r.top[0].score;
         r.start = estimateSampleStart(sc, r.seed, r.spread, r.top[0].index);
@@ -419,12 +422,13 @@ EstimateResult mergeEstimates(std::vector<EstimateResult> shards, const Estimate
                                        names[0]);
         if (b.shardIndex < 0 || b.shardIndex >= k) throw InputError(name, "shard index out of range");
         if (seen[b.shardIndex] >= 0)
-            throw InputError(name, "shard " + std::to_string(b.shardIndex + 1) + "/" + std::to_string(k) +
-                                       " is also " + names[seen[b.shardIndex]]);
+            throw InputError(name, "shard " + std::to_string(b.shardIndex + 1) + "/" + std::to_string(k) + " is also " +
+                                       names[seen[b.shardIndex]]);
         seen[b.shardIndex] = static_cast<int>(s);
     }
     for (int i = 0; i < k; ++i)
-        if (seen[i] < 0) throw InputError("--merge", "shard " + std::to_string(i + 1) + "/" + std::to_string(k) + " is missing");
+        if (seen[i] < 0)
+            throw InputError("--merge", "shard " + std::to_string(i + 1) + "/" + std::to_string(k) + " is missing");
     const Scenario sc = parseScenario(a.scenarioJson).scenario;
     EstimateOptions o = options;
     o.samples = a.budget;
@@ -463,4 +467,4 @@ EstimateHistogram estimateHistogram(const EstimateResult& r) {
     return h;
 }
 
-} // namespace formation
+}  // namespace formation

@@ -45,8 +45,7 @@ std::string join(const std::string& path, const char* key) { return path.empty()
 
 long long count(const ordered_json& obj, const std::string& path, const char* key) {
     const ordered_json& v = member(obj, path, key);
-    if (!v.is_number_integer() || v.get<long long>() < 0)
-        throw InputError(join(path, key), "expected an integer >= 0");
+    if (!v.is_number_integer() || v.get<long long>() < 0) throw InputError(join(path, key), "expected an integer >= 0");
     return v.get<long long>();
 }
 
@@ -74,7 +73,7 @@ EstimatePhase readPhase(const ordered_json& obj, const std::string& path) {
     return p;
 }
 
-} // namespace
+}  // namespace
 
 std::string estimateToJson(const EstimateResult& r) {
     ordered_json j;
@@ -91,8 +90,8 @@ std::string estimateToJson(const EstimateResult& r) {
         j["start"] = nullptr;
     }
     j["theorem1_bound"] = numberOrNull(r.theorem1Bound);
-    j["ratio"] = (r.theorem1Bound && r.estimate && *r.estimate > 0.0)
-                     ? numberOrNull(*r.theorem1Bound / *r.estimate) : ordered_json(nullptr);
+    j["ratio"] = (r.theorem1Bound && r.estimate && *r.estimate > 0.0) ? numberOrNull(*r.theorem1Bound / *r.estimate)
+                                                                      : ordered_json(nullptr);
     j["violation"] = r.violations() > 0;
     j["violations"] = r.violations();
     j["bound"] = numberOrNull(r.bound);
@@ -148,7 +147,8 @@ EstimateResult estimateFromJson(const std::string& text) {
     if (!j.contains("shard") && j.contains("e_estimate"))
         throw InputError("", "is a finished estimate, not a shard (--shard I/K)");
     if (!j.contains("shard"))
-        throw InputError("", std::string("not a shard of formation-cli estimate --shard (format ") + kShardFormat + ")");
+        throw InputError("",
+                         std::string("not a shard of formation-cli estimate --shard (format ") + kShardFormat + ")");
     const ordered_json& s = member(j, "", "shard");
     if (!s.is_object() || !s.contains("format") || s["format"] != kShardFormat || !s.contains("version") ||
         s["version"] != 1)
@@ -174,7 +174,8 @@ EstimateResult estimateFromJson(const std::string& text) {
         throw InputError("shard.top", "expected an array of at most " + std::to_string(kEstimateChains) + " samples");
     for (std::size_t i = 0; i < top.size(); ++i) {
         const std::string path = "shard.top[" + std::to_string(i) + "]";
-        if (!top[i].is_array() || top[i].size() != 2 || !top[i][0].is_number_integer() || top[i][0].get<long long>() < 0)
+        if (!top[i].is_array() || top[i].size() != 2 || !top[i][0].is_number_integer() ||
+            top[i][0].get<long long>() < 0)
             throw InputError(path, "expected [sample index, score]");
         r.top.push_back({top[i][0].get<long long>(), number(top[i][1], path + "[1]")});
     }
@@ -197,4 +198,4 @@ EstimateResult estimateFromJson(const std::string& text) {
     return r;
 }
 
-} // namespace formation
+}  // namespace formation

@@ -156,7 +156,7 @@ TEST(Estimate, MergeRefusesShardsThatDoNotFit) {
         o.shardCount = k;
         return estimateFromJson(estimateToJson(estimateE(sc, o)));
     };
-    EXPECT_THROW(mergeEstimates({shard(0, 2, 1)}, small(0), {"a"}), InputError);                    // missing 2/2
+    EXPECT_THROW(mergeEstimates({shard(0, 2, 1)}, small(0), {"a"}), InputError);  // missing 2/2
     EXPECT_THROW(mergeEstimates({shard(0, 2, 1), shard(0, 2, 1)}, small(0), {"a", "b"}), InputError);  // twice
     EXPECT_THROW(mergeEstimates({shard(0, 2, 1), shard(1, 2, 2)}, small(0), {"a", "b"}), InputError);  // seeds
     EXPECT_THROW(estimateFromJson(estimateToJson(estimateE(sc, small(50)))), InputError);  // not a shard
@@ -175,5 +175,5 @@ TEST(Estimate, CancelStopsTheRun) {
     EXPECT_THROW(estimateE(sc, o), Cancelled);
 }
 
-} // namespace
-} // namespace formation
+}  // namespace
+}  // namespace formation

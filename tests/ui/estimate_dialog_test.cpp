@@ -120,8 +120,8 @@ private slots:
         fd::Document doc;
         fd::EstimateDialog dialog(&doc, nullptr);
         for (QWidget* w : dialog.findChildren<QWidget*>()) {
-            if (qobject_cast<QAbstractButton*>(w) || qobject_cast<QAbstractSpinBox*>(w) || qobject_cast<QProgressBar*>(w) ||
-                qobject_cast<QCustomPlot*>(w))
+            if (qobject_cast<QAbstractButton*>(w) || qobject_cast<QAbstractSpinBox*>(w) ||
+                qobject_cast<QProgressBar*>(w) || qobject_cast<QCustomPlot*>(w))
                 QVERIFY2(!w->toolTip().isEmpty(), qPrintable(w->metaObject()->className()));
         }
     }

@@ -58,7 +58,7 @@ void placeMarker(QCustomPlot* plot, const QString& name, std::optional<double> x
 
 QString number(double v) { return QString::number(v, 'g', 6); }
 
-} // namespace
+}  // namespace
 
 EstimateDialog::EstimateDialog(Document* doc, FileController* files, QWidget* parent)
     : QDialog(parent), doc_(doc), files_(files) {
@@ -243,14 +243,18 @@ void EstimateDialog::showResult() {
     const formation::EstimateResult& r = *result_;
     QString text;
     if (r.estimate) {
-        text = tr("<b>E ≥ %1</b> (estimate over %L2 valid of %L3 runs)").arg(number(*r.estimate)).arg(r.valid()).arg(r.samples());
+        text = tr("<b>E ≥ %1</b> (estimate over %L2 valid of %L3 runs)")
+                   .arg(number(*r.estimate))
+                   .arg(r.valid())
+                   .arg(r.samples());
         if (r.theorem1Bound)
             text += tr("; Theorem 1 bound %1, <b>ratio bound / estimate = %2</b>")
                         .arg(number(*r.theorem1Bound), number(*r.theorem1Bound / *r.estimate));
         else
             text += tr("; Theorem 1 bound: not finite (not applicable)");
     } else {
-        text = tr("<b>No valid run</b>: sat acted in every one of the %L1 runs (try a smaller spread).").arg(r.samples());
+        text =
+            tr("<b>No valid run</b>: sat acted in every one of the %L1 runs (try a smaller spread).").arg(r.samples());
     }
     text += tr("<br>This design's own start: %1%2. Saturated runs (not counted): %L3%4.")
                 .arg(number(r.fileIndex), r.fileSaturated ? tr(" (sat acted)") : QString())
@@ -260,13 +264,16 @@ void EstimateDialog::showResult() {
     if (r.violations() > 0)
         text += tr("<br><span style='color:#c00000'><b>VIOLATION: %L1 valid runs exceed the bound %2 — a "
                    "counterexample to Theorem 1 or a bug. Open the worst start to inspect it.</b></span>")
-                    .arg(r.violations()).arg(number(*r.bound));
+                    .arg(r.violations())
+                    .arg(number(*r.bound));
     summary_->setText(text);
-    status_->setText(r.estimate ? tr("Worst start: %1.")
-                                      .arg(r.origin.local ? tr("local search, chain %1, step %L2").arg(r.origin.chain + 1)
-                                                                .arg(r.origin.index + 1)
-                                                          : tr("random sample %L1").arg(r.origin.index + 1))
-                                : tr("Done."));
+    status_->setText(
+        r.estimate
+            ? tr("Worst start: %1.")
+                  .arg(r.origin.local
+                           ? tr("local search, chain %1, step %L2").arg(r.origin.chain + 1).arg(r.origin.index + 1)
+                           : tr("random sample %L1").arg(r.origin.index + 1))
+            : tr("Done."));
     openWorst_->setEnabled(r.estimate.has_value());
 
     const formation::EstimateHistogram h = formation::estimateHistogram(r);
@@ -311,4 +318,4 @@ bool EstimateDialog::openWorstStart() {
     return true;
 }
 
-} // namespace fd
+}  // namespace fd

@@ -87,4 +87,4 @@ private:
     std::shared_ptr<formation::EstimateResult> result_;
 };
 
-} // namespace fd
+}  // namespace fd

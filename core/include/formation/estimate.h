@@ -29,24 +29,24 @@ inline constexpr double kEstimateMaxSpread = 1e6;
 struct EstimateOptions {
     long long samples = 10000;  ///< budget: random samples + local-search samples
     std::uint64_t seed = 1;
-    double spread = 1.0;        ///< R: follower offsets uniform in [-R, R]^2
-    int threads = 0;            ///< 0: every core
-    int shardIndex = 0;         ///< 0-based; shards run the random phase only
+    double spread = 1.0;  ///< R: follower offsets uniform in [-R, R]^2
+    int threads = 0;  ///< 0: every core
+    int shardIndex = 0;  ///< 0-based; shards run the random phase only
     int shardCount = 1;
     /// Compared against instead of the Theorem 1 bound (a conjectured tighter
     /// bound; also how the tests reach the violation path).
     std::optional<double> bound;
     const std::atomic<bool>* cancel = nullptr;  ///< raise to stop (throws Cancelled)
-    std::atomic<long long>* progress = nullptr; ///< incremented once per evaluated sample
+    std::atomic<long long>* progress = nullptr;  ///< incremented once per evaluated sample
 };
 
 /// What happened to the samples of one phase.
 struct EstimatePhase {
     long long samples = 0;
-    long long valid = 0;      ///< sat_vbar never acted in either system (Sect. 4)
+    long long valid = 0;  ///< sat_vbar never acted in either system (Sect. 4)
     long long saturated = 0;  ///< sat_vbar acted (not counted in the estimate)
-    long long failed = 0;     ///< a state became non-finite (not counted)
-    long long violations = 0; ///< valid samples whose index exceeds the bound in force
+    long long failed = 0;  ///< a state became non-finite (not counted)
+    long long violations = 0;  ///< valid samples whose index exceeds the bound in force
     std::optional<double> max;  ///< largest index of a valid sample
 };
 
@@ -68,28 +68,28 @@ struct EstimateResult {
     std::string scenarioJson;  ///< toJson of the scenario
     std::uint64_t seed = 1;
     double spread = 1.0;
-    long long budget = 0;      ///< --samples
+    long long budget = 0;  ///< --samples
     int shardIndex = 0, shardCount = 1;
-    bool complete = false;     ///< false for a shard (random phase of its part only)
+    bool complete = false;  ///< false for a shard (random phase of its part only)
 
     // Figures of the scenario itself.
     std::optional<double> theorem1Bound;
-    std::optional<double> bound;   ///< the bound in force (Theorem 1's or the option's)
+    std::optional<double> bound;  ///< the bound in force (Theorem 1's or the option's)
     bool boundFromOption = false;
     double quantizationErrorBound = 0.0;  ///< e-bar of (20)
-    double fileIndex = 0.0;               ///< index of the start in the file
+    double fileIndex = 0.0;  ///< index of the start in the file
     bool fileSaturated = false;
 
     EstimatePhase random, local;
     int chains = 0;
-    long long improvements = 0;     ///< accepted local-search steps that raised a chain's score
+    long long improvements = 0;  ///< accepted local-search steps that raised a chain's score
     std::vector<EstimateSample> top;  ///< best valid random samples, score desc then index asc
     /// Fine histogram of the valid indices: bin floor(score / fineWidth) -> count.
     double fineWidth = 0.0;
     std::map<long long, long long> fine, fineLocal;  ///< all valid samples / those of the local search
 
     std::optional<double> estimate;  ///< the largest valid index (e_estimate)
-    std::vector<RobotPose> start;    ///< its start
+    std::vector<RobotPose> start;  ///< its start
     EstimateOrigin origin;
 
     long long samples() const { return random.samples + local.samples; }
@@ -133,4 +133,4 @@ EstimateResult estimateFromJson(const std::string& text);
 /// The scenario with its start replaced by the worst start.
 Scenario withStart(const Scenario& scenario, const std::vector<RobotPose>& start);
 
-} // namespace formation
+}  // namespace formation
