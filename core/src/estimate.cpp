@@ -446,6 +446,15 @@ EstimateResult mergeEstimates(std::vector<EstimateResult> shards, const Estimate
         p.top = b.top;
         all.join(p);
     }
+    // The best samples are re-run: a shard edited by hand (or of another build) cannot pass off a score.
+    Evaluator check(sc);
+    for (const EstimateSample& e : all.top) {
+        double score = 0.0;
+        if (check.run(startOf(sc, samplePoint(sc.robotCount(), o.seed, o.spread, e.index)), score) != Outcome::Valid ||
+            score != e.score)
+            throw InputError("--merge", "sample " + std::to_string(e.index + 1) +
+                                            " of the shards does not give the score they report");
+    }
     r.random = all.phase;
     r.fine = std::move(all.fine);
     r.top = std::move(all.top);

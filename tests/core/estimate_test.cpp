@@ -161,6 +161,9 @@ TEST(Estimate, MergeRefusesShardsThatDoNotFit) {
     EXPECT_THROW(mergeEstimates({shard(0, 2, 1), shard(1, 2, 2)}, small(0), {"a", "b"}), InputError);  // seeds
     EXPECT_THROW(estimateFromJson(estimateToJson(estimateE(sc, small(50)))), InputError);  // not a shard
     EXPECT_THROW(estimateFromJson("{"), InputError);
+    std::vector<EstimateResult> forged{shard(0, 2, 1), shard(1, 2, 1)};
+    forged[1].top[0].score += 1e-9;  // a score its sample does not give
+    EXPECT_THROW(mergeEstimates(forged, small(0), {"a", "b"}), InputError);
     EstimateOptions bad = small(10);
     bad.shardIndex = 0;
     bad.shardCount = 10;  // more shards than the 9 random samples
