@@ -16,6 +16,7 @@ add_library(formation_core STATIC
   src/simulator.cpp
   src/history.cpp
   src/analysis.cpp
+  src/analysis_premises.cpp
   src/theorem1.cpp
   src/theorem1_reference.cpp
   src/theorem1_series.cpp

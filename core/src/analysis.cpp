@@ -90,7 +90,28 @@ C2Result checkC2(const Scenario& sc) {
     std::vector<std::vector<int>> blocks(static_cast<std::size_t>(ncomp));
     for (int v = 0; v < f; ++v) blocks[comp[v]].push_back(v + 1);
     const bool proposed = sc.controller.law == Law::Proposed;
-    for (const auto& members : blocks) {
+    // A closed group: a strongly connected group of two or more followers with
+    // no edge into it from outside (the leader included). Its rows of D_f A_f
+    // (and of I - k L_ff) sum to exactly 1 within the block, so the block is
+    // row-stochastic and has the eigenvalue 1 exactly (Perron-Frobenius). Every
+    // other block is irreducible and substochastic with a row below 1, so its
+    // spectral radius is < 1: the graph, not a floating-point comparison,
+    // decides lambda = 1.
+    std::vector<char> closed(static_cast<std::size_t>(ncomp), 0);
+    for (int b = 0; b < ncomp; ++b) {
+        const auto& members = blocks[b];
+        if (members.size() < 2) continue;
+        bool isClosed = true;
+        for (int i : members)
+            for (int j : topo.in(i))
+                if (j == 0 || comp[j - 1] != b) isClosed = false;
+        if (!isClosed) continue;
+        closed[b] = 1;
+        std::vector<int> group(members.begin(), members.end());
+        r.closedGroups.push_back(std::move(group));
+    }
+    for (int bi = 0; bi < ncomp; ++bi) {
+        const auto& members = blocks[bi];
         if (static_cast<int>(members.size()) > kMaxDenseAnalysisSize) {
             r.computed = false;
             r.note = "a strongly connected group of " + std::to_string(members.size()) +
@@ -110,25 +131,44 @@ C2Result checkC2(const Scenario& sc) {
             r.note = "the eigenvalue iteration did not converge";
             continue;
         }
-        for (int k = 0; k < es.eigenvalues().size(); ++k) r.eigenvalues.push_back(es.eigenvalues()[k]);
+        Eigen::VectorXcd ev = es.eigenvalues();
+        if (closed[bi]) {  // the eigenvalue nearest 1 is 1 exactly (see above)
+            Eigen::Index nearest = 0;
+            (ev.array() - 1.0).abs().minCoeff(&nearest);
+            ev[nearest] = 1.0;
+        }
+        for (int k = 0; k < ev.size(); ++k) r.eigenvalues.push_back(ev[k]);
     }
     std::sort(r.eigenvalues.begin(), r.eigenvalues.end(), [](auto a, auto b) {
         return a.real() != b.real() ? a.real() > b.real() : a.imag() > b.imag();
     });
+    if (!r.closedGroups.empty()) {
+        std::string names;
+        for (int i : r.closedGroups.front()) names += (names.empty() ? "" : ", ") + std::to_string(i + 1);
+        std::string closedNote = "followers " + names + " form a closed group (no edge into it from outside): " +
+                                 "D_f A_f has the eigenvalue 1";
+        if (r.closedGroups.size() > 1)
+            closedNote += " (and " + std::to_string(r.closedGroups.size() - 1) + " more groups)";
+        r.note = r.note.empty() ? closedNote : r.note + "; " + closedNote;
+    }
     if (proposed) {
         double km = 1.0;
         for (auto l : r.eigenvalues) {
-            r.epsilon.push_back(epsilonOf(l));
+            // |lambda| <= 1 (D_f A_f is substochastic), so eps >= 0: a negative
+            // value is rounding on the unit circle (a periodic closed group).
+            r.epsilon.push_back(std::max(0.0, epsilonOf(l)));
             km = std::min(km, r.epsilon.back());
         }
+        if (!r.closedGroups.empty()) km = 0.0;  // lambda = 1: eps = 0
         r.kappaMax = km;
         r.holds = r.computed && sc.controller.kappa < km;
     } else {
         double rho = 0.0;
         for (auto l : r.eigenvalues) rho = std::max(rho, std::abs(l));
+        if (!r.closedGroups.empty()) rho = std::max(rho, 1.0);
         r.holds = r.computed && rho < 1.0;
-        if (r.note.empty())
-            r.note = "existing law (5): spectral radius of I - k L_ff = " + std::to_string(rho);
+        const std::string rhoNote = "existing law (5): spectral radius of I - k L_ff = " + std::to_string(rho);
+        if (r.computed) r.note = r.note.empty() ? rhoNote : rhoNote + "; " + r.note;
     }
     return r;
 }
@@ -195,8 +235,11 @@ Report analyze(const Scenario& sc, const AnalysisOptions& options) {
         throw InputError("steps", "must be in 1.." + std::to_string(Limits::kMaxSteps));
     r.c1 = checkC1(sc);
     r.c2 = checkC2(sc);
-    r.d1Bar = leaderVelocityBound(sampleLeaderVelocity(sc.leaderVelocity, r.steps));
-    r.lemma1Bound = lemma1Bound(sc, r.d1Bar);
+    sampleLeaderVelocity(sc.leaderVelocity, r.steps);  // the simulated horizon must be finite (throws)
+    const LeaderVelocityBound d1 = leaderVelocityBoundOver(sc.leaderVelocity, r.steps);
+    r.d1Bar = d1.bar;
+    r.d1Horizon = d1.horizon;
+    r.d1Note = d1.note;
     r.quantizationErrorBound = quantizationErrorBound(sc.controller.step, sc.controller.vbar);
     Theorem1Options t1 = options.theorem1;
     if (!t1.cancel) t1.cancel = options.cancel;
@@ -211,6 +254,8 @@ Report analyze(const Scenario& sc, const AnalysisOptions& options) {
         r.run = figures.figures();
         r.simulated = true;
     }
+    applyLemma1(sc, r);
+    applyTheorem1Premises(sc, r);
     return r;
 }
 

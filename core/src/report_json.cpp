@@ -26,12 +26,28 @@ std::string reportToJson(const Report& r) {
     for (auto l : r.c2.eigenvalues) eig.push_back({l.real(), l.imag()});
     j["eigenvalues"] = eig;
     j["epsilon"] = r.c2.epsilon;
+    if (!r.c2.closedGroups.empty()) {
+        auto groups = nlohmann::ordered_json::array();
+        for (const auto& g : r.c2.closedGroups) {
+            auto members = nlohmann::ordered_json::array();
+            for (int i : g) members.push_back(i + 1);
+            groups.push_back(members);
+        }
+        j["closed_groups"] = groups;
+    }
     j["d1_bar"] = r.d1Bar;
+    j["d1_bar_horizon"] = r.d1Horizon;
+    if (!r.d1Note.empty()) j["d1_warning"] = r.d1Note;
     j["lemma1_bound"] = numberOrNull(r.lemma1Bound);
+    if (!r.lemma1Bound) j["lemma1_note"] = r.lemma1Note;
     j["quantization_error_bound"] = r.quantizationErrorBound;
     j["theorem1_sum"] = r.theorem1.finite ? nlohmann::ordered_json(r.theorem1.sum) : nullptr;
     j["theorem1_bound"] = numberOrNull(r.theorem1Bound);
+    j["theorem1_terms"] = r.theorem1.terms;
+    if (r.theorem1.finite) j["theorem1_tail"] = r.theorem1.tailBound;
+    j["theorem1_guaranteed"] = r.theorem1Guaranteed;
     if (!r.theorem1.finite) j["theorem1_reason"] = r.theorem1.reason;
+    if (!r.theorem1Note.empty()) j["theorem1_note"] = r.theorem1Note;
     if (r.simulated) {
         j["performance_index"] = r.run.performanceIndex;
         j["saturated"] = r.run.saturated;

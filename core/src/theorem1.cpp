@@ -124,7 +124,9 @@ Theorem1Result theorem1Sum(const Scenario& sc, const Theorem1Options& opt) {
     if (detail::tooLarge(sc, res)) return res;
     const int n = sc.robotCount();
     const Topology topo = Topology::fromEdges(n, sc.edges);
+    if (detail::uncertifiable(sc, topo, res)) return res;
     const detail::Recurrence rec = detail::buildRecurrence(sc, topo);
+    const int maxTerms = detail::termLimit(sc, opt);
     const bool proposed = rec.proposed;
     const int cols = rec.cols;
     const Csr b(rec.b), c(rec.c);
@@ -180,8 +182,8 @@ Theorem1Result theorem1Sum(const Scenario& sc, const Theorem1Options& opt) {
     std::vector<double> bufA(blockSize), bufB(blockSize), bufC(blockSize);
     std::vector<double> diff(static_cast<std::size_t>(kChunk) * n), absSum(static_cast<std::size_t>(kChunk) * n);
 
-    for (int l0 = 0; l0 < opt.maxTerms; l0 += kChunk) {
-        const int count0 = std::min(kChunk, opt.maxTerms - l0);
+    for (int l0 = 0; l0 < maxTerms; l0 += kChunk) {
+        const int count0 = std::min(kChunk, maxTerms - l0);
         std::fill(diff.begin(), diff.end(), 0.0);
         std::fill(absSum.begin(), absSum.end(), 0.0);
         // Terms l0 .. l0 + count0 - 1 for every block of columns.
@@ -220,7 +222,7 @@ Theorem1Result theorem1Sum(const Scenario& sc, const Theorem1Options& opt) {
             if (rule.add(l, term, en, res) == detail::SeriesStopRule::Verdict::Done) return res;
         }
     }
-    rule.giveUp(res);
+    rule.giveUp(maxTerms, res);
     return res;
 }
 

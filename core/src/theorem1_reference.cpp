@@ -30,7 +30,9 @@ Theorem1Result theorem1SumReference(const Scenario& sc, const Theorem1Options& o
     if (detail::tooLarge(sc, res)) return res;
     const int n = sc.robotCount();
     const Topology topo = Topology::fromEdges(n, sc.edges);
+    if (detail::uncertifiable(sc, topo, res)) return res;
     const detail::Recurrence rec = detail::buildRecurrence(sc, topo);
+    const int maxTerms = detail::termLimit(sc, opt);
     const bool proposed = rec.proposed;
     const int cols = rec.cols;
     const Sparse& b = rec.b;
@@ -51,7 +53,7 @@ Theorem1Result theorem1SumReference(const Scenario& sc, const Theorem1Options& o
     detail::SeriesStopRule rule(opt, proposed ? std::max(rowSumNorm(u), rowSumNorm(uPrev)) : rowSumNorm(u));
     double prevTopDiff = proposed ? rowSumNorm(u - uPrev) : 0.0;  // top of P_{l-1}... see below
 
-    for (int l = 0; l < opt.maxTerms; ++l) {
+    for (int l = 0; l < maxTerms; ++l) {
         if (opt.cancel && opt.cancel->load(std::memory_order_relaxed)) throw Cancelled();
         if (proposed) uNext.noalias() = b * u - c * uPrev;
         else uNext.noalias() = b * u;
@@ -64,7 +66,7 @@ Theorem1Result theorem1SumReference(const Scenario& sc, const Theorem1Options& o
         const double en = proposed ? std::max(rowSumNorm(u), rowSumNorm(uPrev)) : rowSumNorm(u);  // ||E_{l+1}||
         if (rule.add(l, term, en, res) == detail::SeriesStopRule::Verdict::Done) return res;
     }
-    rule.giveUp(res);
+    rule.giveUp(maxTerms, res);
     return res;
 }
 

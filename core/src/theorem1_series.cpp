@@ -2,6 +2,7 @@
 
 #include "formation/error.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -38,12 +39,38 @@ Recurrence buildRecurrence(const Scenario& sc, const Topology& topo) {
     return r;
 }
 
+int termLimit(const Scenario& sc, const Theorem1Options& opt) {
+    return opt.maxTerms > 0 ? opt.maxTerms : theorem1TermLimit(sc);
+}
+
 bool tooLarge(const Scenario& sc, Theorem1Result& res) {
     const int n = sc.robotCount();
     if (n <= kMaxDenseAnalysisSize) return false;
     res.reason = "not computed: " + std::to_string(n) + " robots exceed the analysis limit of " +
                  std::to_string(kMaxDenseAnalysisSize);
     return true;
+}
+
+bool uncertifiable(const Scenario& sc, const Topology& topo, Theorem1Result& res) {
+    const int n = sc.robotCount();
+    // Breadth-first search from robot 1 along j -> i (robot i observes j).
+    std::vector<std::vector<int>> out(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i)
+        for (int j : topo.in(i)) out[static_cast<std::size_t>(j)].push_back(i);
+    std::vector<char> seen(static_cast<std::size_t>(n), 0);
+    std::vector<int> queue{0};
+    if (n > 0) seen[0] = 1;
+    for (std::size_t q = 0; q < queue.size(); ++q)
+        for (int i : out[static_cast<std::size_t>(queue[q])])
+            if (!seen[static_cast<std::size_t>(i)]) { seen[static_cast<std::size_t>(i)] = 1; queue.push_back(i); }
+    for (int i = 1; i < n; ++i) {
+        if (seen[static_cast<std::size_t>(i)]) continue;
+        res.reason = "not certified: robot 1 cannot reach robot " + std::to_string(i + 1) +
+                     " ((C1) fails), so row " + std::to_string(i + 1) +
+                     " of F*^l never involves the leader and ||F*^l - Pi|| >= 1 for every l";
+        return true;
+    }
+    return false;
 }
 
 SeriesStopRule::Verdict SeriesStopRule::add(int l, double term, double en, Theorem1Result& res) {
@@ -85,12 +112,31 @@ SeriesStopRule::Verdict SeriesStopRule::add(int l, double term, double en, Theor
     return Verdict::Continue;
 }
 
-void SeriesStopRule::giveUp(Theorem1Result& res) const {
+void SeriesStopRule::giveUp(int maxTerms, Theorem1Result& res) const {
+    if (std::isfinite(res.tailBound) && res.terms > 0) {
+        // Certified, only less tight than asked: partial sum + a proven tail.
+        res.finite = true;
+        res.sum = res.partialSum + res.tailBound;
+        return;
+    }
     std::ostringstream s;
     s.precision(6);
     s << eNorm_.back();
-    res.reason = "F*^l did not converge to its leader-following limit within " + std::to_string(opt_.maxTerms) +
+    res.reason = "F*^l did not converge to its leader-following limit within " + std::to_string(maxTerms) +
                  " terms (||F*^l - Pi|| = " + s.str() + "); the bound is not finite or not certified";
 }
 
 } // namespace formation::detail
+
+namespace formation {
+
+int theorem1TermLimit(const Scenario& sc) {
+    // Multiply-adds per term of U_{l+1} = B U_l - C U_{l-1}: (nnz B + nnz C) x columns (padded to 16).
+    const double n = sc.robotCount();
+    const double cols = (sc.controller.law == Law::Proposed ? 2.0 : 1.0) * n;
+    const double perTerm = (n + 2.0 * static_cast<double>(sc.edges.size())) * (std::ceil(cols / 16.0) * 16.0);
+    const double terms = kTheorem1Work / std::max(perTerm, 1.0);
+    return static_cast<int>(std::clamp(terms, 20000.0, 2e6));
+}
+
+} // namespace formation

@@ -26,9 +26,17 @@ struct Recurrence {
 };
 Recurrence buildRecurrence(const Scenario& scenario, const Topology& topology);
 
+/// options.maxTerms, or theorem1TermLimit() when it is 0.
+int termLimit(const Scenario& scenario, const Theorem1Options& options);
+
 /// True (with the "not computed" reason in `result`) when n is above
 /// kMaxDenseAnalysisSize.
 bool tooLarge(const Scenario& scenario, Theorem1Result& result);
+
+/// True (with the reason in `result`) when (C1) fails: the row of a robot the
+/// leader cannot reach never involves the leader's column, so ||E_l|| >= 1 for
+/// every l and no tail can be certified (docs/analysis.md).
+bool uncertifiable(const Scenario& scenario, const Topology& topology, Theorem1Result& result);
 
 /// Sums ||P_l|| term by term and decides when to stop.
 class SeriesStopRule {
@@ -40,8 +48,9 @@ public:
     /// final (converged with a certified tail, or diverged). May throw
     /// Cancelled through the progress callback.
     Verdict add(int l, double term, double en, Theorem1Result& result);
-    /// The result when maxTerms ran out without a certificate.
-    void giveUp(Theorem1Result& result) const;
+    /// The result when `maxTerms` terms were summed without reaching the
+    /// tolerance: finite with the best certified tail if there is one.
+    void giveUp(int maxTerms, Theorem1Result& result) const;
 
 private:
     const Theorem1Options& opt_;

@@ -27,3 +27,7 @@ add_test(NAME cli.limits
                  ${CMAKE_CURRENT_SOURCE_DIR}/good.json ${out_dir}/limits ${sanitized})
 set_tests_properties(cli.usage PROPERTIES TIMEOUT 600 LABELS bad-input)
 set_tests_properties(cli.limits PROPERTIES TIMEOUT 1800 LABELS bad-input)
+add_test(NAME cli.analysis_edges
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/analysis_edges.sh $<TARGET_FILE:formation-cli>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/good.json ${out_dir}/analysis_edges)
+set_tests_properties(cli.analysis_edges PROPERTIES TIMEOUT 120)

@@ -4,6 +4,7 @@ add_executable(core_tests
   simulator_test.cpp
   analysis_test.cpp
   theorem1_test.cpp
+  premises_test.cpp
   scenario_io_test.cpp
   expression_test.cpp
 )

@@ -108,7 +108,10 @@ TEST(Analyze, ReportsEveryFigure) {
     const Report r = analyze(paperExample());
     EXPECT_TRUE(r.c1.holds);
     EXPECT_TRUE(r.c2.holds);
-    EXPECT_NEAR(r.d1Bar, 0.03 * std::fabs(std::sin(0.05 * 94)), 1e-15);  // max over t = 0..119
+    double d1 = 0.02;  // max over t = 0..10 N - 1 (Lemma 1 needs every t >= 0)
+    for (int t = 0; t < 1200; ++t) d1 = std::max(d1, 0.03 * std::fabs(std::sin(0.05 * t)));
+    EXPECT_EQ(r.d1Horizon, 1200);
+    EXPECT_NEAR(r.d1Bar, d1, 1e-15);
     ASSERT_TRUE(r.theorem1Bound);
     EXPECT_NEAR(*r.theorem1Bound, 1.26597, 1e-4);
     EXPECT_TRUE(r.simulated);

@@ -39,6 +39,10 @@ struct C2Result {
     std::optional<double> kappaMax;  ///< proposed law only
     std::vector<std::complex<double>> eigenvalues;  ///< sorted by real, then imaginary part, descending
     std::vector<double> epsilon;   ///< eps_i in the order of eigenvalues (proposed law)
+    /// Closed groups: strongly connected groups of >= 2 followers with no edge
+    /// into them from outside (nor from the leader), 0-based. Each gives D_f A_f
+    /// (and I - k L_ff) the eigenvalue 1 exactly: eps = 0, kappa_max = 0, (C2) fails.
+    std::vector<std::vector<int>> closedGroups;
     std::string note;
 };
 C2Result checkC2(const Scenario& scenario);
@@ -48,6 +52,22 @@ double epsilonOf(std::complex<double> lambda);
 
 /// d-bar_1 = max_t ||d_1(t)||_inf over the samples (Lemma 1).
 double leaderVelocityBound(const std::vector<Vec2>& d1);
+
+/// d-bar_1 over the longer horizon Lemma 1 needs (it assumes ||d_1(t)|| <= d-bar_1
+/// for every t >= 0): t = 0..horizon-1 with horizon = leaderVelocityHorizon().
+struct LeaderVelocityBound {
+    double bar = 0.0;     ///< max ||d_1(t)||_inf over the finite samples
+    int horizon = 0;      ///< samples t = 0..horizon-1
+    bool bounded = true;  ///< false: d_1 is not finite somewhere, or still grows at the end
+    std::string note;     ///< why not bounded
+};
+/// 10 N samples, capped at kMaxLeaderVelocityHorizon and by the expression work
+/// limit, never fewer than N (docs/analysis.md).
+int leaderVelocityHorizon(const LeaderVelocity& velocity, int steps);
+inline constexpr int kMaxLeaderVelocityHorizon = 2000000;
+/// "Still grows": the max over the last tenth of the horizon exceeds the max
+/// before it (relative 1e-9). Never throws for values past N.
+LeaderVelocityBound leaderVelocityBoundOver(const LeaderVelocity& velocity, int steps);
 
 /// Lemma 1, eq. (13): 2 d-bar_1 ||(I_{2(n-1)} - M)^{-1}||_inf with M of (12).
 /// nullopt when I - M is singular (or n is above kMaxDenseAnalysisSize).
@@ -61,7 +81,9 @@ double quantizationErrorBound(double step, double vbar);
 
 struct Theorem1Options {
     double tolerance = 1e-12;  ///< stop when the certified tail is below tolerance * max(1, sum)
-    int maxTerms = 20000;
+    /// Term limit; 0: automatic (theorem1TermLimit). When it runs out with a
+    /// certified tail above the tolerance, that (looser) certified tail is used.
+    int maxTerms = 0;
     /// Called now and then with (terms so far, current tail estimate); return false to cancel.
     std::function<bool(int, double)> progress;
     const std::atomic<bool>* cancel = nullptr;
@@ -75,6 +97,11 @@ struct Theorem1Result {
     int terms = 0;
     std::string reason;      ///< why not finite
 };
+
+/// The automatic term limit: a budget of kTheorem1Work multiply-adds of the
+/// recurrence, at least 20 000 and at most 2 * 10^6 terms (docs/analysis.md).
+int theorem1TermLimit(const Scenario& scenario);
+inline constexpr double kTheorem1Work = 1e9;
 
 /// The series of Theorem 1, eq. (21), on the Kronecker-reduced 2n x 2n
 /// G = [[I + DA - kappa DL, -DA], [I, 0]] (proposed law) or, per Remark 1,
@@ -97,13 +124,27 @@ struct Report {
     C1Result c1;
     C2Result c2;
     double d1Bar = 0.0;
-    std::optional<double> lemma1Bound;
+    int d1Horizon = 0;        ///< d1Bar is the max over t = 0..d1Horizon-1
+    std::string d1Note;       ///< non-empty when d_1 is not bounded over that horizon
+    std::optional<double> lemma1Bound;  ///< null when a premise of Lemma 1 fails (lemma1Note says which)
+    std::string lemma1Note;
     double quantizationErrorBound = 0.0;
     Theorem1Result theorem1;
     std::optional<double> theorem1Bound;  ///< (1 + sum) * e-bar, when finite
+    /// The premises of Theorem 1 hold: (C1), (C2), sat never acted in the run,
+    /// avoidance off. Otherwise theorem1Note says which fail and the bound is
+    /// only a number, not a guarantee.
+    bool theorem1Guaranteed = false;
+    std::string theorem1Note;
     bool simulated = false;
     RunFigures run;
 };
+
+/// Lemma 1 with its premises: sets lemma1Bound (null when a premise fails or
+/// I - M is singular) and lemma1Note. Needs c1, c2, d1*, and run when simulated.
+void applyLemma1(const Scenario& scenario, Report& report);
+/// Sets theorem1Guaranteed and theorem1Note from c1, c2, run and the scenario.
+void applyTheorem1Premises(const Scenario& scenario, Report& report);
 
 /// Everything above for one scenario. Throws InputError / NumericalError /
 /// Cancelled like simulate().

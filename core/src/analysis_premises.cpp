@@ -1,0 +1,135 @@
+// The premises of Lemma 1 and Theorem 1 (Sect. 4): a bound whose premises
+// fail is not reported as a bound (docs/analysis.md, "When the theory does not
+// apply").
+
+#include "formation/analysis.h"
+
+#include "formation/controller.h"
+#include "formation/expression.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace formation {
+
+namespace {
+
+std::string number(double v) {
+    std::ostringstream s;
+    s.precision(6);
+    s << v;
+    return s.str();
+}
+
+std::string robotList(const std::vector<int>& robots) {
+    std::string s;
+    for (std::size_t k = 0; k < robots.size() && k < 10; ++k) s += (k ? ", " : "") + std::to_string(robots[k] + 1);
+    if (robots.size() > 10) s += ", … (" + std::to_string(robots.size()) + " in all)";
+    return s;
+}
+
+/// Followers without in-neighbours (0-based).
+std::vector<int> withoutInNeighbours(const Scenario& sc) {
+    const Topology topo = Topology::fromEdges(sc.robotCount(), sc.edges);
+    std::vector<int> out;
+    for (int i = 1; i < sc.robotCount(); ++i)
+        if (topo.degree(i) == 0) out.push_back(i);
+    return out;
+}
+
+/// The first failing premise shared by Lemma 1 and Theorem 1, or "".
+std::string graphAndGain(const Scenario& sc, const Report& r) {
+    if (const auto none = withoutInNeighbours(sc); !none.empty())
+        return std::string(none.size() == 1 ? "follower " : "followers ") + robotList(none) +
+               (none.size() == 1 ? " has" : " have") + " no in-neighbours, (C1) fails";
+    if (!r.c2.closedGroups.empty())
+        return "(C1) and (C2) fail: followers " + robotList(r.c2.closedGroups.front()) +
+               " form a closed group (D_f A_f has the eigenvalue 1, kappa_max = 0)";
+    if (!r.c1.holds) return "(C1) fails: robot 1 cannot reach " + robotList(r.c1.unreachable);
+    if (!r.c2.computed) return "(C2) not computed: " + r.c2.note;
+    if (!r.c2.holds) {
+        if (r.c2.kappaMax)
+            return "(C2) fails: kappa = " + number(sc.controller.kappa) + " >= kappa_max = " + number(*r.c2.kappaMax);
+        return "(C2) fails: " + r.c2.note;
+    }
+    return {};
+}
+
+std::string runPremises(const Scenario& sc, const Report& r) {
+    if (sc.avoidance.enabled) return "collision avoidance (10)-(11) is on; Sect. 4 assumes it off";
+    if (!r.simulated) return "saturation not checked (no simulation); Sect. 4 assumes sat never acts";
+    if (r.run.saturated)
+        return "sat acted from t = " + std::to_string(r.run.firstSaturationTime) + "; Sect. 4 assumes it never acts";
+    return {};
+}
+
+} // namespace
+
+int leaderVelocityHorizon(const LeaderVelocity& v, int steps) {
+    const long long chars = static_cast<long long>(std::max(v.x.size(), v.y.size()));
+    const long long byWork = Limits::kMaxExpressionWork / std::max(chars, 1LL);
+    const long long h = std::min({10LL * steps, static_cast<long long>(kMaxLeaderVelocityHorizon), byWork});
+    return static_cast<int>(std::max<long long>(h, steps));
+}
+
+LeaderVelocityBound leaderVelocityBoundOver(const LeaderVelocity& v, int steps) {
+    LeaderVelocityBound b;
+    b.horizon = leaderVelocityHorizon(v, steps);
+    const Expression ex("leader_velocity.x", v.x);
+    const Expression ey("leader_velocity.y", v.y);
+    const int lastTenth = b.horizon - std::max(b.horizon / 10, 1);
+    double before = 0.0, after = 0.0;
+    for (int t = 0; t < b.horizon; ++t) {
+        const double x = ex(t), y = ey(t);
+        if (!std::isfinite(x) || !std::isfinite(y)) {
+            b.bounded = false;
+            b.note = "d_1(t) is not finite at t = " + std::to_string(t);
+            b.bar = std::max(before, after);
+            return b;
+        }
+        const double m = std::max(std::fabs(x), std::fabs(y));
+        (t < lastTenth ? before : after) = std::max(t < lastTenth ? before : after, m);
+    }
+    b.bar = std::max(before, after);
+    if (after > before * (1.0 + 1e-9) && after > 0.0 && b.horizon > 1) {
+        b.bounded = false;
+        b.note = "||d_1(t)|| still grows at t = " + std::to_string(b.horizon - 1) + " (max " + number(after) +
+                 " over the last tenth of t = 0.." + std::to_string(b.horizon - 1) + " against " + number(before) +
+                 " before): no d-bar_1 bounds it for all t";
+    }
+    return b;
+}
+
+void applyLemma1(const Scenario& sc, Report& r) {
+    r.lemma1Bound.reset();
+    r.lemma1Note.clear();
+    const int n = sc.robotCount();
+    if (sc.controller.law != Law::Proposed) {
+        r.lemma1Note = "not applicable: Lemma 1 is about the proposed law (9)";
+        return;
+    }
+    if (n - 1 > kMaxDenseAnalysisSize) {
+        r.lemma1Note = "not computed: " + std::to_string(n - 1) + " followers exceed the analysis limit of " +
+                       std::to_string(kMaxDenseAnalysisSize);
+        return;
+    }
+    std::string why = graphAndGain(sc, r);
+    if (why.empty() && !r.d1Note.empty()) why = r.d1Note;
+    if (why.empty()) why = runPremises(sc, r);
+    if (!why.empty()) {
+        r.lemma1Note = "not applicable: " + why;
+        return;
+    }
+    r.lemma1Bound = lemma1Bound(sc, r.d1Bar);
+    if (!r.lemma1Bound) r.lemma1Note = "not finite: I - M of (12) is singular";
+}
+
+void applyTheorem1Premises(const Scenario& sc, Report& r) {
+    std::string why = graphAndGain(sc, r);
+    if (why.empty()) why = runPremises(sc, r);
+    r.theorem1Guaranteed = why.empty() && r.theorem1.finite;
+    r.theorem1Note = why.empty() ? std::string() : "not guaranteed: " + why;
+}
+
+} // namespace formation
