@@ -167,7 +167,9 @@ int runSimulate(const Args& a, const Scenario& sc) {
 int runAnalyze(const Args& a, const Scenario& sc) {
     AnalysisOptions opt;
     if (a.steps) opt.steps = static_cast<int>(*a.steps);
-    std::cout << reportToJson(analyze(sc, opt));
+    const Report report = analyze(sc, opt);
+    if (!report.d1Note.empty()) std::cerr << "warning: Lemma 1 does not apply: " << printable(report.d1Note) << "\n";
+    std::cout << reportToJson(report);
     return 0;
 }
 

@@ -18,14 +18,16 @@ add_library(formation_core STATIC
   src/analysis.cpp
   src/analysis_premises.cpp
   src/theorem1.cpp
+  src/theorem1_rows.cpp
   src/theorem1_reference.cpp
   src/theorem1_series.cpp
   src/report_json.cpp
   src/generate.cpp
 )
 target_include_directories(formation_core PUBLIC include)
+find_package(Threads REQUIRED)  # the rows of the Theorem 1 sum run on std::thread
 target_link_libraries(formation_core
-  PUBLIC Eigen3::Eigen
+  PUBLIC Eigen3::Eigen Threads::Threads
   PRIVATE Boost::boost nlohmann_json::nlohmann_json PkgConfig::MUPARSER)
 set_target_properties(formation_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The hot loops (simulation step, Theorem 1 blocks) vectorise at -O3; the
@@ -34,5 +36,6 @@ set_target_properties(formation_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # semantics so that sqrt is one instruction and selects need no branch:
 # every value stays the same, which the equality tests check).
 set_source_files_properties(src/theorem1.cpp PROPERTIES COMPILE_OPTIONS "-O3")
+set_source_files_properties(src/theorem1_rows.cpp PROPERTIES COMPILE_OPTIONS "-O3")
 set_source_files_properties(src/fast_stepper.cpp PROPERTIES COMPILE_OPTIONS "-O3")
 set_source_files_properties(src/step_kernels.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno;-fno-trapping-math;-ffp-contract=off")

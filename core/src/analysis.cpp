@@ -5,6 +5,7 @@
 #include "formation/expression.h"
 
 #include <Eigen/Dense>
+#include <Eigen/SparseLU>
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/breadth_first_search.hpp>
 #include <boost/graph/strong_components.hpp>
@@ -112,10 +113,10 @@ C2Result checkC2(const Scenario& sc) {
     }
     for (int bi = 0; bi < ncomp; ++bi) {
         const auto& members = blocks[bi];
-        if (static_cast<int>(members.size()) > kMaxDenseAnalysisSize) {
+        if (static_cast<int>(members.size()) > kMaxEigenBlockSize) {
             r.computed = false;
             r.note = "a strongly connected group of " + std::to_string(members.size()) +
-                     " followers is larger than " + std::to_string(kMaxDenseAnalysisSize) +
+                     " followers is larger than " + std::to_string(kMaxEigenBlockSize) +
                      "; eigenvalues not computed";
             continue;
         }
@@ -187,22 +188,44 @@ double rowSumNorm(const Eigen::MatrixXd& m) {
 
 std::optional<double> lemma1Bound(const Scenario& sc, double d1Bar) {
     const int n = sc.robotCount();
-    if (sc.controller.law != Law::Proposed || n - 1 > kMaxDenseAnalysisSize) return std::nullopt;
+    if (sc.controller.law != Law::Proposed) return std::nullopt;
     if (n == 1) return 0.0;
     const Topology topo = Topology::fromEdges(n, sc.edges);
-    const Eigen::MatrixXd k = followerMatrix(sc, topo);
     const int f = n - 1;
-    const Eigen::MatrixXd iMinusK = Eigen::MatrixXd::Identity(f, f) - k;
-    Eigen::FullPivLU<Eigen::MatrixXd> lu(iMinusK);
-    if (!lu.isInvertible()) return std::nullopt;
-    const Eigen::MatrixXd r = lu.inverse();
+    // (I - D_f A_f)^T, sparse: row i of R = (I - D_f A_f)^{-1} solves (I - D_f A_f)^T x = e_i.
+    std::vector<Eigen::Triplet<double>> t;
+    for (int i = 1; i < n; ++i) {
+        t.emplace_back(i - 1, i - 1, 1.0);
+        for (int j : topo.in(i))
+            if (j != 0) t.emplace_back(j - 1, i - 1, -1.0 / topo.degree(i));
+    }
+    Eigen::SparseMatrix<double> at(f, f);
+    at.setFromTriplets(t.begin(), t.end());
+    Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu;
+    lu.compute(at);
+    if (lu.info() != Eigen::Success) return std::nullopt;
     const double kap = sc.controller.kappa;
-    const Eigen::MatrixXd eye = Eigen::MatrixXd::Identity(f, f);
-    // (I - M)^{-1} = [[R/k, -(R - I)/k], [R/k, I - (R - I)/k]]
-    const Eigen::VectorXd top = (r / kap).cwiseAbs().rowwise().sum() + ((r - eye) / kap).cwiseAbs().rowwise().sum();
-    const Eigen::VectorXd bottom =
-        (r / kap).cwiseAbs().rowwise().sum() + (eye - (r - eye) / kap).cwiseAbs().rowwise().sum();
-    const double norm = std::max(top.maxCoeff(), bottom.maxCoeff());
+    // (I - M)^{-1} = [[R/k, -(R - I)/k], [R/k, I - (R - I)/k]]: row sums of the
+    // two block rows, for kBlock rows of R at a time.
+    constexpr int kBlock = 256;
+    double norm = 0.0;
+    for (int first = 0; first < f; first += kBlock) {
+        const int cols = std::min(kBlock, f - first);
+        Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(f, cols);
+        for (int c = 0; c < cols; ++c) rhs(first + c, c) = 1.0;
+        const Eigen::MatrixXd x = lu.solve(rhs);  // column c = row first + c of R
+        if (lu.info() != Eigen::Success) return std::nullopt;
+        for (int c = 0; c < cols; ++c) {
+            const int i = first + c;
+            double top = 0.0, bottom = 0.0;
+            for (int j = 0; j < f; ++j) {
+                const double r = x(j, c), d = j == i ? 1.0 : 0.0;
+                top += std::fabs(r / kap) + std::fabs((r - d) / kap);
+                bottom += std::fabs(r / kap) + std::fabs(d - (r - d) / kap);
+            }
+            norm = std::max({norm, top, bottom});
+        }
+    }
     if (!std::isfinite(norm)) return std::nullopt;
     return 2.0 * d1Bar * norm;
 }

@@ -104,14 +104,8 @@ LeaderVelocityBound leaderVelocityBoundOver(const LeaderVelocity& v, int steps) 
 void applyLemma1(const Scenario& sc, Report& r) {
     r.lemma1Bound.reset();
     r.lemma1Note.clear();
-    const int n = sc.robotCount();
     if (sc.controller.law != Law::Proposed) {
         r.lemma1Note = "not applicable: Lemma 1 is about the proposed law (9)";
-        return;
-    }
-    if (n - 1 > kMaxDenseAnalysisSize) {
-        r.lemma1Note = "not computed: " + std::to_string(n - 1) + " followers exceed the analysis limit of " +
-                       std::to_string(kMaxDenseAnalysisSize);
         return;
     }
     std::string why = graphAndGain(sc, r);

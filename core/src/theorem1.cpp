@@ -1,4 +1,6 @@
-// Theorem 1, eqs. (21)-(22): the series sum_{l>=0} ||F*^{l+1} - F*^l||_inf.
+// Theorem 1, eqs. (21)-(22): the series sum_{l>=0} ||F*^{l+1} - F*^l||_inf,
+// column by column (theorem1SumColumns, the previous fast version; the sum
+// theorem1Sum() computes works on rows, theorem1_rows.cpp).
 //
 // Kronecker reduction (NOTES.md): F* = G (x) I_2 up to a permutation, with
 //   G = [[B, -C], [I, 0]],  B = I + DA - kappa DL,  C = DA   (2n x 2n),
@@ -27,6 +29,7 @@
 #include "formation/analysis.h"
 #include "formation/controller.h"
 #include "formation/error.h"
+#include "formation/theorem1_reference.h"
 #include "theorem1_series.h"
 
 #include <Eigen/Sparse>
@@ -119,7 +122,7 @@ void stepBlock(const Csr& b, const Csr* c, const double* cur, const double* prev
 
 } // namespace
 
-Theorem1Result theorem1Sum(const Scenario& sc, const Theorem1Options& opt) {
+Theorem1Result theorem1SumColumns(const Scenario& sc, const Theorem1Options& opt) {
     Theorem1Result res;
     if (detail::tooLarge(sc, res)) return res;
     const int n = sc.robotCount();

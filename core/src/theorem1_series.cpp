@@ -45,9 +45,9 @@ int termLimit(const Scenario& sc, const Theorem1Options& opt) {
 
 bool tooLarge(const Scenario& sc, Theorem1Result& res) {
     const int n = sc.robotCount();
-    if (n <= kMaxDenseAnalysisSize) return false;
+    if (n <= kMaxColumnsSize) return false;
     res.reason = "not computed: " + std::to_string(n) + " robots exceed the analysis limit of " +
-                 std::to_string(kMaxDenseAnalysisSize);
+                 std::to_string(kMaxColumnsSize);
     return true;
 }
 

@@ -29,8 +29,9 @@ Recurrence buildRecurrence(const Scenario& scenario, const Topology& topology);
 /// options.maxTerms, or theorem1TermLimit() when it is 0.
 int termLimit(const Scenario& scenario, const Theorem1Options& options);
 
-/// True (with the "not computed" reason in `result`) when n is above
-/// kMaxDenseAnalysisSize.
+/// Size limit of the column and reference versions (n x 2n dense state).
+inline constexpr int kMaxColumnsSize = 2000;
+/// True (with the "not computed" reason in `result`) when n is above kMaxColumnsSize.
 bool tooLarge(const Scenario& scenario, Theorem1Result& result);
 
 /// True (with the reason in `result`) when (C1) fails: the row of a robot the

@@ -53,6 +53,12 @@ make growing 's["leader_velocity"]["x"] = "0.01*t"'
 check growing '"still grows" in j["d1_warning"] and j["lemma1_bound"] is None and "still grows" in j["lemma1_note"] and j["d1_bar_horizon"] == 400' \
     'd_1 = 0.01 t: warning, no Lemma 1 bound, d1_bar over 10 N samples'
 
+if grep -q "^warning: Lemma 1 does not apply: ||d_1(t)|| still grows" "$out/growing.err"; then
+    echo "ok   growing: a warning line on standard error"
+else
+    echo "FAIL growing: no warning line on standard error"; cat "$out/growing.err"; fail=1
+fi
+
 make cycle 'robots(5); s["edges"] = [[1,2],[2,3],[3,4],[4,2],[4,5]]; s["controller"]["kappa"] = 0.23; s["controller"]["step"] = 0.05; s["controller"]["vbar"] = 0.15'
 check cycle 'abs(j["theorem1_sum"] - 5270.33) < 0.01 and j["theorem1_terms"] > 20000 and j["theorem1_tail"] <= 1e-12 * j["theorem1_sum"] and j["c2"] is True' \
     'cycle 1->2->3->4->2, 4->5 at kappa = 0.23: Theorem 1 finite (5270.33) and certified'

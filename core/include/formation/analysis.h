@@ -23,9 +23,10 @@ struct C1Result {
 };
 C1Result checkC1(const Scenario& scenario);
 
-/// Size above which the dense parts of the analysis (eigenvalues of strongly
-/// connected blocks larger than this, Lemma 1, Theorem 1) are not computed.
-inline constexpr int kMaxDenseAnalysisSize = 2000;
+/// Size above which the eigenvalues of a strongly connected group of
+/// followers (dense, O(m^3)) are not computed; (C2) then says "not computed".
+/// Lemma 1 and Theorem 1 have no size limit (sparse; docs/analysis.md).
+inline constexpr int kMaxEigenBlockSize = 2000;
 
 /// (C2), eqs. (14)-(15). Proposed law: lambda_i = eigenvalues of D_f A_f
 /// (computed per strongly connected block: D_f A_f is block-triangular in
@@ -70,8 +71,9 @@ inline constexpr int kMaxLeaderVelocityHorizon = 2000000;
 LeaderVelocityBound leaderVelocityBoundOver(const LeaderVelocity& velocity, int steps);
 
 /// Lemma 1, eq. (13): 2 d-bar_1 ||(I_{2(n-1)} - M)^{-1}||_inf with M of (12).
-/// nullopt when I - M is singular (or n is above kMaxDenseAnalysisSize).
-/// Uses (I - M)^{-1} = [[R/k, -(R - I)/k], [R/k, I - (R - I)/k]], R = (I - D_f A_f)^{-1}.
+/// nullopt when I - M is singular or for the existing law. Uses
+/// (I - M)^{-1} = [[R/k, -(R - I)/k], [R/k, I - (R - I)/k]], R = (I - D_f A_f)^{-1},
+/// with the rows of R from a sparse LU of (I - D_f A_f)^T, 256 at a time.
 std::optional<double> lemma1Bound(const Scenario& scenario, double d1Bar);
 /// The same norm from the full 2(n-1) x 2(n-1) matrix (reference for tests).
 std::optional<double> lemma1NormDirect(const Scenario& scenario);
@@ -102,6 +104,9 @@ struct Theorem1Result {
 /// recurrence, at least 20 000 and at most 2 * 10^6 terms (docs/analysis.md).
 int theorem1TermLimit(const Scenario& scenario);
 inline constexpr double kTheorem1Work = 1e9;
+/// Memory limit of the state theorem1Sum keeps (two doubles per robot pair
+/// (i, j) with j an ancestor of i); above it the bound is "not computed".
+inline constexpr double kTheorem1MaxStateBytes = 2e9;
 
 /// The series of Theorem 1, eq. (21), on the Kronecker-reduced 2n x 2n
 /// G = [[I + DA - kappa DL, -DA], [I, 0]] (proposed law) or, per Remark 1,

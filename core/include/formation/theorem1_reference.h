@@ -8,4 +8,8 @@ namespace formation {
 
 Theorem1Result theorem1SumReference(const Scenario& scenario, const Theorem1Options& options = {});
 
+/// The column-blocked version (core/src/theorem1.cpp) theorem1Sum() used
+/// before it worked on rows: the baseline of the scale benchmarks.
+Theorem1Result theorem1SumColumns(const Scenario& scenario, const Theorem1Options& options = {});
+
 } // namespace formation

@@ -1,0 +1,271 @@
+// Theorem 1, eqs. (21)-(22), row by row: the sum theorem1Sum() computes.
+//
+// The same series, recurrence and stop rule as theorem1.cpp (theorem1SumColumns) (see its
+// header comment for the reduction to G and why the stop rule is certified),
+// but iterated on the rows of G^l instead of its columns. The inf-norm is a
+// maximum over rows, and row i of G^l only involves the robots that reach i
+// (its ancestors along the observation edges), so each row is a short vector
+// that evolves on its own:
+//
+//   row i of the top block of G^l = [a_l, b_l],   a_0 = e_i, a_{-1} = 0,
+//   a_{l+1} = a_l B - a_{l-1} C,   b_{l+1} = -a_l C      (proposed law)
+//   a_{l+1} = a_l B,               no b                  (existing law)
+//
+// so with c_l = a_l C (one sparse product per term, sharing B's pattern):
+//   row i of U_{l+1} - U_l:  ||a_{l+1} - a_l||_1 + ||c_l - c_{l-1}||_1,
+//   row i of U_{l+1}:        ||a_{l+1} - e_1||_1 + ||c_l||_1.
+// The maxima over rows feed detail::SeriesStopRule term by term exactly as in
+// the column version. Rows are processed in passes of K terms (their state,
+// a_l and c_{l-1} over the row's ancestors, is kept between passes), in
+// parallel on std::thread (the maximum does not depend on the order, so the
+// result does not depend on the number of threads).
+//
+// Cost per term: sum over rows of |ancestors| x (degree + 1), against
+// n x 2n x (degree + 1) for the columns: a tree costs n x depth.
+
+#include "formation/analysis.h"
+#include "formation/controller.h"
+#include "formation/error.h"
+#include "theorem1_series.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <thread>
+#include <vector>
+
+namespace formation {
+
+namespace {
+
+/// B and C of the recurrence in one pattern: row k holds (column j, B_kj, C_kj).
+struct Merged {
+    std::vector<int> start, col;
+    std::vector<double> vb, vc;
+};
+
+Merged merge(const detail::Recurrence& rec, int n) {
+    Merged m;
+    m.start.assign(static_cast<std::size_t>(n) + 1, 0);
+    for (int k = 0; k < n; ++k) {
+        detail::SparseRows::InnerIterator ib(rec.b, k);
+        detail::SparseRows::InnerIterator ic(rec.c, k);
+        while (ib || ic) {
+            const int jb = ib ? static_cast<int>(ib.col()) : n, jc = ic ? static_cast<int>(ic.col()) : n;
+            const int j = std::min(jb, jc);
+            m.col.push_back(j);
+            m.vb.push_back(jb == j ? ib.value() : 0.0);
+            m.vc.push_back(jc == j ? ic.value() : 0.0);
+            if (jb == j) ++ib;
+            if (jc == j) ++ic;
+        }
+        m.start[static_cast<std::size_t>(k) + 1] = static_cast<int>(m.col.size());
+    }
+    return m;
+}
+
+/// Rows in descending size (balance), with their ancestor counts and state offsets.
+struct RowPlan {
+    std::vector<int> rows;            ///< followers 1..n-1, largest ancestor set first
+    std::vector<std::size_t> offset;  ///< state of rows[r] at offset[r] (size = its ancestor count)
+    std::size_t total = 0;
+};
+
+/// Ancestors of i (robots that reach i, i included) in BFS order from i;
+/// `mark` is all -1 on entry and on exit.
+void ancestors(const Topology& topo, int i, std::vector<int>& mark, std::vector<int>& out) {
+    out.clear();
+    out.push_back(i);
+    mark[static_cast<std::size_t>(i)] = 0;
+    for (std::size_t q = 0; q < out.size(); ++q)
+        for (int j : topo.in(out[q]))
+            if (mark[static_cast<std::size_t>(j)] < 0) {
+                mark[static_cast<std::size_t>(j)] = static_cast<int>(out.size());
+                out.push_back(j);
+            }
+}
+
+/// Per-thread scratch: local pattern of one row.
+struct Scratch {
+    std::vector<int> mark, members, start, col;
+    std::vector<double> vb, vc, next, c;
+    explicit Scratch(int n) : mark(static_cast<std::size_t>(n), -1) {}
+};
+
+/// Length of the next pass: the terms still needed if they keep decaying at
+/// the rate of the last pass (10 % more, at least 16), else twice the last.
+/// Only the work past the stopping term depends on it, never the result.
+int nextPass(const std::vector<double>& terms, const Theorem1Result& res, double tolerance, int pass) {
+    const std::size_t h = terms.size() / 2;
+    const double last = terms.back(), earlier = terms[terms.size() - 1 - h];
+    if (h >= 4 && last > 0.0 && earlier > last) {
+        const double r = std::pow(last / earlier, 1.0 / static_cast<double>(h));
+        const double goal = tolerance * std::max(1.0, res.partialSum) * (1.0 - r) / last;
+        if (r < 1.0 && goal < 1.0) {
+            const double k = std::log(goal) / std::log(r);
+            return static_cast<int>(std::clamp(1.1 * k + 8.0, 16.0, 4096.0));
+        }
+        if (r < 1.0) return 16;
+    }
+    return std::min(2 * pass, 4096);
+}
+
+} // namespace
+
+Theorem1Result theorem1Sum(const Scenario& sc, const Theorem1Options& opt) {
+    Theorem1Result res;
+    const int n = sc.robotCount();
+    const Topology topo = Topology::fromEdges(n, sc.edges);
+    if (detail::uncertifiable(sc, topo, res)) return res;
+    const detail::Recurrence rec = detail::buildRecurrence(sc, topo);
+    const int maxTerms = detail::termLimit(sc, opt);
+    const bool proposed = rec.proposed;
+    const Merged pat = merge(rec, n);
+
+    // Plan: ancestor counts (one BFS per row) and the state pool.
+    RowPlan plan;
+    {
+        Scratch s(n);
+        std::vector<std::pair<int, int>> sized;
+        for (int i = 1; i < n; ++i) {
+            ancestors(topo, i, s.mark, s.members);
+            sized.push_back({static_cast<int>(s.members.size()), i});
+            for (int k : s.members) s.mark[static_cast<std::size_t>(k)] = -1;
+        }
+        std::stable_sort(sized.begin(), sized.end(), [](auto a, auto b) { return a.first > b.first; });
+        for (auto [m, i] : sized) {
+            plan.rows.push_back(i);
+            plan.offset.push_back(plan.total);
+            plan.total += static_cast<std::size_t>(m);
+        }
+    }
+    const double stateBytes = 2.0 * 8.0 * static_cast<double>(plan.total);
+    if (stateBytes > kTheorem1MaxStateBytes) {
+        res.reason = "not computed: the rows of F*^l would need " + std::to_string(stateBytes / 1e9).substr(0, 4) +
+                     " GB (limit " + std::to_string(kTheorem1MaxStateBytes / 1e9).substr(0, 4) + " GB)";
+        return res;
+    }
+    std::vector<double> aState(plan.total, 0.0), cState(plan.total, 0.0);  // a_l, c_{l-1}
+    for (std::size_t r = 0; r < plan.rows.size(); ++r) aState[plan.offset[r]] = 1.0;  // a_0 = e_i (local 0)
+
+    // E_0 = I - Pi: ||U_0|| = 2 (rows i >= 1: e_i - e_1), ||U_{-1}|| = 2 ([0 I] - 1 e_1^T), ||U_0 - U_{-1}|| = 2.
+    const double norm0 = n >= 2 ? 2.0 : 0.0;
+    double prevNorm = norm0, prevTopDiff = proposed ? 2.0 : 0.0;
+    detail::SeriesStopRule rule(opt, proposed ? 2.0 : norm0);
+
+    const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+    const int threads = static_cast<int>(std::min<std::size_t>({hw, 8u, std::max<std::size_t>(plan.rows.size() / 64, 1)}));
+    std::vector<Scratch> scratch;
+    for (int t = 0; t < threads; ++t) scratch.emplace_back(n);
+
+    int done = 0;  // terms computed so far
+    int pass = 64;
+    std::vector<double> diffMax, normMax;
+    while (done < maxTerms) {
+        const int count = std::min(pass, maxTerms - done);
+        std::vector<std::vector<double>> dm(static_cast<std::size_t>(threads), std::vector<double>(count, 0.0));
+        std::vector<std::vector<double>> nm(static_cast<std::size_t>(threads), std::vector<double>(count, 0.0));
+        std::atomic<std::size_t> nextRow{0};
+        std::atomic<bool> cancelled{false};
+        auto work = [&](int t) {
+            Scratch& s = scratch[static_cast<std::size_t>(t)];
+            double* dmax = dm[static_cast<std::size_t>(t)].data();
+            double* nmax = nm[static_cast<std::size_t>(t)].data();
+            for (std::size_t r; (r = nextRow.fetch_add(1)) < plan.rows.size();) {
+                if (opt.cancel && opt.cancel->load(std::memory_order_relaxed)) { cancelled = true; return; }
+                const int i = plan.rows[r];
+                ancestors(topo, i, s.mark, s.members);
+                const int m = static_cast<int>(s.members.size());
+                // Local pattern of B and C over the ancestors (closed under in-neighbours).
+                s.start.assign(static_cast<std::size_t>(m) + 1, 0);
+                s.col.clear();
+                s.vb.clear();
+                s.vc.clear();
+                int leader = -1;
+                for (int p = 0; p < m; ++p) {
+                    const int k = s.members[static_cast<std::size_t>(p)];
+                    if (k == 0) leader = p;
+                    for (int e = pat.start[static_cast<std::size_t>(k)]; e < pat.start[static_cast<std::size_t>(k) + 1]; ++e) {
+                        s.col.push_back(s.mark[static_cast<std::size_t>(pat.col[static_cast<std::size_t>(e)])]);
+                        s.vb.push_back(pat.vb[static_cast<std::size_t>(e)]);
+                        s.vc.push_back(pat.vc[static_cast<std::size_t>(e)]);
+                    }
+                    s.start[static_cast<std::size_t>(p) + 1] = static_cast<int>(s.col.size());
+                }
+                for (int k : s.members) s.mark[static_cast<std::size_t>(k)] = -1;
+                double* a = aState.data() + plan.offset[r];
+                double* cPrev = cState.data() + plan.offset[r];
+                s.next.assign(static_cast<std::size_t>(m), 0.0);
+                s.c.assign(static_cast<std::size_t>(m), 0.0);
+                double* next = s.next.data();
+                double* c = s.c.data();
+                const int* st = s.start.data();
+                const int* cl = s.col.data();
+                const double* vb = s.vb.data();
+                const double* vc = s.vc.data();
+                const double leaderOutside = leader < 0 ? 1.0 : 0.0;  // -e_1 outside the row's support
+                for (int l = 0; l < count; ++l) {
+                    std::fill_n(next, m, 0.0);
+                    if (proposed) std::fill_n(c, m, 0.0);
+                    for (int p = 0; p < m; ++p) {
+                        const double ap = a[p];
+                        if (ap == 0.0) continue;
+                        if (proposed)
+                            for (int e = st[p]; e < st[p + 1]; ++e) {
+                                next[cl[e]] += ap * vb[e];
+                                c[cl[e]] += ap * vc[e];
+                            }
+                        else
+                            for (int e = st[p]; e < st[p + 1]; ++e) next[cl[e]] += ap * vb[e];
+                    }
+                    double diff = 0.0, norm = leaderOutside;
+                    for (int q = 0; q < m; ++q) {
+                        const double an = proposed ? next[q] - cPrev[q] : next[q];  // a_{l+1}
+                        diff += std::fabs(an - a[q]);
+                        norm += std::fabs(q == leader ? an - 1.0 : an);
+                        a[q] = an;
+                    }
+                    if (proposed)
+                        for (int q = 0; q < m; ++q) {
+                            diff += std::fabs(c[q] - cPrev[q]);
+                            norm += std::fabs(c[q]);
+                            cPrev[q] = c[q];
+                        }
+                    dmax[l] = std::max(dmax[l], diff);
+                    nmax[l] = std::max(nmax[l], norm);
+                }
+            }
+        };
+        if (threads == 1) {
+            work(0);
+        } else {
+            std::vector<std::thread> pool;
+            for (int t = 1; t < threads; ++t) pool.emplace_back(work, t);
+            work(0);
+            for (auto& th : pool) th.join();
+        }
+        if (cancelled) throw Cancelled();
+        // The norms and the stop rule, term by term, as in the column version.
+        std::vector<double> terms(static_cast<std::size_t>(count));
+        for (int t = 0; t < count; ++t) {
+            double topDiff = 0.0, nextNorm = 0.0;
+            for (int k = 0; k < threads; ++k) {
+                topDiff = std::max(topDiff, dm[static_cast<std::size_t>(k)][static_cast<std::size_t>(t)]);
+                nextNorm = std::max(nextNorm, nm[static_cast<std::size_t>(k)][static_cast<std::size_t>(t)]);
+            }
+            const double term = proposed ? std::max(topDiff, prevTopDiff) : topDiff;
+            prevTopDiff = topDiff;
+            const double en = proposed ? std::max(nextNorm, prevNorm) : nextNorm;  // ||E_{l+1}||
+            prevNorm = nextNorm;
+            terms[static_cast<std::size_t>(t)] = term;
+            if (opt.cancel && opt.cancel->load(std::memory_order_relaxed)) throw Cancelled();
+            if (rule.add(done + t, term, en, res) == detail::SeriesStopRule::Verdict::Done) return res;
+        }
+        done += count;
+        pass = nextPass(terms, res, opt.tolerance, pass);
+    }
+    rule.giveUp(maxTerms, res);
+    return res;
+}
+
+} // namespace formation
