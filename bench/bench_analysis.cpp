@@ -75,7 +75,6 @@ void theorem1AtScale(benchmark::State& st) {
     }
     if (!r.finite) st.SkipWithError(r.reason.c_str());
     st.counters["terms"] = r.terms;
-    st.counters["sum"] = r.sum;
 }
 void BM_Theorem1ColumnsScale(benchmark::State& st) { theorem1AtScale<&theorem1SumColumns>(st); }
 void BM_Theorem1RowsScale(benchmark::State& st) { theorem1AtScale<&theorem1Sum>(st); }
@@ -112,11 +111,12 @@ BENCHMARK(BM_Theorem1Fast)->ArgName("n")->Arg(1000)->Unit(benchmark::kMillisecon
 BENCHMARK(BM_CheckC1C2)->ArgName("n")->Arg(1000)->Unit(benchmark::kMillisecond);
 
 // Scale: (robots, degree); degree 1 is a tree (every follower one in-neighbour).
-BENCHMARK(BM_Theorem1ColumnsScale)->ArgNames({"n", "deg"})->Args({200, 2})->Args({1000, 2})->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK(BM_Theorem1RowsScale)->ArgNames({"n", "deg"})->Args({200, 2})->Args({1000, 2})->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK(BM_Theorem1ColumnsScale)->ArgNames({"n", "deg"})->Args({2000, 2})->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK(BM_Theorem1RowsScale)->ArgNames({"n", "deg"})->Args({2000, 2})->Args({10000, 2})->Args({10000, 1})->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK(BM_Lemma1Scale)->ArgNames({"n", "deg"})->Args({2000, 2})->Args({10000, 2})->Args({10000, 1})->Unit(benchmark::kMillisecond)->Iterations(1);
+// CPU time of the whole process (the row version runs on threads); Time is wall time.
+BENCHMARK(BM_Theorem1ColumnsScale)->ArgNames({"n", "deg"})->Args({200, 2})->Args({1000, 2})->Unit(benchmark::kMillisecond)->Iterations(1)->MeasureProcessCPUTime();
+BENCHMARK(BM_Theorem1RowsScale)->ArgNames({"n", "deg"})->Args({200, 2})->Args({1000, 2})->Unit(benchmark::kMillisecond)->Iterations(1)->MeasureProcessCPUTime();
+BENCHMARK(BM_Theorem1ColumnsScale)->ArgNames({"n", "deg"})->Args({2000, 2})->Unit(benchmark::kMillisecond)->Iterations(1)->MeasureProcessCPUTime();
+BENCHMARK(BM_Theorem1RowsScale)->ArgNames({"n", "deg"})->Args({2000, 2})->Args({10000, 2})->Args({10000, 1})->Unit(benchmark::kMillisecond)->Iterations(1)->MeasureProcessCPUTime();
+BENCHMARK(BM_Lemma1Scale)->ArgNames({"n", "deg"})->Args({2000, 2})->Args({10000, 2})->Args({10000, 1})->Unit(benchmark::kMillisecond)->Iterations(1)->MeasureProcessCPUTime();
 BENCHMARK(BM_Theorem1NearKappaMax)->ArgName("permille")->Arg(990)->Arg(999)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

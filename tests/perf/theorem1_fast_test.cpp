@@ -79,3 +79,19 @@ TEST(Theorem1Fast, ProgressAndCancel) {
     c.cancel = &cancel;
     EXPECT_THROW(theorem1Sum(sc, c), Cancelled);
 }
+
+TEST(Theorem1Fast, RowsEqualColumnsOnGeneratedScenariosAndTrees) {
+    // The row version (theorem1Sum) against the column version it replaced, on
+    // `formation-cli generate --robots N --seed 3` scenarios (degree 2) and trees (degree 1).
+    for (int degree : {2, 1}) {
+        GenerateOptions g;
+        g.robots = 600;
+        g.seed = 3;
+        g.degree = degree;
+        const Scenario sc = generateScenario(g);
+        const Theorem1Result rows = theorem1Sum(sc), cols = theorem1SumColumns(sc);
+        ASSERT_TRUE(rows.finite && cols.finite) << rows.reason << " / " << cols.reason;
+        EXPECT_NEAR(rows.sum, cols.sum, 1e-9 * cols.sum) << degree;
+        EXPECT_NEAR(rows.terms, cols.terms, 1) << degree;
+    }
+}

@@ -8,16 +8,6 @@
 
 namespace fd {
 
-namespace {
-
-QString dotHtml(CheckItem::State s) {
-    const char* color = s == CheckItem::State::Pass ? "#1a9641" : s == CheckItem::State::Fail ? "#d7191c" : "#999999";
-    const char* mark = s == CheckItem::State::Pass ? "✔" : s == CheckItem::State::Fail ? "✖" : "?";
-    return QStringLiteral("<span style='color:%1; font-size:large'>%2</span>").arg(color, mark);
-}
-
-} // namespace
-
 ChecksPanel::ChecksPanel(SimulationModel* model, QWidget* parent) : QWidget(parent), model_(model) {
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(6, 6, 6, 6);
@@ -94,7 +84,7 @@ void ChecksPanel::showResult(const SimResultPtr& result) {
         grid->setContentsMargins(2, 2, 2, 2);
         grid->setHorizontalSpacing(6);
         grid->setVerticalSpacing(0);
-        auto* dot = new QLabel(dotHtml(it.state), row);
+        auto* dot = new QLabel(checkMarkHtml(it.state), row);
         dot->setAlignment(Qt::AlignTop | Qt::AlignHCenter);
         dot->setFixedWidth(18);
         auto* title = new QLabel(QStringLiteral("<b>%1</b>").arg(it.title.toHtmlEscaped()), row);

@@ -30,6 +30,10 @@ QVector<double> HistorySeries::formationError(int robot) const {
     return finiteOrEmpty(r_.series.formationError[k]);
 }
 
+QVector<double> HistorySeries::twinFormationError() const {
+    return valid() ? finiteOrEmpty(r_.series.maxTwinFormationError) : QVector<double>{};
+}
+
 QVector<double> HistorySeries::twinDeviation() const { return finiteOrEmpty(r_.series.twinDeviation); }
 
 QVector<double> HistorySeries::minDistance() const { return finiteOrEmpty(r_.series.minDistance); }

@@ -25,6 +25,8 @@ public:
     /// ||x_i(t) - x_1(t) - r_i1||_inf for follower robot (1-based index >= 2,
     /// within SimSeries::kMaxFormationSeries followers), or the max over all (robot = 0).
     QVector<double> formationError(int robot) const;
+    /// The twin's max_i ||x*_i(t) - x*_1(t) - r_i1||_inf (empty without the twin).
+    QVector<double> twinFormationError() const;
     /// ||x(t) - x*(t)||_inf (empty without the twin).
     QVector<double> twinDeviation() const;
     /// Minimum inter-robot distance; non-finite values (n < 2) are dropped to 0 length.

@@ -193,18 +193,26 @@ void SimPlot::rebuild() {
         double top = 0.01;
         for (int k = 0; k < followers; ++k) {
             const QVector<double> e = hs.formationError(k + 2);
-            addLine(rect0, QStringLiteral("robot %1").arg(k + 2), t, e, QPen(paletteColor(k), 1.3))
+            addLine(rect0, tr("robot %1 (quantized)").arg(k + 2), t, e, QPen(paletteColor(k), 1.3))
                 ->setObjectName(QStringLiteral("e_%1").arg(k + 2));
             top = std::max(top, maxOf(e));
         }
         if (result_ && hs.robotCount() - 1 > followers) {
             const QVector<double> e = hs.formationError(0);
-            addLine(rect0, tr("max over all followers"), t, e, QPen(Qt::black, 1.3))->setObjectName("e_max");
+            addLine(rect0, tr("max over all followers (quantized)"), t, e, QPen(Qt::black, 1.3))->setObjectName("e_max");
             top = std::max(top, maxOf(e));
         }
+        // Lemma 1 bounds the unquantized system: the twin's error is drawn against it.
+        const QVector<double> twin = hs.twinFormationError();
+        if (!twin.isEmpty()) {
+            addLine(rect0, tr("twin x*: max_i ‖x*_i − x*_1 − r_i1‖ (Lemma 1)"), t, twin,
+                    QPen(QColor(200, 0, 0), 1.8, Qt::DotLine))->setObjectName("twin_max");
+            top = std::max(top, maxOf(twin));
+        }
         if (rep && rep->lemma1Bound && result_->complete) {
-            addLevel(rect0, tr("Lemma 1 bound (13) = %1").arg(formatNumber(*rep->lemma1Bound)), *rep->lemma1Bound,
-                     QPen(QColor(200, 0, 0), 1.5, Qt::DashLine))->setObjectName("lemma1");
+            addLevel(rect0, tr("Lemma 1 bound (13) on the twin = %1 (d̄_1 over t = 0..%2)")
+                                .arg(formatNumber(*rep->lemma1Bound)).arg(rep->d1Horizon - 1),
+                     *rep->lemma1Bound, QPen(QColor(200, 0, 0), 1.5, Qt::DashLine))->setObjectName("lemma1");
             top = std::max(top, *rep->lemma1Bound);
         }
         yAxis0->setLabel(tr("‖x_i − x_1 − r_i1‖∞ (m)"));
@@ -220,8 +228,13 @@ void SimPlot::rebuild() {
                      rep->quantizationErrorBound, QPen(QColor(255, 127, 14), 1.4, Qt::DotLine))->setObjectName("ebar");
             top = std::max(top, rep->quantizationErrorBound);
             if (rep->theorem1Bound) {
-                addLevel(rect0, tr("Theorem 1 bound (21) = %1").arg(formatNumber(*rep->theorem1Bound)),
-                         *rep->theorem1Bound, QPen(QColor(200, 0, 0), 1.8, Qt::DashLine))->setObjectName("theorem1");
+                // Without its premises the figure is a number, not a bound (the checks say which fail).
+                const QString label = rep->theorem1Guaranteed
+                                          ? tr("Theorem 1 bound (21) = %1").arg(formatNumber(*rep->theorem1Bound))
+                                          : tr("Theorem 1 figure (21) = %1, not guaranteed (see Checks)")
+                                                .arg(formatNumber(*rep->theorem1Bound));
+                const QColor colour = rep->theorem1Guaranteed ? QColor(200, 0, 0) : QColor(150, 150, 150);
+                addLevel(rect0, label, *rep->theorem1Bound, QPen(colour, 1.8, Qt::DashLine))->setObjectName("theorem1");
                 top = std::max(top, *rep->theorem1Bound);
             } else {
                 auto* note = new QCPItemText(this);
@@ -230,9 +243,12 @@ void SimPlot::rebuild() {
                 note->position->setAxisRect(rect0);
                 note->position->setCoords(0.02, 0.05);
                 note->setPositionAlignment(Qt::AlignLeft | Qt::AlignTop);
-                note->setText(result_->complete ? tr("Theorem 1 bound not finite (see Checks)")
-                                                : tr("Theorem 1 bound: being computed…"));
-                note->setColor(QColor(200, 0, 0));
+                const bool notComputed = rep->theorem1.reason.rfind("not computed", 0) == 0;
+                note->setText(!result_->complete ? tr("Theorem 1 bound: being computed…")
+                              : notComputed      ? tr("Theorem 1 bound %1").arg(QString::fromStdString(rep->theorem1.reason))
+                                                 : tr("Theorem 1 bound not finite (see Checks)"));
+                note->setColor(notComputed || !result_->complete ? QColor(120, 120, 120) : QColor(200, 0, 0));
+                note->setObjectName("theorem1_note");
             }
         }
         yAxis0->setLabel(tr("‖x(t) − x*(t)‖∞ (m)"));

@@ -11,6 +11,21 @@ QString formatNumber(double v, int precision) {
     return QString::number(v, 'g', precision);
 }
 
+QString checkMark(CheckItem::State s) {
+    using S = CheckItem::State;
+    return s == S::Pass ? QStringLiteral("✔") : s == S::Fail ? QStringLiteral("✖")
+           : s == S::NotApplicable ? QStringLiteral("–") : QStringLiteral("…");
+}
+
+QString checkMarkColor(CheckItem::State s) {
+    using S = CheckItem::State;
+    return s == S::Pass ? QStringLiteral("#1a9641") : s == S::Fail ? QStringLiteral("#d7191c") : QStringLiteral("#999999");
+}
+
+QString checkMarkHtml(CheckItem::State s) {
+    return QStringLiteral("<span style='color:%1; font-size:large'>%2</span>").arg(checkMarkColor(s), checkMark(s));
+}
+
 namespace {
 
 using State = CheckItem::State;
@@ -47,16 +62,27 @@ CheckItem c2Item(const formation::Scenario& sc, const formation::Report& r) {
     const formation::C2Result& c = r.c2;
     CheckItem it{CheckId::C2, State::Unknown, QStringLiteral("(C2) gain κ"), {}, {}, {}, {}};
     const double kappa = sc.controller.kappa;
-    if (!c.computed) {
-        it.text = QString::fromStdString(c.note);
+    if (!c.closedGroups.empty()) {
+        it.state = State::Fail;
+        std::vector<int> g = c.closedGroups.front();
+        it.text = QStringLiteral("κ_max = 0: followers %1 form a closed group (no edge into it from outside), "
+                                 "so D_f A_f has the eigenvalue 1 and ε = 0; add an edge from the leader's side")
+                      .arg(robotList(g));
+        for (int i : g) it.robots << i;
+    } else if (!c.computed) {
+        it.state = State::NotApplicable;
+        it.text = QStringLiteral("not computed: ") + QString::fromStdString(c.note);
     } else if (c.kappaMax) {
         it.state = c.holds ? State::Pass : State::Fail;
         it.text = c.holds ? QStringLiteral("κ = %1 < κ_max = %2").arg(formatNumber(kappa), formatNumber(*c.kappaMax))
                           : QStringLiteral("κ = %1 ≥ κ_max = %2: lower κ below %2")
                                 .arg(formatNumber(kappa), formatNumber(*c.kappaMax));
     } else {
-        it.state = c.holds ? State::Pass : State::Fail;
-        it.text = QString::fromStdString(c.note);
+        // (C2) is a condition of the proposed law (9); for the existing law (5)
+        // only its fixed-formation analogue is shown, for information.
+        it.state = State::NotApplicable;
+        it.text = QStringLiteral("not applicable: (C2) is about the proposed law (9); analogue %1 (%2)")
+                      .arg(QString::fromStdString(c.note), c.holds ? QStringLiteral("< 1") : QStringLiteral("≥ 1"));
     }
     QStringList lines;
     for (std::size_t k = 0; k < c.eigenvalues.size() && k < 12; ++k) {
@@ -73,32 +99,35 @@ CheckItem c2Item(const formation::Scenario& sc, const formation::Report& r) {
     return it;
 }
 
+QString horizonText(const formation::Report& r) {
+    return QStringLiteral("d̄_1 = %1 over t = 0..%2").arg(formatNumber(r.d1Bar)).arg(r.d1Horizon - 1);
+}
+
 CheckItem lemma1Item(const SimResult& res) {
     const formation::Report& r = res.report;
     CheckItem it{CheckId::Lemma1, State::Unknown, QStringLiteral("Lemma 1 bound"), {}, {}, {}, {}};
-    it.tooltip = QStringLiteral("Lemma 1, eqs. (12)–(13): without quantization and under (C1), (C2),\n"
-                                "‖x_i(t) − x_1(t) − r_i1‖ ≤ 2 d̄_1 ‖(I_{2(n−1)} − M)^{-1}‖ as t → ∞,\n"
-                                "with M of eq. (12) and d̄_1 = max_t ‖d_1(t)‖ over the horizon.");
+    it.tooltip = QStringLiteral("Lemma 1, eqs. (12)–(13): for the unquantized system (the twin x*), under (C1), (C2),\n"
+                                "sat never acting and ‖d_1(t)‖ ≤ d̄_1 for all t ≥ 0,\n"
+                                "‖x*_i(t) − x*_1(t) − r_i1‖ ≤ 2 d̄_1 ‖(I_{2(n−1)} − M)^{-1}‖ as t → ∞, M of eq. (12).\n"
+                                "d̄_1 is the max over t = 0..%1 (10 N samples).").arg(r.d1Horizon - 1);
     if (!res.complete) {
         it.text = QStringLiteral("being computed…");
         return it;
     }
     if (!r.lemma1Bound) {
-        it.state = State::Fail;
-        if (res.scenario.controller.law != formation::Law::Proposed)
-            it.text = QStringLiteral("not finite: Lemma 1 is about the proposed law (9)");
-        else if (res.scenario.robotCount() - 1 > formation::kMaxDenseAnalysisSize)
-            it.text = QStringLiteral("not computed: more than %1 followers").arg(formation::kMaxDenseAnalysisSize);
-        else
-            it.text = QStringLiteral("not finite: I − M of eq. (12) is singular");
+        const QString note = QString::fromStdString(r.lemma1Note);
+        it.state = note.startsWith(QStringLiteral("not finite")) ? State::Fail : State::NotApplicable;
+        it.text = note;
         return it;
     }
-    const bool guaranteed = r.c1.holds && r.c2.holds;
-    it.state = guaranteed ? State::Pass : State::Fail;
-    QString text = QStringLiteral("‖x_i − x_1 − r_i1‖ → ≤ %1 (d̄_1 = %2)")
-                       .arg(formatNumber(*r.lemma1Bound), formatNumber(r.d1Bar));
-    if (!guaranteed) text = QStringLiteral("not guaranteed, (C1)/(C2) fail; ") + text;
-    if (r.simulated) text += QStringLiteral("; at t = %1: %2").arg(r.steps).arg(formatNumber(r.run.finalFormationError));
+    it.state = State::Pass;
+    QString text = QStringLiteral("twin ‖x*_i − x*_1 − r_i1‖ → ≤ %1 (%2)")
+                       .arg(formatNumber(*r.lemma1Bound), horizonText(r));
+    if (!res.series.maxTwinFormationError.empty())
+        text += QStringLiteral("; twin at t = %1: %2, quantized: %3")
+                    .arg(r.steps)
+                    .arg(formatNumber(res.series.maxTwinFormationError.back()),
+                         formatNumber(r.run.finalFormationError));
     it.text = text;
     return it;
 }
@@ -123,27 +152,40 @@ CheckItem lemma2Item(const SimResult& res) {
 CheckItem theorem1Item(const SimResult& res) {
     const formation::Report& r = res.report;
     CheckItem it{CheckId::Theorem1, State::Fail, QStringLiteral("Theorem 1 bound"), {}, {}, {}, {}};
-    it.tooltip = QStringLiteral("Theorem 1, eqs. (21)–(22): E ≤ (1 + Σ_{ℓ≥0} ‖F*^{ℓ+1} − F*^ℓ‖) · ē,\n"
+    it.tooltip = QStringLiteral("Theorem 1, eqs. (21)–(22): under (C1), (C2), sat never acting and the avoidance off,\n"
+                                "E ≤ (1 + Σ_{ℓ≥0} ‖F*^{ℓ+1} − F*^ℓ‖) · ē,\n"
                                 "E = sup_τ ‖x(τ) − x*(τ)‖ the performance index (19), x* the unquantized twin.");
     if (!res.complete) {
         it.state = State::Unknown;
         it.text = QStringLiteral("being computed…");
         return it;
     }
+    const QString note = QString::fromStdString(r.theorem1Note);
     if (!r.theorem1Bound) {
-        it.text = QStringLiteral("not finite: ") + QString::fromStdString(r.theorem1.reason);
+        const QString reason = QString::fromStdString(r.theorem1.reason);
+        if (reason.startsWith(QStringLiteral("not computed"))) {
+            it.state = State::NotApplicable;
+            it.text = reason;
+        } else if (!note.isEmpty()) {  // a premise fails: the series need not converge
+            it.state = State::NotApplicable;
+            it.text = note + QStringLiteral("; the series: ") + reason;
+        } else {
+            it.text = QStringLiteral("not finite: ") + reason;
+        }
         return it;
     }
-    QString text = QStringLiteral("E ≤ %1 (Σ = %2)").arg(formatNumber(*r.theorem1Bound), formatNumber(r.theorem1.sum));
-    if (r.simulated) {
-        const bool ok = r.run.performanceIndex <= *r.theorem1Bound;
-        it.state = ok ? State::Pass : State::Fail;
+    QString text = QStringLiteral("E ≤ %1 (Σ = %2, %3 terms)")
+                       .arg(formatNumber(*r.theorem1Bound), formatNumber(r.theorem1.sum))
+                       .arg(r.theorem1.terms);
+    if (r.simulated)
         text += QStringLiteral("; measured sup ‖x − x*‖ = %1 at t = %2")
                     .arg(formatNumber(r.run.performanceIndex)).arg(r.run.performanceIndexTime);
-    } else {
-        it.state = State::Pass;
-        text += QStringLiteral(" (") + kNoRun + res.simError + QStringLiteral(")");
+    if (!r.theorem1Guaranteed) {  // never green without its premises
+        it.state = State::NotApplicable;
+        it.text = note + QStringLiteral("; ") + text;
+        return it;
     }
+    it.state = r.run.performanceIndex <= *r.theorem1Bound ? State::Pass : State::Fail;
     it.text = text;
     return it;
 }

@@ -13,7 +13,10 @@ namespace fd {
 enum class CheckId { Input, C1, C2, Lemma1, Lemma2, Theorem1, Saturation, Collisions };
 
 struct CheckItem {
-    enum class State { Pass, Fail, Unknown };
+    /// Pass: holds (green). Fail: fails (red). NotApplicable: the theory does
+    /// not cover this case, or the figure was not computed; the text says why
+    /// (grey). Unknown: not known yet (being computed, no simulation).
+    enum class State { Pass, Fail, NotApplicable, Unknown };
     CheckId id = CheckId::Input;
     State state = State::Unknown;
     QString title;    ///< e.g. "(C2) gain"
@@ -25,6 +28,12 @@ struct CheckItem {
 
 /// Builds the items for a result (an "Input" item only, when it has none).
 QVector<CheckItem> buildChecks(const SimResult& result);
+
+/// The mark of a state, the same everywhere: ✔ green (holds), ✖ red (fails),
+/// – grey (not applicable / not computed), … grey (not known yet).
+QString checkMark(CheckItem::State state);
+QString checkMarkColor(CheckItem::State state);  ///< "#rrggbb"
+QString checkMarkHtml(CheckItem::State state);
 
 /// Number formatting the checks and plots share (finite numbers only; "—" otherwise).
 QString formatNumber(double v, int precision = 4);

@@ -41,7 +41,10 @@ void deriveSeries(const Scenario& sc, const History& h, SimSeries& s) {
     s.maxFormationError.assign(count, 0.0);
     const int followers = std::min(n - 1, SimSeries::kMaxFormationSeries);
     s.formationError.assign(static_cast<std::size_t>(std::max(followers, 0)), std::vector<double>(count, 0.0));
-    if (h.hasTwin()) s.twinDeviation.resize(count);
+    if (h.hasTwin()) {
+        s.twinDeviation.resize(count);
+        s.maxTwinFormationError.assign(count, 0.0);
+    }
     for (int t = 0; t <= steps; ++t) {
         s.minDistance[t] = h.minDistance(t);
         if (s.minDistance[t] < kRobotBodyWidth) s.collisionTimes.push_back(t);
@@ -52,6 +55,14 @@ void deriveSeries(const Scenario& sc, const History& h, SimSeries& s) {
             const double e = normInf(h.position(t, i) - x1 - (sc.formation[i] - sc.formation[0]));
             if (i - 1 < followers) s.formationError[i - 1][t] = e;
             s.maxFormationError[t] = std::max(s.maxFormationError[t], e);
+        }
+        if (h.hasTwin()) {
+            // The twin's ||x*_i - x*_1 - r_i1||_inf: what Lemma 1, eq. (13), bounds.
+            const Vec2 tx1 = h.twinPosition(t, 0);
+            double m = 0.0;
+            for (int i = 1; i < n; ++i)
+                m = std::max(m, normInf(h.twinPosition(t, i) - tx1 - (sc.formation[i] - sc.formation[0])));
+            s.maxTwinFormationError[t] = m;
         }
         if (t < steps) {
             for (int i = 0; i < n; ++i) {
@@ -97,7 +108,11 @@ SimResultPtr computeSimulation(const Scenario& sc, std::uint64_t generation, con
         rep.steps = sc.steps;
         rep.c1 = checkC1(sc);
         rep.c2 = checkC2(sc);
-        rep.d1Bar = leaderVelocityBound(sampleLeaderVelocity(sc.leaderVelocity, rep.steps));
+        sampleLeaderVelocity(sc.leaderVelocity, rep.steps);  // finite over the simulated horizon (throws)
+        const LeaderVelocityBound d1 = leaderVelocityBoundOver(sc.leaderVelocity, rep.steps);
+        rep.d1Bar = d1.bar;
+        rep.d1Horizon = d1.horizon;
+        rep.d1Note = d1.note;
         rep.quantizationErrorBound = quantizationErrorBound(sc.controller.step, sc.controller.vbar);
         rep.theorem1.reason = "being computed";
         r->hasReport = true;
@@ -138,7 +153,7 @@ SimResultPtr computeSimulation(const Scenario& sc, std::uint64_t generation, con
     }
     // The dense parts: Lemma 1, eqs. (12)-(13), and the series of Theorem 1, (21)-(22).
     try {
-        rep.lemma1Bound = lemma1Bound(sc, rep.d1Bar);
+        applyLemma1(sc, rep);
         Theorem1Options t1;
         t1.cancel = cancel;
         if (progress)
@@ -149,6 +164,7 @@ SimResultPtr computeSimulation(const Scenario& sc, std::uint64_t generation, con
             };
         rep.theorem1 = theorem1Sum(sc, t1);
         if (rep.theorem1.finite) rep.theorem1Bound = (1.0 + rep.theorem1.sum) * rep.quantizationErrorBound;
+        applyTheorem1Premises(sc, rep);
     } catch (const Cancelled&) {
         throw;
     } catch (const std::exception& e) {

@@ -27,6 +27,9 @@ struct SimSeries {
     /// followers: formationError[k] is robot k + 2 (1-based), t = 0..N.
     std::vector<std::vector<double>> formationError;
     std::vector<double> maxFormationError;  ///< max over all followers, t = 0..N
+    /// The twin's tracking error max_i ||x*_i(t) - x*_1(t) - r_i1||_inf, t = 0..N
+    /// (empty without the twin): what Lemma 1, eq. (13), bounds.
+    std::vector<double> maxTwinFormationError;
     /// Desired leader trajectory x_1(0) + sum_{tau < t} d_1(tau), t = 0..N.
     std::vector<formation::Vec2> desiredLeader;
     /// Measured max_{t,i} ||g(theta_i, u_i) - v_i||_inf, the quantization error
