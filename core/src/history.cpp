@@ -1,7 +1,6 @@
 #include "formation/history.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <limits>
 
@@ -102,49 +101,6 @@ void FiguresObserver::onFrame(const Frame& f) {
             e = std::max({e, std::fabs(s.x[i] - s.x[0] - (pi.x - p1.x)), std::fabs(s.y[i] - s.y[0] - (pi.y - p1.y))});
         }
         figures_.finalFormationError = e;
-    }
-}
-
-CsvWriter::CsvWriter(std::ostream& out, bool twin) : out_(out), twin_(twin) {}
-
-namespace {
-void appendNumber(std::string& b, double v) {
-    char buf[32];
-    auto r = std::to_chars(buf, buf + sizeof buf, v);
-    b.append(buf, r.ptr);
-}
-void appendInt(std::string& b, long long v) {
-    char buf[24];
-    auto r = std::to_chars(buf, buf + sizeof buf, v);
-    b.append(buf, r.ptr);
-}
-} // namespace
-
-void CsvWriter::onFrame(const Frame& f) {
-    if (f.t == 0) out_ << "t,robot,x,y,theta,u1,u2,u3\n";
-    const LoopState& s = twin_ ? *f.twin : *f.state;
-    const StepInputs* in = twin_ ? f.twinInputs : f.inputs;
-    const int n = s.size();
-    for (int i = 0; i < n; ++i) {
-        appendInt(buffer_, f.t); buffer_ += ',';
-        appendInt(buffer_, i + 1); buffer_ += ',';
-        appendNumber(buffer_, s.x[i]); buffer_ += ',';
-        appendNumber(buffer_, s.y[i]); buffer_ += ',';
-        appendNumber(buffer_, s.theta[i]); buffer_ += ',';
-        if (in) {
-            appendNumber(buffer_, in->u1[i]); buffer_ += ',';
-            appendNumber(buffer_, in->u2[i]); buffer_ += ',';
-            appendInt(buffer_, in->u3[i]);
-        } else {
-            buffer_ += ",,";
-        }
-        buffer_ += '\n';
-        if (buffer_.size() > (1u << 16)) { out_.write(buffer_.data(), static_cast<std::streamsize>(buffer_.size())); buffer_.clear(); }
-    }
-    if (f.t == f.steps) {
-        out_.write(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
-        buffer_.clear();
-        out_.flush();
     }
 }
 

@@ -2,6 +2,7 @@ add_executable(core_tests
   robot_model_test.cpp
   controller_test.cpp
   simulator_test.cpp
+  csv_writer_test.cpp
   analysis_test.cpp
   theorem1_test.cpp
   scenario_io_test.cpp

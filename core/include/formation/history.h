@@ -2,6 +2,7 @@
 // Observers that keep what a run produced: the full history (for the GUI and
 // the CSV writer) and the running figures of the analysis.
 
+#include "formation/csv_writer.h"
 #include "formation/neighbour_grid.h"
 #include "formation/simulator.h"
 
@@ -14,6 +15,7 @@ namespace formation {
 class History : public SimulationObserver {
 public:
     void onFrame(const Frame& frame) override;
+    bool needsTwinNorms() const override { return false; }  ///< keeps the twin's positions and v only
 
     int robotCount() const { return n_; }
     int steps() const { return steps_; }   ///< N: states exist for t = 0..N
@@ -61,6 +63,7 @@ class FiguresObserver : public SimulationObserver {
 public:
     explicit FiguresObserver(std::vector<Vec2> formation) : formation_(std::move(formation)) {}
     void onFrame(const Frame& frame) override;
+    bool needsTwinNorms() const override { return false; }
     const RunFigures& figures() const { return figures_; }
 
 private:
@@ -73,19 +76,5 @@ private:
 /// the lexicographically smallest). Uniform grid, O(n) expected. +inf for n < 2.
 double closestPair(const double* x, const double* y, int n, int* first = nullptr,
                    int* second = nullptr);
-
-/// Writes `t,robot,x,y,theta,u1,u2,u3` rows for t = 0..N (robot 1-based; the
-/// u columns empty on the last row). With twin = true, writes the
-/// unquantized twin (u1 = ||v||_2, u2 = u3 = 0, theta held at its start).
-class CsvWriter : public SimulationObserver {
-public:
-    CsvWriter(std::ostream& out, bool twin);
-    void onFrame(const Frame& frame) override;
-
-private:
-    std::ostream& out_;
-    bool twin_;
-    std::string buffer_;
-};
 
 } // namespace formation

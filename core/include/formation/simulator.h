@@ -27,6 +27,10 @@ public:
     virtual ~SimulationObserver() = default;
     /// Called for t = 0..N in order. The pointers are valid during the call only.
     virtual void onFrame(const Frame& frame) = 0;
+    /// Whether this observer reads the twin's u_i1 = ||v_i||_2 (twinInputs->u1).
+    /// When no observer does, simulate() may leave it NaN (the one input of the
+    /// twin that nothing else depends on).
+    virtual bool needsTwinNorms() const { return true; }
 };
 
 struct SimulationOptions {
