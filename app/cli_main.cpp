@@ -1,5 +1,5 @@
 // formation-cli: run and analyse scenario files headless.
-//   formation-cli simulate FILE [--steps N] [--unquantized] [--csv OUT]
+//   formation-cli simulate FILE [--steps N] [--unquantized] [--csv OUT] [--h5 OUT]
 //   formation-cli analyze  FILE [--steps N]
 //   formation-cli generate --robots N [--seed S] [--degree D]
 // Exit 0 on success, 2 with one line on stderr for any invalid input or
@@ -8,6 +8,7 @@
 #include "formation/analysis.h"
 #include "formation/error.h"
 #include "formation/generate.h"
+#include "formation/h5_writer.h"
 #include "formation/history.h"
 #include "formation/scenario_io.h"
 #include "formation/simulator.h"
@@ -25,7 +26,7 @@ namespace {
 using namespace formation;
 
 constexpr const char* kUsage =
-    "usage: formation-cli simulate FILE [--steps N] [--unquantized] [--csv OUT]\n"
+    "usage: formation-cli simulate FILE [--steps N] [--unquantized] [--csv OUT] [--h5 OUT]\n"
     "       formation-cli analyze FILE [--steps N]\n"
     "       formation-cli generate --robots N [--seed S] [--degree D]\n";
 
@@ -39,6 +40,7 @@ struct Args {
     std::optional<long long> steps;
     bool unquantized = false;
     std::optional<std::string> csv;
+    std::optional<std::string> h5;
     std::optional<long long> robots, seed, degree;
 };
 
@@ -68,6 +70,7 @@ Args parseArgs(int argc, char** argv) {
         if (arg == "--steps" && a.command != "generate") a.steps = parseInt(arg, value(), 1, Limits::kMaxSteps);
         else if (arg == "--unquantized" && a.command == "simulate") a.unquantized = true;
         else if (arg == "--csv" && a.command == "simulate") a.csv = value();
+        else if (arg == "--h5" && a.command == "simulate") a.h5 = value();
         else if (arg == "--robots" && a.command == "generate") a.robots = parseInt(arg, value(), 1, Limits::kMaxRobots);
         else if (arg == "--seed" && a.command == "generate") a.seed = parseInt(arg, value(), 0, 1LL << 62);
         else if (arg == "--degree" && a.command == "generate") a.degree = parseInt(arg, value(), 1, 1000);
@@ -128,10 +131,28 @@ int runSimulate(const Args& a, const Scenario& sc) {
         csv.emplace(csvToStdout ? std::cout : file, a.unquantized);
         observers.push_back(&*csv);
     }
+    std::optional<H5Writer> h5;
+    if (a.h5) {
+        try {
+            h5.emplace(*a.h5, toJson(sc));
+        } catch (const OutputError& e) {
+            std::cerr << "error: " << printable(e.what()) << "\n";
+            return 1;
+        }
+        observers.push_back(&*h5);
+    }
     SimulationOptions so;
     so.steps = steps;
     try {
         simulate(sc, so, observers);
+        if (h5) h5->commit(runFiguresToJson(figures.figures()));
+    } catch (const OutputError& e) {
+        if (file.is_open()) {
+            file.close();
+            std::remove(a.csv->c_str());
+        }
+        std::cerr << "error: " << printable(e.what()) << "\n";
+        return 1;
     } catch (...) {
         if (file.is_open()) {  // never leave a truncated CSV behind
             file.close();
@@ -161,6 +182,7 @@ int runSimulate(const Args& a, const Scenario& sc) {
         << "\n";
     if (a.csv && !csvToStdout)
         out << "  wrote " << *a.csv << (a.unquantized ? " (unquantized twin)" : "") << "\n";
+    if (a.h5) out << "  wrote " << *a.h5 << " (HDF5, with the twin)\n";
     return 0;
 }
 

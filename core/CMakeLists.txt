@@ -3,6 +3,7 @@ find_package(Boost 1.74 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)  # the C library (libhdf5-dev)
 pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
 
 add_library(formation_core STATIC
@@ -17,6 +18,7 @@ add_library(formation_core STATIC
   src/simulator.cpp
   src/history.cpp
   src/csv_writer.cpp
+  src/h5_writer.cpp
   src/analysis.cpp
   src/theorem1.cpp
   src/theorem1_reference.cpp
@@ -27,7 +29,7 @@ add_library(formation_core STATIC
 target_include_directories(formation_core PUBLIC include)
 target_link_libraries(formation_core
   PUBLIC Eigen3::Eigen
-  PRIVATE Boost::boost nlohmann_json::nlohmann_json PkgConfig::MUPARSER Threads::Threads)
+  PRIVATE Boost::boost nlohmann_json::nlohmann_json PkgConfig::MUPARSER Threads::Threads PkgConfig::HDF5)
 set_target_properties(formation_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The hot loops (simulation step, Theorem 1 blocks) vectorise at -O3; the
 # arithmetic is the same (no fast-math, no FMA contraction in ISO mode;

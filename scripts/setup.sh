@@ -11,6 +11,7 @@ packages=(
   libeigen3-dev libboost-graph-dev libmuparser-dev nlohmann-json3-dev
   googletest libgtest-dev libbenchmark-dev
   clang libclang-rt-14-dev
+  libhdf5-dev python3-h5py python3-numpy
 )
 missing=()
 for p in "${packages[@]}"; do

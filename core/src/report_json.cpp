@@ -41,4 +41,17 @@ std::string reportToJson(const Report& r) {
     return j.dump(1) + "\n";
 }
 
+std::string runFiguresToJson(const RunFigures& f) {
+    nlohmann::ordered_json j;
+    j["performance_index"] = f.performanceIndex;
+    j["performance_index_time"] = f.performanceIndexTime;
+    j["saturated"] = f.saturated;
+    j["first_saturation_time"] = f.saturated ? nlohmann::ordered_json(f.firstSaturationTime) : nullptr;
+    j["min_distance"] = finiteOrNull(f.minDistance);
+    j["min_distance_time"] = f.minDistanceTime;
+    j["min_distance_robots"] = {f.minDistancePair[0] + 1, f.minDistancePair[1] + 1};
+    j["final_formation_error"] = f.finalFormationError;
+    return j.dump(1) + "\n";
+}
+
 } // namespace formation

@@ -27,3 +27,24 @@ add_test(NAME cli.limits
                  ${CMAKE_CURRENT_SOURCE_DIR}/good.json ${out_dir}/limits ${sanitized})
 set_tests_properties(cli.usage PROPERTIES TIMEOUT 600 LABELS bad-input)
 set_tests_properties(cli.limits PROPERTIES TIMEOUT 1800 LABELS bad-input)
+
+# --h5 read back with h5py (python3-h5py) and compared with the CSV exactly.
+# The first python3 that has h5py and numpy (the Debian one may not be first on PATH).
+find_program(FD_PATH_PYTHON python3)
+set(fd_h5_python "")
+foreach(py IN ITEMS ${FD_PATH_PYTHON} /usr/bin/python3)
+  if(NOT fd_h5_python AND EXISTS "${py}")
+    execute_process(COMMAND ${py} -c "import h5py, numpy" RESULT_VARIABLE missing OUTPUT_QUIET ERROR_QUIET)
+    if(missing EQUAL 0)
+      set(fd_h5_python ${py})
+    endif()
+  endif()
+endforeach()
+if(fd_h5_python)
+  add_test(NAME cli.h5_roundtrip
+           COMMAND ${fd_h5_python} ${CMAKE_CURRENT_SOURCE_DIR}/h5_roundtrip.py $<TARGET_FILE:formation-cli>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/good.json ${out_dir}/h5)
+  set_tests_properties(cli.h5_roundtrip PROPERTIES TIMEOUT 300)
+else()
+  message(WARNING "no python3 with h5py and numpy (python3-h5py): cli.h5_roundtrip is not run")
+endif()

@@ -3,6 +3,7 @@ add_executable(core_tests
   controller_test.cpp
   simulator_test.cpp
   csv_writer_test.cpp
+  h5_writer_test.cpp
   analysis_test.cpp
   theorem1_test.cpp
   scenario_io_test.cpp

@@ -112,4 +112,8 @@ Report analyze(const Scenario& scenario, const AnalysisOptions& options = {});
 /// The JSON object `formation-cli analyze` prints (keys in docs/cli.md).
 std::string reportToJson(const Report& report);
 
+/// The measured figures of one run as a JSON object (the "analysis"
+/// attribute of `formation-cli simulate --h5`, keys in docs/cli.md).
+std::string runFiguresToJson(const RunFigures& figures);
+
 } // namespace formation

@@ -1,0 +1,196 @@
+#include "formation/h5_writer.h"
+
+#include <hdf5.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <sys/stat.h>
+#include <unistd.h>
+#include <vector>
+
+namespace formation {
+
+namespace {
+
+/// One (rows x n) array of the file, with the rows not yet written.
+struct Column {
+    hid_t dataset = -1;
+    hid_t memType = -1;     // H5T_NATIVE_DOUBLE or H5T_NATIVE_INT8 (not owned)
+    std::size_t size = 8;   // bytes per value
+    std::vector<char> rows; // buffered rows, row-major
+    hsize_t written = 0;    // rows already in the file
+    hsize_t buffered = 0;
+};
+
+constexpr std::size_t kBufferBytes = 1u << 20;
+
+} // namespace
+
+struct H5Writer::Impl {
+    std::string path, temp;
+    hid_t file = -1;
+    bool committed = false;
+    int n = 0;
+    hsize_t perFlush = 1;  // rows per write
+    // x, y, theta, u1, u2, u3; then the twin's.
+    std::vector<Column> columns;
+
+    [[noreturn]] void fail(const std::string& what) const { throw OutputError(path + ": " + what); }
+    void check(herr_t r, const char* what) const {
+        if (r < 0) fail(std::string(what) + " failed (disk full?)");
+    }
+    void checkId(hid_t id, const char* what) const {
+        if (id < 0) fail(std::string(what) + " failed");
+    }
+
+    void stringAttribute(const char* name, const std::string& text) {
+        const hid_t type = H5Tcopy(H5T_C_S1);
+        checkId(type, "HDF5 string type");
+        H5Tset_size(type, H5T_VARIABLE);
+        H5Tset_cset(type, H5T_CSET_UTF8);
+        const hid_t space = H5Screate(H5S_SCALAR);
+        const hid_t attr = H5Acreate2(file, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
+        const char* data = text.c_str();
+        const herr_t w = attr < 0 ? -1 : H5Awrite(attr, type, &data);
+        if (attr >= 0) H5Aclose(attr);
+        H5Sclose(space);
+        H5Tclose(type);
+        check(w, "writing an attribute");
+    }
+
+    void addColumn(hid_t where, const char* name, hsize_t rows, bool int8) {
+        const hsize_t dims[2] = {rows, static_cast<hsize_t>(n)};
+        const hid_t space = H5Screate_simple(2, dims, nullptr);
+        checkId(space, "HDF5 dataspace");
+        const hid_t fileType = int8 ? H5T_STD_I8LE : H5T_IEEE_F64LE;
+        const hid_t d = H5Dcreate2(where, name, fileType, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+        H5Sclose(space);
+        checkId(d, "creating a dataset");
+        Column c;
+        c.dataset = d;
+        c.memType = int8 ? H5T_NATIVE_INT8 : H5T_NATIVE_DOUBLE;
+        c.size = int8 ? 1 : 8;
+        c.rows.resize(static_cast<std::size_t>(perFlush) * static_cast<std::size_t>(n) * c.size);
+        columns.push_back(std::move(c));
+    }
+
+    void flush(Column& c) {
+        if (c.buffered == 0) return;
+        const hsize_t start[2] = {c.written, 0}, count[2] = {c.buffered, static_cast<hsize_t>(n)};
+        const hid_t fileSpace = H5Dget_space(c.dataset);
+        const hid_t memSpace = H5Screate_simple(2, count, nullptr);
+        herr_t r = fileSpace < 0 || memSpace < 0 ? -1 : H5Sselect_hyperslab(fileSpace, H5S_SELECT_SET, start, nullptr, count, nullptr);
+        if (r >= 0) r = H5Dwrite(c.dataset, c.memType, memSpace, fileSpace, H5P_DEFAULT, c.rows.data());
+        if (memSpace >= 0) H5Sclose(memSpace);
+        if (fileSpace >= 0) H5Sclose(fileSpace);
+        check(r, "writing");
+        c.written += c.buffered;
+        c.buffered = 0;
+    }
+
+    template <class T>
+    void append(Column& c, const std::vector<T>& values) {
+        std::memcpy(c.rows.data() + static_cast<std::size_t>(c.buffered) * static_cast<std::size_t>(n) * c.size,
+                    values.data(), static_cast<std::size_t>(n) * c.size);
+        if (++c.buffered == perFlush) flush(c);
+    }
+
+    void close() {
+        for (Column& c : columns)
+            if (c.dataset >= 0) H5Dclose(c.dataset);
+        columns.clear();
+        if (file >= 0) H5Fclose(file);
+        file = -1;
+    }
+};
+
+H5Writer::H5Writer(std::string path, const std::string& scenarioJson) : impl_(std::make_unique<Impl>()) {
+    Impl& im = *impl_;
+    im.path = std::move(path);
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported by the return values
+    // The temporary file next to the target, so that rename() replaces it in one step.
+    std::vector<char> name(im.path.begin(), im.path.end());
+    const char suffix[] = ".partial-XXXXXX";
+    name.insert(name.end(), suffix, suffix + sizeof suffix);
+    const int fd = mkstemp(name.data());
+    if (fd < 0) im.fail(std::string("cannot create the HDF5 file (") + std::strerror(errno) + ")");
+    im.temp = name.data();
+    const mode_t mask = umask(0);  // mkstemp gives 0600; the output gets the usual mode
+    umask(mask);
+    fchmod(fd, 0666 & ~mask);
+    ::close(fd);
+    im.file = H5Fcreate(im.temp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    if (im.file < 0) {
+        std::remove(im.temp.c_str());
+        im.temp.clear();
+        im.fail("cannot create the HDF5 file");
+    }
+    im.stringAttribute("scenario", scenarioJson);
+}
+
+H5Writer::~H5Writer() {
+    Impl& im = *impl_;
+    im.close();
+    if (!im.committed && !im.temp.empty()) std::remove(im.temp.c_str());
+}
+
+void H5Writer::onFrame(const Frame& f) {
+    Impl& im = *impl_;
+    if (f.t == 0) {
+        if (!im.columns.empty()) im.fail("one HDF5 file per run");
+        im.n = f.state->size();
+        const std::size_t rowBytes = static_cast<std::size_t>(std::max(im.n, 1)) * 8;
+        im.perFlush = std::clamp<hsize_t>(kBufferBytes / rowBytes, 1, static_cast<hsize_t>(f.steps) + 1);
+        const hsize_t states = static_cast<hsize_t>(f.steps) + 1, inputs = static_cast<hsize_t>(f.steps);
+        hid_t where = im.file;
+        for (int k = 0; k < (f.twin ? 2 : 1); ++k) {
+            if (k == 1) {
+                where = H5Gcreate2(im.file, "twin", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+                im.checkId(where, "creating the group twin");
+            }
+            im.addColumn(where, "x", states, false);
+            im.addColumn(where, "y", states, false);
+            im.addColumn(where, "theta", states, false);
+            im.addColumn(where, "u1", inputs, false);
+            im.addColumn(where, "u2", inputs, false);
+            im.addColumn(where, "u3", inputs, true);
+            if (k == 1) H5Gclose(where);
+        }
+    }
+    const LoopState* states[2] = {f.state, f.twin};
+    const StepInputs* inputs[2] = {f.inputs, f.twinInputs};
+    for (std::size_t k = 0; k * 6 < im.columns.size(); ++k) {
+        Column* c = &im.columns[6 * k];
+        im.append(c[0], states[k]->x);
+        im.append(c[1], states[k]->y);
+        im.append(c[2], states[k]->theta);
+        if (inputs[k]) {
+            im.append(c[3], inputs[k]->u1);
+            im.append(c[4], inputs[k]->u2);
+            im.append(c[5], inputs[k]->u3);
+        }
+    }
+    if (f.t == f.steps)
+        for (Column& c : im.columns) im.flush(c);
+}
+
+void H5Writer::commit(const std::string& analysisJson) {
+    Impl& im = *impl_;
+    im.stringAttribute("analysis", analysisJson);
+    for (Column& c : im.columns) im.flush(c);
+    for (Column& c : im.columns) {
+        const herr_t r = H5Dclose(c.dataset);
+        c.dataset = -1;
+        im.check(r, "closing a dataset");
+    }
+    const herr_t r = H5Fclose(im.file);
+    im.file = -1;
+    im.check(r, "closing the file");
+    if (std::rename(im.temp.c_str(), im.path.c_str()) != 0)
+        im.fail(std::string("cannot replace the file (") + std::strerror(errno) + ")");
+    im.committed = true;
+}
+
+} // namespace formation
