@@ -68,6 +68,7 @@ void FiguresObserver::onFrame(const Frame& f) {
     if (f.t == 0) {
         figures_ = RunFigures{};
         figures_.minDistance = std::numeric_limits<double>::infinity();
+        minDistance_.reset();
     }
     if (f.twin) {
         double dev = 0.0;
@@ -86,8 +87,8 @@ void FiguresObserver::onFrame(const Frame& f) {
         }
     }
     int a = 0, b = 0;
-    const double d = closestPair(s.x.data(), s.y.data(), n, grid_, &a, &b);
-    if (d < figures_.minDistance) {
+    double d = 0.0;
+    if (minDistance_.closer(s.x.data(), s.y.data(), n, figures_.minDistance, d, a, b)) {
         figures_.minDistance = d;
         figures_.minDistanceTime = f.t;
         figures_.minDistancePair[0] = a;

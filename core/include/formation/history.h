@@ -3,6 +3,7 @@
 // the CSV writer) and the running figures of the analysis.
 
 #include "formation/csv_writer.h"
+#include "formation/min_distance.h"
 #include "formation/neighbour_grid.h"
 #include "formation/simulator.h"
 
@@ -69,7 +70,7 @@ public:
 private:
     std::vector<Vec2> formation_;
     RunFigures figures_;
-    NeighbourGrid grid_;  ///< reused by the per-step minimum distance
+    MinDistanceTracker minDistance_;  ///< the minimum over t without a full search per step
 };
 
 /// Smallest pairwise distance among the points, with the pair (i < j; ties to
