@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 namespace formation {
 
@@ -156,24 +157,26 @@ void FastStepper::addAvoidance(const LoopState& s, StepInputs& out) {
     }
 }
 
-void FastStepper::computeInputs(const LoopState& s, Vec2 d1, bool quantized, StepInputs& out) {
+void FastStepper::computeInputs(const LoopState& s, Vec2 d1, bool quantized, StepInputs& out, bool twinNorms) {
     out.resize(n_);
     desiredVelocity(s, d1, out);
     if (avoid_) addAvoidance(s, out);
     if (!quantized) {  // the unquantized twin: g = v
+        const TwinArrays a{s.ex.data(), s.ey.data(), out.ux.data(), out.uy.data(), out.vx.data(),
+                           out.vy.data(), out.u2.data(), out.gx.data(), out.gy.data(), code_.data()};
+        twinPass(n_, vbar_, a);
+        const std::int64_t* code = code_.data();
+        std::uint8_t* sat = out.sat.data();
+        std::int8_t* u3 = out.u3.data();
         for (int i = 0; i < n_; ++i) {
-            // K_i1 (6): v_i = sat_vbar(-xi_i1 + u-tilde_i)
-            const double rx = -s.ex[i] + out.ux[i], ry = -s.ey[i] + out.uy[i];
-            const double vx = clampVbar(rx, vbar_), vy = clampVbar(ry, vbar_);
-            out.vx[i] = vx;
-            out.vy[i] = vy;
-            out.sat[i] = static_cast<std::uint8_t>((vx != rx) | (vy != ry));
-            out.u1[i] = std::hypot(vx, vy);
-            out.u2[i] = 0.0;
-            out.u3[i] = 0;
-            out.gx[i] = vx;
-            out.gy[i] = vy;
+            sat[i] = static_cast<std::uint8_t>(code[i]);
+            u3[i] = 0;
         }
+        double* u1 = out.u1.data();
+        if (twinNorms)
+            for (int i = 0; i < n_; ++i) u1[i] = std::hypot(out.vx[i], out.vy[i]);
+        else
+            std::fill(u1, u1 + n_, std::numeric_limits<double>::quiet_NaN());
         return;
     }
     const double* th = s.theta.data();

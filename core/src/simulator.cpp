@@ -44,6 +44,10 @@ void run(Stepper& stepper, const Scenario& scenario, const SimulationOptions& op
     inputs.resize(scenario.robotCount());
     twinInputs.resize(options.twin ? scenario.robotCount() : 0);
 
+    // The twin's u_i1 = ||v_i||_2 (a hypot per robot and step) only when an observer reads it.
+    bool twinNorms = false;
+    for (const SimulationObserver* o : observers) twinNorms = twinNorms || o->needsTwinNorms();
+
     Frame frame;
     frame.steps = steps;
     frame.state = &state;
@@ -54,7 +58,12 @@ void run(Stepper& stepper, const Scenario& scenario, const SimulationOptions& op
         const bool last = t == steps;
         if (!last) {
             stepper.computeInputs(state, d1[t], true, inputs);
-            if (options.twin) stepper.computeInputs(twin, d1[t], false, twinInputs);
+            if (options.twin) {
+                if constexpr (std::is_same_v<Stepper, FastStepper>)
+                    stepper.computeInputs(twin, d1[t], false, twinInputs, twinNorms);
+                else
+                    stepper.computeInputs(twin, d1[t], false, twinInputs);
+            }
         }
         frame.inputs = last ? nullptr : &inputs;
         frame.twinInputs = (last || !options.twin) ? nullptr : &twinInputs;

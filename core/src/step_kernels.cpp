@@ -158,6 +158,24 @@ FD_VECTOR_CLONES std::int64_t quantizedPass(int n, double vbar, double step, dou
     return anySlow;
 }
 
+FD_VECTOR_CLONES void twinPass(int n, double vbar, const TwinArrays& a) {
+    const double *__restrict ex = a.ex, *__restrict ey = a.ey, *__restrict ux = a.ux, *__restrict uy = a.uy;
+    double *__restrict vxs = a.vx, *__restrict vys = a.vy, *__restrict u2 = a.u2, *__restrict gx = a.gx;
+    double* __restrict gy = a.gy;
+    std::int64_t* __restrict sat = a.sat;
+    FD_IVDEP
+    for (int i = 0; i < n; ++i) {
+        const double rx = -ex[i] + ux[i], ry = -ey[i] + uy[i];
+        const double vx = clampVbar(rx, vbar), vy = clampVbar(ry, vbar);
+        vxs[i] = vx;
+        vys[i] = vy;
+        gx[i] = vx;
+        gy[i] = vy;
+        u2[i] = 0.0;
+        sat[i] = static_cast<std::int64_t>((vx != rx) | (vy != ry));
+    }
+}
+
 /// x(t+1) = x + g, wrap(theta + u2) of (1) for theta + u2 < 3 pi (the others
 /// are left for wrapAngle); xi_i1(t+1) = g - v (6); xi_i0(t+1) = g (9).
 /// Returns bit 0: some theta is left outside (-pi, pi]; bit 1: some

@@ -43,6 +43,17 @@ void fetchTrig(int n, const double* theta, const double* trig, const std::int64_
 /// nonzero when some robot needs the reference expressions (code & kSlow).
 std::int64_t quantizedPass(int n, double vbar, double step, double invStep, const QuantArrays& q);
 
+/// Per-robot arrays of the unquantized twin's inputs (all of size n).
+struct TwinArrays {
+    const double *ex, *ey, *ux, *uy;          // xi_i1(t), u-tilde_i(t)
+    double *vx, *vy, *u2, *gx, *gy;           // outputs: v, u2 = 0, g = v
+    std::int64_t* sat;                        // out: 1 when sat_vbar clipped v
+};
+
+/// K_i1 (6) of the twin, v_i = sat_vbar(-xi_i1 + u-tilde_i), and g = v
+/// (Sect. 4), for every robot (u1 = ||v||_2 is left to the caller).
+void twinPass(int n, double vbar, const TwinArrays& a);
+
 struct AdvanceArrays {
     double *x, *y, *theta, *ex, *ey, *yx, *yy;       // the state, updated in place
     const double *gx, *gy, *u2, *vx, *vy;            // the inputs of the step

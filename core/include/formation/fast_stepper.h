@@ -31,8 +31,9 @@ public:
     int robotCount() const { return n_; }
 
     /// The same as FormationController::computeInputs (also resizes `out`).
-    /// Not const: it updates per-robot caches and the grid.
-    void computeInputs(const LoopState& s, Vec2 d1, bool quantized, StepInputs& out);
+    /// Not const: it updates per-robot caches and the grid. With quantized =
+    /// false and twinNorms = false, u1 = ||v||_2 is not computed (NaN).
+    void computeInputs(const LoopState& s, Vec2 d1, bool quantized, StepInputs& out, bool twinNorms = true);
 
     /// x(t+1), theta(t+1) by (1); xi_i1(t+1) = g - v (6); xi_i0(t+1) = g (9).
     /// Returns false when some updated position or xi_i1 is not finite.
