@@ -15,7 +15,6 @@ add_library(formation_core STATIC
   src/fast_stepper.cpp
   src/step_kernels.cpp
   src/neighbour_grid.cpp
-  src/min_distance.cpp
   src/simulator.cpp
   src/history.cpp
   src/csv_writer.cpp

@@ -68,7 +68,6 @@ void FiguresObserver::onFrame(const Frame& f) {
     if (f.t == 0) {
         figures_ = RunFigures{};
         figures_.minDistance = std::numeric_limits<double>::infinity();
-        minDistance_.reset();
     }
     if (f.twin) {
         double dev = 0.0;
@@ -87,8 +86,8 @@ void FiguresObserver::onFrame(const Frame& f) {
         }
     }
     int a = 0, b = 0;
-    double d = 0.0;
-    if (minDistance_.closer(s.x.data(), s.y.data(), n, figures_.minDistance, d, a, b)) {
+    const double d = closestPair(s.x.data(), s.y.data(), n, grid_, &a, &b);
+    if (d < figures_.minDistance) {
         figures_.minDistance = d;
         figures_.minDistanceTime = f.t;
         figures_.minDistancePair[0] = a;

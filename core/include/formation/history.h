@@ -3,7 +3,6 @@
 // the CSV writer) and the running figures of the analysis.
 
 #include "formation/csv_writer.h"
-#include "formation/min_distance.h"
 #include "formation/neighbour_grid.h"
 #include "formation/simulator.h"
 
@@ -70,7 +69,7 @@ public:
 private:
     std::vector<Vec2> formation_;
     RunFigures figures_;
-    MinDistanceTracker minDistance_;  ///< the minimum over t without a full search per step
+    NeighbourGrid grid_;  ///< reused by the per-step minimum distance
 };
 
 /// Smallest pairwise distance among the points, with the pair (i < j; ties to
