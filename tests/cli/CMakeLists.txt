@@ -52,3 +52,8 @@ if(fd_h5_python)
 else()
   message(WARNING "no python3 with h5py and numpy (python3-h5py): cli.h5_roundtrip is not run")
 endif()
+
+add_test(NAME cli.estimate
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/estimate.sh $<TARGET_FILE:formation-cli>
+                 ${PROJECT_SOURCE_DIR}/examples/fig07-proposed.json ${out_dir}/estimate)
+set_tests_properties(cli.estimate PROPERTIES TIMEOUT 300)
