@@ -182,9 +182,10 @@ std::optional<double> lemma1NormDirect(const Scenario& sc) {
     return rowSumNorm(lu.inverse());
 }
 
-double quantizationErrorBound(double s, double vbar) {
+double quantizationErrorBound(double s, double vbar, int m) {
+    // |delta| <= pi/(2m) between v and the chosen direction (pi/8 for m = 4).
     return std::sqrt((s / 2.0) * (s / 2.0) +
-                     (1.0 - std::cos(kPi / 8.0)) * (4.0 * vbar * vbar + std::sqrt(2.0) * s * vbar));
+                     (1.0 - std::cos(kPi / (2.0 * m))) * (4.0 * vbar * vbar + std::sqrt(2.0) * s * vbar));
 }
 
 Report analyze(const Scenario& sc, const AnalysisOptions& options) {
@@ -197,7 +198,7 @@ Report analyze(const Scenario& sc, const AnalysisOptions& options) {
     r.c2 = checkC2(sc);
     r.d1Bar = leaderVelocityBound(sampleLeaderVelocity(sc.leaderVelocity, r.steps));
     r.lemma1Bound = lemma1Bound(sc, r.d1Bar);
-    r.quantizationErrorBound = quantizationErrorBound(sc.controller.step, sc.controller.vbar);
+    r.quantizationErrorBound = quantizationErrorBound(sc.controller.step, sc.controller.vbar, sc.controller.rotationDivisions);
     Theorem1Options t1 = options.theorem1;
     if (!t1.cancel) t1.cancel = options.cancel;
     r.theorem1 = theorem1Sum(sc, t1);

@@ -61,6 +61,10 @@ FormationController::FormationController(const Scenario& sc)
     positive("controller.k", params_.k);
     positive("controller.vbar", params_.vbar);
     positive("controller.step", params_.step);
+    if (const int m = params_.rotationDivisions; m < 2 || m > kMaxRotationDivisions || m % 2 != 0)
+        throw InputError("controller.rotation_divisions",
+                         "must be an even integer in 2.." + std::to_string(kMaxRotationDivisions) + ", got " +
+                             std::to_string(m));
     if (avoidance_.enabled) {
         positive("collision_avoidance.kappa_phi", avoidance_.kappaPhi);
         positive("collision_avoidance.radius", avoidance_.radius);
@@ -127,7 +131,8 @@ void FormationController::discreteInputs(const LoopState& s, bool quantized, Ste
         out.vy[i] = v.y;
         out.sat[i] = (v.x != raw.x || v.y != raw.y) ? 1 : 0;
         if (quantized) {
-            const Input u = subcontrollerK3(subcontrollerK2(v, s.theta[i]), params_.step);  // (7), (8)
+            const Input u = subcontrollerK3(subcontrollerK2(v, s.theta[i]), params_.step,
+                                            params_.rotationDivisions);  // (7), (8)
             out.u1[i] = u.u1;
             out.u2[i] = u.u2;
             out.u3[i] = static_cast<std::int8_t>(u.u3);

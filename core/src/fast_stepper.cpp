@@ -1,5 +1,6 @@
 #include "formation/fast_stepper.h"
 
+#include "formation/error.h"
 #include "step_kernels.h"
 
 #include <algorithm>
@@ -25,6 +26,10 @@ int sectorFast(double vx, double vy, double theta, double c, double s) {
 
 FastStepper::FastStepper(const Scenario& sc) {
     const FormationController reference(sc);  // validation and the CSR of N_i
+    if (!supports(sc))
+        throw InputError("controller.rotation_divisions",
+                         "the fast stepper needs m = 4, got " + std::to_string(sc.controller.rotationDivisions) +
+                             " (simulate() uses the reference controller for other m)");
     const Topology& topo = reference.topology();
     n_ = topo.n;
     law_ = sc.controller.law;

@@ -2,6 +2,7 @@
 
 #include "formation/error.h"
 #include "formation/expression.h"
+#include "formation/robot_model.h"
 
 #include <algorithm>
 #include <cmath>
@@ -114,6 +115,10 @@ std::vector<Diagnostic> validate(const Scenario& sc, bool expressions) {
     c.positive("controller.k", sc.controller.k);
     c.positive("controller.vbar", sc.controller.vbar);
     c.positive("controller.step", sc.controller.step);
+    if (const int m = sc.controller.rotationDivisions; m < 2 || m > kMaxRotationDivisions || m % 2 != 0)
+        c.error("controller.rotation_divisions", "must be an even integer in 2.." +
+                                                     std::to_string(kMaxRotationDivisions) + ", got " +
+                                                     std::to_string(m));
     c.positive("collision_avoidance.kappa_phi", sc.avoidance.kappaPhi);
     c.positive("collision_avoidance.radius", sc.avoidance.radius);
     if (sc.steps < 1 || sc.steps > Limits::kMaxSteps)

@@ -1,6 +1,7 @@
 #include "formation/scenario_io.h"
 
 #include "formation/error.h"
+#include "formation/robot_model.h"
 
 #include <nlohmann/json.hpp>
 
@@ -123,7 +124,7 @@ Scenario readScenario(const json& root, std::vector<std::string>& warnings) {
         throw InputError("version", "version " + std::to_string(version) +
                                         " is newer than this program reads (" + std::to_string(kFormatVersion) +
                                         "); update Formation Designer");
-    if (version < 1) throw InputError("version", "must be 1, got " + std::to_string(version));
+    if (version < 1) throw InputError("version", "must be 1 or 2, got " + std::to_string(version));
 
     Scenario sc;
     if (top.has("name")) sc.name = top.string("name");
@@ -188,6 +189,18 @@ Scenario readScenario(const json& root, std::vector<std::string>& warnings) {
         sc.controller.k = c.number("k");
         sc.controller.vbar = c.number("vbar");
         sc.controller.step = c.number("step");
+        if (c.has("rotation_divisions")) {
+            const long long m = c.integer("rotation_divisions");
+            if (m < 2 || m > kMaxRotationDivisions || m % 2 != 0)
+                throw InputError("controller.rotation_divisions", "must be an even integer in 2.." +
+                                                                      std::to_string(kMaxRotationDivisions) +
+                                                                      ", got " + std::to_string(m));
+            // A version-1 reader ignores the key (with a warning) and would simulate m = 4.
+            if (version < 2 && m != kPaperRotationDivisions)
+                throw InputError("controller.rotation_divisions",
+                                 std::to_string(m) + " needs \"version\": 2 (version 1 files have m = 4)");
+            sc.controller.rotationDivisions = static_cast<int>(m);
+        }
         c.warnUnknown();
     }
     {
@@ -349,7 +362,8 @@ LoadedScenario loadScenarioFile(const std::string& fileName) {
 std::string toJson(const Scenario& sc) {
     nlohmann::ordered_json j;
     j["format"] = kFormatTag;
-    j["version"] = kFormatVersion;
+    const bool paperRotation = sc.controller.rotationDivisions == kPaperRotationDivisions;
+    j["version"] = paperRotation ? 1 : kFormatVersion;
     j["name"] = sc.name;
     auto robots = nlohmann::ordered_json::array();
     for (const RobotPose& r : sc.robots) robots.push_back({{"x", r.x}, {"y", r.y}, {"theta", r.theta}});
@@ -366,6 +380,7 @@ std::string toJson(const Scenario& sc) {
                        {"k", sc.controller.k},
                        {"vbar", sc.controller.vbar},
                        {"step", sc.controller.step}};
+    if (!paperRotation) j["controller"]["rotation_divisions"] = sc.controller.rotationDivisions;
     j["collision_avoidance"] = {
         {"enabled", sc.avoidance.enabled}, {"kappa_phi", sc.avoidance.kappaPhi}, {"radius", sc.avoidance.radius}};
     j["simulation"] = {{"steps", sc.steps}};

@@ -84,7 +84,9 @@ void simulate(const Scenario& scenario, const SimulationOptions& options,
     const int steps = options.steps < 0 ? scenario.steps : options.steps;
     requireHorizonWithinLimits(scenario, steps);  // also for an override of scenario.steps
     const std::vector<Vec2> d1 = sampleLeaderVelocity(scenario.leaderVelocity, steps);
-    if (options.reference) {
+    // The fast stepper has kernels for the paper's rotation step pi/4 only;
+    // other m run on the reference controller (the same results by definition).
+    if (options.reference || !FastStepper::supports(scenario)) {
         const FormationController controller(scenario);
         run(controller, scenario, options, steps, d1, observers);
     } else {

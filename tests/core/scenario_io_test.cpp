@@ -46,8 +46,8 @@ TEST(ScenarioIo, ErrorsNameThePath) {
               "controller.step: must be a finite number > 0, got -0.05");
     EXPECT_EQ(errorOf(withReplaced("\"law\": \"proposed\"", "\"law\": \"fancy\"")),
               "controller.law: unknown law \"fancy\" (expected \"proposed\" or \"existing\")");
-    EXPECT_EQ(errorOf(withReplaced("\"version\": 1", "\"version\": 2")),
-              "version: version 2 is newer than this program reads (1); update Formation Designer");
+    EXPECT_EQ(errorOf(withReplaced("\"version\": 1", "\"version\": 3")),
+              "version: version 3 is newer than this program reads (2); update Formation Designer");
     EXPECT_EQ(errorOf("[1, 2]"), "not a scenario: the top level is an array, expected an object");
     EXPECT_EQ(errorOf("{\"a\": 1}"),
               "format: missing key: not a scenario file (expected \"formation-designer-scenario\")");

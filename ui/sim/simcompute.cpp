@@ -98,7 +98,7 @@ SimResultPtr computeSimulation(const Scenario& sc, std::uint64_t generation, con
         rep.c1 = checkC1(sc);
         rep.c2 = checkC2(sc);
         rep.d1Bar = leaderVelocityBound(sampleLeaderVelocity(sc.leaderVelocity, rep.steps));
-        rep.quantizationErrorBound = quantizationErrorBound(sc.controller.step, sc.controller.vbar);
+        rep.quantizationErrorBound = quantizationErrorBound(sc.controller.step, sc.controller.vbar, sc.controller.rotationDivisions);
         rep.theorem1.reason = "being computed";
         r->hasReport = true;
     } catch (const std::exception& e) {

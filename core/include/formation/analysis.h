@@ -56,8 +56,10 @@ std::optional<double> lemma1Bound(const Scenario& scenario, double d1Bar);
 /// The same norm from the full 2(n-1) x 2(n-1) matrix (reference for tests).
 std::optional<double> lemma1NormDirect(const Scenario& scenario);
 
-/// Lemma 2, eq. (20): e-bar = sqrt((s/2)^2 + (1 - cos(pi/8)) (4 vbar^2 + sqrt(2) s vbar)).
-double quantizationErrorBound(double step, double vbar);
+/// Lemma 2, eq. (20): e-bar = sqrt((s/2)^2 + (1 - cos(pi/8)) (4 vbar^2 + sqrt(2) s vbar)),
+/// and for a rotation step pi/m (docs/rotation-step.md)
+/// e-bar(m) = sqrt((s/2)^2 + (1 - cos(pi/(2m))) (4 vbar^2 + sqrt(2) s vbar)); m = 4 is (20).
+double quantizationErrorBound(double step, double vbar, int rotationDivisions = 4);
 
 struct Theorem1Options {
     double tolerance = 1e-12;  ///< stop when the certified tail is below tolerance * max(1, sum)

@@ -25,8 +25,15 @@ namespace formation {
 
 class FastStepper {
 public:
-    /// Validates like FormationController (throws InputError).
+    /// Validates like FormationController (throws InputError); also throws
+    /// InputError for a scenario supports() refuses.
     explicit FastStepper(const Scenario& scenario);
+
+    /// Whether the kernels cover the scenario: the paper's rotation step pi/4
+    /// (m = 4; the trig slots and the sign rows of (8) assume it).
+    static bool supports(const Scenario& scenario) {
+        return scenario.controller.rotationDivisions == kPaperRotationDivisions;
+    }
 
     int robotCount() const { return n_; }
 

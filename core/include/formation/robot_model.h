@@ -57,4 +57,28 @@ int sectorOfK3(double w2);
 /// K_i3, eq. (8): the discrete input for w = (w1, w2) with step s.
 Input subcontrollerK3(Polar w, double s);
 
+/// The paper's rotation step is pi/4: m = 4 rotation divisions.
+inline constexpr int kPaperRotationDivisions = 4;
+/// Largest m accepted (an even integer >= 2; docs/scenario-format.md).
+inline constexpr int kMaxRotationDivisions = 1024;
+
+/// (8) generalised to a rotation step of pi/m (m even, >= 2; docs/rotation-step.md):
+/// with 2m movement directions relative to theta_i, sector k (k = -m+1 .. m-1)
+/// is w2 in [(k - 1/2) pi/m, (k + 1/2) pi/m) and sector m is the rest, [(m - 1/2) pi/m, pi] u (-pi, -(m - 1/2) pi/m).
+/// Returns k in -m+1 .. m for w2 in (-pi, pi].
+int rotationSectorOf(double w2, int m);
+
+/// K_i3 for the rotation step pi/m: for sector k, j = k mod (m/2), u2 = j pi/m
+/// and o = (k - j) pi/m (a multiple of pi/2, mod 2 pi) picks the row:
+/// o = 0 -> (q(w1), u2, 0); o = 3pi/2 -> (q(w1), u2, 1);
+/// o = pi/2 -> (q(-w1), u2, 1); o = pi -> (q(-w1), u2, 0).
+/// For m = 4 this is (8) row by row (tests/core/rotation_test.cpp checks it);
+/// subcontrollerK3(w, s, 4) is the paper's expression itself.
+Input subcontrollerK3General(Polar w, double s, int m);
+
+/// K_i3 with m rotation divisions: (8) for m = 4, subcontrollerK3General otherwise.
+inline Input subcontrollerK3(Polar w, double s, int m) {
+    return m == kPaperRotationDivisions ? subcontrollerK3(w, s) : subcontrollerK3General(w, s, m);
+}
+
 } // namespace formation

@@ -53,6 +53,8 @@ struct ControllerParams {
     double k = 0.05;      ///< k of (5)
     double vbar = 0.15;   ///< v-bar of sat in (6)
     double step = 0.05;   ///< s, the step of q in (8)
+    /// m: the rotation step is pi/m (u_i2 in {j pi/m}); 4 is the paper's (8).
+    int rotationDivisions = 4;
     friend bool operator==(const ControllerParams&, const ControllerParams&) = default;
 };
 

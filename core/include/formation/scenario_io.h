@@ -9,7 +9,10 @@
 namespace formation {
 
 inline constexpr const char* kFormatTag = "formation-designer-scenario";
-inline constexpr int kFormatVersion = 1;
+/// The newest format version this program reads and writes. Version 2 adds
+/// controller.rotation_divisions; files whose m is the paper's 4 are still
+/// written as version 1, so programs that know only version 1 read them.
+inline constexpr int kFormatVersion = 2;
 
 struct LoadedScenario {
     Scenario scenario;

@@ -61,8 +61,8 @@ emit("not_scenario_number", "42\n", "not a scenario")
 variant("not_scenario_other_format", 'format: not a scenario file: "geojson"', setp(["format"], "geojson"))
 variant("not_scenario_no_format", "format: missing key", delp(["format"]))
 variant("format_not_string", "format: expected a string", setp(["format"], 1))
-variant("version_newer", "version: version 2 is newer than this program reads", setp(["version"], 2))
-variant("version_zero", "version: must be 1", setp(["version"], 0))
+variant("version_newer", "version: version 3 is newer than this program reads", setp(["version"], 3))
+variant("version_zero", "version: must be 1 or 2", setp(["version"], 0))
 variant("version_string", "version: expected an integer, got a string", setp(["version"], "1"))
 variant("version_missing", "version: missing key", delp(["version"]))
 variant("name_missing", "name: missing key", delp(["name"]))
@@ -118,6 +118,14 @@ variant("k_negative", "controller.k: must be a finite number > 0, got -0.1", set
 variant("vbar_zero", "controller.vbar: must be a finite number > 0, got 0", setp(["controller", "vbar"], 0.0))
 variant("step_negative", "controller.step: must be a finite number > 0, got -0.05", setp(["controller", "step"], -0.05))
 variant("step_missing", "controller.step: missing key", delp(["controller", "step"]))
+variant("rotation_odd", "controller.rotation_divisions: must be an even integer in 2..1024, got 5",
+        lambda o: (o.update(version=2), o["controller"].update(rotation_divisions=5)))
+variant("rotation_huge", "controller.rotation_divisions: must be an even integer in 2..1024, got 2048",
+        lambda o: (o.update(version=2), o["controller"].update(rotation_divisions=2048)))
+variant("rotation_float", "controller.rotation_divisions: expected an integer",
+        lambda o: (o.update(version=2), o["controller"].update(rotation_divisions=8.5)))
+variant("rotation_in_version_1", 'controller.rotation_divisions: 8 needs "version": 2',
+        lambda o: o["controller"].update(rotation_divisions=8))
 variant("vbar_huge", "controller.vbar: value 1e+200 exceeds the limit", setp(["controller", "vbar"], 1e200))
 variant("avoidance_enabled_string", "collision_avoidance.enabled: expected true or false, got a string", setp(["collision_avoidance", "enabled"], "yes"))
 variant("avoidance_radius_zero", "collision_avoidance.radius: must be a finite number > 0", setp(["collision_avoidance", "radius"], 0))
