@@ -113,7 +113,7 @@ SimResultPtr computeSimulation(const Scenario& sc, std::uint64_t generation, con
         rep.d1Bar = d1.bar;
         rep.d1Horizon = d1.horizon;
         rep.d1Note = d1.note;
-        rep.quantizationErrorBound = quantizationErrorBound(sc.controller.step, sc.controller.vbar);
+        rep.quantizationErrorBound = quantizationErrorBound(sc.controller.step, sc.controller.vbar, sc.controller.rotationDivisions);
         rep.theorem1.reason = "being computed";
         r->hasReport = true;
     } catch (const std::exception& e) {
