@@ -21,6 +21,8 @@ Scenario generateScenario(const GenerateOptions& o) {
     if (static_cast<long long>(o.robots - 1) * o.degree > Limits::kMaxEdges)
         throw InputError("degree", "robots x degree may exceed the limit of " + std::to_string(Limits::kMaxEdges) +
                                        " edges; use a smaller degree");
+    if (!(o.spacing > kRobotWidth))
+        throw InputError("spacing", "must exceed the robot width " + std::to_string(kRobotWidth) + " m");
     std::mt19937_64 rng(o.seed);
     Scenario s;
     s.name = "Generated: " + std::to_string(o.robots) + " robots, seed " + std::to_string(o.seed) + ", degree " +
@@ -29,15 +31,19 @@ Scenario generateScenario(const GenerateOptions& o) {
     const int cols = std::max(1, static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n)))));
     s.robots.resize(n);
     s.formation.resize(n);
+    // Each start lies within +-jitter of its grid point on both axes; grid points of neighbouring cells
+    // differ by `spacing` on one axis, so two starts are at least spacing - 2 jitter >= kRobotWidth apart
+    // (no collision at t = 0, whatever n).
+    const double jitter = std::min(0.4 * o.spacing, 0.5 * (o.spacing - kRobotWidth) * (1.0 - 1e-9));
     for (int i = 0; i < n; ++i) {
         const int row = i / cols, col = i % cols;
-        // Column 0 holds the leader; the grid extends behind it (negative x).
-        const Vec2 p{-o.spacing * row, o.spacing * (col - (cols - 1) / 2.0)};
+        // Robot 1 (the leader) holds cell (0, 0) at the origin; the grid extends behind it (negative x)
+        // and to its left (positive y).
+        const Vec2 p{-o.spacing * row, o.spacing * col};
         s.formation[i] = p;
-        s.robots[i] = {p.x + (unit(rng) - 0.5) * o.spacing * 0.8, p.y + (unit(rng) - 0.5) * o.spacing * 0.8,
+        s.robots[i] = {p.x + (unit(rng) * 2.0 - 1.0) * jitter, p.y + (unit(rng) * 2.0 - 1.0) * jitter,
                        (unit(rng) * 2.0 - 1.0) * kPi};
     }
-    s.formation[0] = {0.0, 0.0};
     s.robots[0] = {0.0, 0.0, 0.0};
     const int window = std::max(o.degree, 2 * cols);
     std::vector<int> pickedBy(static_cast<std::size_t>(n), -1);  // pickedBy[j] == i: j already in N_i

@@ -169,6 +169,9 @@ Scenario readScenario(const json& root, std::vector<std::string>& warnings) {
                 throw InputError(path, "robot " + std::to_string(v) + " does not exist (robots are 1.." +
                                            std::to_string(n) + ")");
         if (i == j) throw InputError(path, "self-loop on robot " + std::to_string(i) + " is not allowed");
+        if (i == 1)  // kept (the file still loads); the laws (5) and (9) give the leader no neighbours
+            warnings.push_back(path + ": edge " + std::to_string(j) + " -> 1 into the leader has no effect "
+                                      "(the leader follows d_1(t) and observes no robot)");
         sc.edges.push_back({static_cast<int>(j - 1), static_cast<int>(i - 1)});
     }
 
@@ -266,7 +269,7 @@ private:
         std::string p;
         for (const Frame& f : frames_) {
             if (f.array) p += "[" + std::to_string(f.index) + "]";
-            else if (!f.key.empty() || !p.empty()) p += (p.empty() ? "" : ".") + f.key;
+            else if (!f.key.empty()) p += (p.empty() ? "" : ".") + f.key;  // no key read yet: the object itself
         }
         return p;
     }

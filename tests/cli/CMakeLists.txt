@@ -27,3 +27,6 @@ add_test(NAME cli.limits
                  ${CMAKE_CURRENT_SOURCE_DIR}/good.json ${out_dir}/limits ${sanitized})
 set_tests_properties(cli.usage PROPERTIES TIMEOUT 600 LABELS bad-input)
 set_tests_properties(cli.limits PROPERTIES TIMEOUT 1800 LABELS bad-input)
+add_test(NAME cli.generate
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/generate.sh $<TARGET_FILE:formation-cli> ${out_dir}/generate)
+set_tests_properties(cli.generate PROPERTIES TIMEOUT 300)

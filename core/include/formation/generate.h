@@ -15,7 +15,9 @@ struct GenerateOptions {
     double spacing = 0.5;  ///< grid spacing of the desired formation
 };
 
-/// A grid formation behind the leader (robot 1 at the origin), each follower
+/// A grid formation behind the leader (robot 1 at the origin, every desired
+/// position a distinct grid point), starts scattered around it but at least
+/// kRobotWidth apart (spacing must exceed kRobotWidth), each follower
 /// observing 1..degree robots with smaller index (so (C1) holds and D_f A_f
 /// is nilpotent), and a start scattered around the formation. The same
 /// options give the same scenario on every platform (own RNG arithmetic).

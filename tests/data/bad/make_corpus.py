@@ -56,6 +56,7 @@ with open(os.path.join(out, "json_bad_utf8.json"), "wb") as f:
     f.write(good.replace("bad-input test", "bad XX test").encode().replace(b"XX", b"\xff\xfe"))
 emit("json_binary", "\x00\x01\x02PK\x03\x04", "malformed JSON")
 emit("json_two_documents", good + good, "malformed JSON")
+emit("json_robot_no_key", good.replace('{\n   "x": -0.3,', '{\n   1,', 1), "robots[1]: malformed JSON")
 emit("not_scenario_array", "[1, 2, 3]\n", "not a scenario")
 emit("not_scenario_number", "42\n", "not a scenario")
 variant("not_scenario_other_format", 'format: not a scenario file: "geojson"', setp(["format"], "geojson"))
@@ -96,6 +97,7 @@ variant("edge_string", "edges[0][0]: expected an integer, got a string", setp(["
 emit("edge_uint64", good.replace("[\n   2,\n   3\n  ]", "[\n   2,\n   18446744073709551615\n  ]"), "edges[2][1]: integer is too large")
 variant("edges_not_array", "edges: expected an array, got a string", setp(["edges"], "1->2"))
 variant("edge_duplicate", "edges[3]: duplicate edge [1, 2] counts once", lambda o: o["edges"].append([1, 2]), 0)
+variant("edge_into_leader", "edges[3]: edge 3 -> 1 into the leader has no effect (the leader follows d_1(t)", lambda o: o["edges"].append([3, 1]), 0)
 # --- leader velocity / expressions
 variant("expr_syntax", "leader_velocity.x: ", setp(["leader_velocity", "x"], "0.02*(1+"))
 variant("expr_unknown_name", "leader_velocity.y: ", setp(["leader_velocity", "y"], "0.03*sin(omega*t)"))
