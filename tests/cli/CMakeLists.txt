@@ -57,3 +57,7 @@ add_test(NAME cli.estimate
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/estimate.sh $<TARGET_FILE:formation-cli>
                  ${PROJECT_SOURCE_DIR}/examples/fig07-proposed.json ${out_dir}/estimate)
 set_tests_properties(cli.estimate PROPERTIES TIMEOUT 300)
+
+add_test(NAME cli.generate
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/generate.sh $<TARGET_FILE:formation-cli> ${out_dir}/generate)
+set_tests_properties(cli.generate PROPERTIES TIMEOUT 300)
