@@ -86,6 +86,7 @@ enum class Outcome { Valid, Saturated, Failed };
 /// run (through its cancel flag) at the first t where sat acted.
 class ScoreObserver : public SimulationObserver {
 public:
+    bool needsTwinNorms() const override { return false; }  ///< reads positions and sat only
     void onFrame(const Frame& f) override {
         const LoopState& s = *f.state;
         const LoopState& w = *f.twin;
