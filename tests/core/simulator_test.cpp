@@ -118,3 +118,31 @@ TEST(ClosestPair, GridEqualsBruteForce) {
     x.resize(2); y.resize(2);
     EXPECT_DOUBLE_EQ(closestPair(x.data(), y.data(), 2), std::hypot(x[0] - x[1], y[0] - y[1]));
 }
+
+// The twin's u1 = ||v||_2 is computed only when an observer reads it; nothing
+// else of the run changes (compared with ==).
+TEST(Simulator, TwinNormsOnlyWhenAsked) {
+    Scenario sc = paperExample();
+    sc.steps = 80;
+    struct Probe : SimulationObserver {
+        bool norms;
+        explicit Probe(bool n) : norms(n) {}
+        std::vector<double> seen;  // twin x, y, vx, vy, u1 at every t < N
+        void onFrame(const Frame& f) override {
+            if (!f.twinInputs) return;
+            for (int i = 0; i < f.twin->size(); ++i)
+                seen.insert(seen.end(), {f.twin->x[i], f.twin->y[i], f.twinInputs->vx[i], f.twinInputs->vy[i],
+                                         f.twinInputs->u1[i]});
+        }
+        bool needsTwinNorms() const override { return norms; }
+    };
+    Probe with(true), without(false);
+    simulate(sc, {}, {&with});
+    simulate(sc, {}, {&without});
+    ASSERT_EQ(with.seen.size(), without.seen.size());
+    for (std::size_t k = 0; k < with.seen.size(); k += 5) {
+        for (std::size_t c = 0; c < 4; ++c) ASSERT_EQ(with.seen[k + c], without.seen[k + c]) << k;
+        EXPECT_EQ(with.seen[k + 4], std::hypot(with.seen[k + 2], with.seen[k + 3])) << k;
+        EXPECT_TRUE(std::isnan(without.seen[k + 4])) << k;
+    }
+}
