@@ -12,7 +12,9 @@
 
 #include <benchmark/benchmark.h>
 
+#include <charconv>
 #include <cmath>
+#include <string>
 
 using namespace formation;
 
@@ -96,7 +98,100 @@ BENCHMARK(BM_RunReference)->ArgNames({"n", "avoid", "twin+figures"})
     ->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_RunFast)->ArgNames({"n", "avoid", "twin+figures"})
     ->ArgsProduct({{5, 100, 1000, 10000}, {0, 1}, {0}})
-    ->Args({10000, 0, 1})->Args({10000, 1, 1})
+    ->Args({5, 0, 1})->Args({10000, 0, 1})->Args({10000, 1, 1})
     ->Unit(benchmark::kMillisecond);
+// What `formation-cli simulate` runs (twin + figures) beside the stepper alone,
+// interleaved so that both see the same moment of the shared machine.
+BENCHMARK(BM_RunFast)->Name("BM_CliVsStepper")->ArgNames({"n", "avoid", "twin+figures"})
+    ->Args({10000, 0, 0})->Args({10000, 0, 1})->Args({5, 0, 0})->Args({5, 0, 1})
+    ->Unit(benchmark::kMillisecond)->Repetitions(3);
+
+void appendNumber(std::string& b, double v) {
+    char buf[32];
+    b.append(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+}
+void appendInt(std::string& b, long long v) {
+    char buf[24];
+    b.append(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+}
+/// The rows of one frame as the CSV writer formatted them before (the same bytes).
+void oldCsvRows(std::ostream& out, std::string& b, int t, const LoopState& s, const StepInputs* in) {
+    for (int i = 0; i < s.size(); ++i) {
+        appendInt(b, t); b += ',';
+        appendInt(b, i + 1); b += ',';
+        appendNumber(b, s.x[i]); b += ',';
+        appendNumber(b, s.y[i]); b += ',';
+        appendNumber(b, s.theta[i]); b += ',';
+        if (in) {
+            appendNumber(b, in->u1[i]); b += ',';
+            appendNumber(b, in->u2[i]); b += ',';
+            appendInt(b, in->u3[i]);
+        } else {
+            b += ",,";
+        }
+        b += '\n';
+        if (b.size() > (1u << 16)) { out.write(b.data(), static_cast<std::streamsize>(b.size())); b.clear(); }
+    }
+}
+
+// The CSV formatter alone: 50 recorded frames at n = 10 000 fed to a CsvWriter
+// whose stream only counts bytes (wall time: the rows are formatted on the
+// writer's thread). Counter bytes_per_second.
+void BM_CsvFormat(benchmark::State& st) {
+    const int n = static_cast<int>(st.range(0));
+    Scenario sc = scenario(n, false);
+    sc.steps = 50;
+    History h;
+    simulate(sc, {}, {&h});
+    struct Count : std::streambuf {
+        std::size_t bytes = 0;
+        std::streamsize xsputn(const char*, std::streamsize k) override { bytes += static_cast<std::size_t>(k); return k; }
+        int overflow(int c) override { ++bytes; return c; }
+    } sink;
+    std::ostream out(&sink);
+    LoopState s(sc.robots);
+    StepInputs in;
+    in.resize(n);
+    std::vector<std::pair<LoopState, StepInputs>> frames;
+    for (int t = 0; t <= sc.steps; ++t) {
+        for (int i = 0; i < n; ++i) {
+            s.x[i] = h.x(t, i);
+            s.y[i] = h.y(t, i);
+            s.theta[i] = h.theta(t, i);
+            if (t < sc.steps) {
+                const Input u = h.input(t, i);
+                in.u1[i] = u.u1;
+                in.u2[i] = u.u2;
+                in.u3[i] = static_cast<std::int8_t>(u.u3);
+            }
+        }
+        frames.emplace_back(s, in);
+    }
+    const bool old = st.range(1) != 0;
+    std::string buffer;
+    for (auto _ : st) {
+        if (old) {  // the formatting before: every field through to_chars into a std::string
+            out << "t,robot,x,y,theta,u1,u2,u3\n";
+            for (int t = 0; t <= sc.steps; ++t) oldCsvRows(out, buffer, t, frames[static_cast<std::size_t>(t)].first,
+                                                           t < sc.steps ? &frames[static_cast<std::size_t>(t)].second : nullptr);
+            out.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+            buffer.clear();
+            continue;
+        }
+        CsvWriter csv(out, false);
+        for (int t = 0; t <= sc.steps; ++t) {
+            Frame f;
+            f.t = t;
+            f.steps = sc.steps;
+            f.state = &frames[static_cast<std::size_t>(t)].first;
+            f.inputs = t < sc.steps ? &frames[static_cast<std::size_t>(t)].second : nullptr;
+            csv.onFrame(f);
+        }
+    }
+    st.counters["bytes_per_second"] = benchmark::Counter(static_cast<double>(sink.bytes), benchmark::Counter::kIsRate);
+}
+// Rates per CPU second of the whole process (both threads of the new writer).
+BENCHMARK(BM_CsvFormat)->ArgNames({"n", "old"})->Args({10000, 1})->Args({10000, 0})->Args({10000, 1})->Args({10000, 0})
+    ->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
 
 BENCHMARK_MAIN();
