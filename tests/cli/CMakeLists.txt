@@ -27,6 +27,10 @@ add_test(NAME cli.limits
                  ${CMAKE_CURRENT_SOURCE_DIR}/good.json ${out_dir}/limits ${sanitized})
 set_tests_properties(cli.usage PROPERTIES TIMEOUT 600 LABELS bad-input)
 set_tests_properties(cli.limits PROPERTIES TIMEOUT 1800 LABELS bad-input)
+add_test(NAME cli.analysis_edges
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/analysis_edges.sh $<TARGET_FILE:formation-cli>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/good.json ${out_dir}/analysis_edges)
+set_tests_properties(cli.analysis_edges PROPERTIES TIMEOUT 120)
 
 # --h5 read back with h5py (python3-h5py) and compared with the CSV exactly.
 # The first python3 that has h5py and numpy (the Debian one may not be first on PATH).
@@ -48,3 +52,12 @@ if(fd_h5_python)
 else()
   message(WARNING "no python3 with h5py and numpy (python3-h5py): cli.h5_roundtrip is not run")
 endif()
+
+add_test(NAME cli.estimate
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/estimate.sh $<TARGET_FILE:formation-cli>
+                 ${PROJECT_SOURCE_DIR}/examples/fig07-proposed.json ${out_dir}/estimate)
+set_tests_properties(cli.estimate PROPERTIES TIMEOUT 300)
+
+add_test(NAME cli.generate
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/generate.sh $<TARGET_FILE:formation-cli> ${out_dir}/generate)
+set_tests_properties(cli.generate PROPERTIES TIMEOUT 300)

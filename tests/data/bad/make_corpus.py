@@ -56,13 +56,14 @@ with open(os.path.join(out, "json_bad_utf8.json"), "wb") as f:
     f.write(good.replace("bad-input test", "bad XX test").encode().replace(b"XX", b"\xff\xfe"))
 emit("json_binary", "\x00\x01\x02PK\x03\x04", "malformed JSON")
 emit("json_two_documents", good + good, "malformed JSON")
+emit("json_robot_no_key", good.replace('{\n   "x": -0.3,', '{\n   1,', 1), "robots[1]: malformed JSON")
 emit("not_scenario_array", "[1, 2, 3]\n", "not a scenario")
 emit("not_scenario_number", "42\n", "not a scenario")
 variant("not_scenario_other_format", 'format: not a scenario file: "geojson"', setp(["format"], "geojson"))
 variant("not_scenario_no_format", "format: missing key", delp(["format"]))
 variant("format_not_string", "format: expected a string", setp(["format"], 1))
-variant("version_newer", "version: version 2 is newer than this program reads", setp(["version"], 2))
-variant("version_zero", "version: must be 1", setp(["version"], 0))
+variant("version_newer", "version: version 3 is newer than this program reads", setp(["version"], 3))
+variant("version_zero", "version: must be 1 or 2", setp(["version"], 0))
 variant("version_string", "version: expected an integer, got a string", setp(["version"], "1"))
 variant("version_missing", "version: missing key", delp(["version"]))
 variant("name_missing", "name: missing key", delp(["name"]))
@@ -96,6 +97,7 @@ variant("edge_string", "edges[0][0]: expected an integer, got a string", setp(["
 emit("edge_uint64", good.replace("[\n   2,\n   3\n  ]", "[\n   2,\n   18446744073709551615\n  ]"), "edges[2][1]: integer is too large")
 variant("edges_not_array", "edges: expected an array, got a string", setp(["edges"], "1->2"))
 variant("edge_duplicate", "edges[3]: duplicate edge [1, 2] counts once", lambda o: o["edges"].append([1, 2]), 0)
+variant("edge_into_leader", "edges[3]: edge 3 -> 1 into the leader has no effect (the leader follows d_1(t)", lambda o: o["edges"].append([3, 1]), 0)
 # --- leader velocity / expressions
 variant("expr_syntax", "leader_velocity.x: ", setp(["leader_velocity", "x"], "0.02*(1+"))
 variant("expr_unknown_name", "leader_velocity.y: ", setp(["leader_velocity", "y"], "0.03*sin(omega*t)"))
@@ -118,6 +120,14 @@ variant("k_negative", "controller.k: must be a finite number > 0, got -0.1", set
 variant("vbar_zero", "controller.vbar: must be a finite number > 0, got 0", setp(["controller", "vbar"], 0.0))
 variant("step_negative", "controller.step: must be a finite number > 0, got -0.05", setp(["controller", "step"], -0.05))
 variant("step_missing", "controller.step: missing key", delp(["controller", "step"]))
+variant("rotation_odd", "controller.rotation_divisions: must be an even integer in 2..1024, got 5",
+        lambda o: (o.update(version=2), o["controller"].update(rotation_divisions=5)))
+variant("rotation_huge", "controller.rotation_divisions: must be an even integer in 2..1024, got 2048",
+        lambda o: (o.update(version=2), o["controller"].update(rotation_divisions=2048)))
+variant("rotation_float", "controller.rotation_divisions: expected an integer",
+        lambda o: (o.update(version=2), o["controller"].update(rotation_divisions=8.5)))
+variant("rotation_in_version_1", 'controller.rotation_divisions: 8 needs "version": 2',
+        lambda o: o["controller"].update(rotation_divisions=8))
 variant("vbar_huge", "controller.vbar: value 1e+200 exceeds the limit", setp(["controller", "vbar"], 1e200))
 variant("avoidance_enabled_string", "collision_avoidance.enabled: expected true or false, got a string", setp(["collision_avoidance", "enabled"], "yes"))
 variant("avoidance_radius_zero", "collision_avoidance.radius: must be a finite number > 0", setp(["collision_avoidance", "radius"], 0))
