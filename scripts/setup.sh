@@ -12,7 +12,7 @@ packages=(
   googletest libgtest-dev libbenchmark-dev
   libtbb-dev
   clang libclang-rt-14-dev
-  libhdf5-dev python3-h5py python3-numpy
+  libhdf5-dev python3-h5py python3-numpy python3-scipy
 )
 missing=()
 for p in "${packages[@]}"; do
