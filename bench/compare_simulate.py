@@ -13,6 +13,7 @@ BM_CliVsStepper/n:5 for the simulation itself.
 import argparse
 import json
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -66,7 +67,7 @@ def main():
     print(f"  cli vs numpy same work:      {best['numpy same work'] / c:.2f}x")
     print(f"  cli --csv / cli:             {best['cli --csv'] / c:.2f}x "
           f"(CSV {size / 1e6:.0f} MB, {size / 1e6 / max(best['cli --csv'] - c, 1e-9):.0f} MB per added CPU second)")
-    os.rmdir(work)
+    shutil.rmtree(work)
 
 
 if __name__ == "__main__":
