@@ -29,6 +29,7 @@ add_library(formation_core STATIC
   src/report_json.cpp
   src/generate.cpp
   src/estimate.cpp
+  src/estimate_json.cpp
 )
 target_include_directories(formation_core PUBLIC include)
 target_link_libraries(formation_core
