@@ -150,7 +150,7 @@ int runSimulate(const Args& a, const Scenario& sc) {
     std::ostream& out = csvToStdout ? std::cerr : std::cout;
     out << (sc.name.empty() ? a.file : sc.name) << "\n"
         << "  robots " << sc.robotCount() << ", steps " << steps << ", law "
-        << (sc.controller.law == Law::Proposed ? "proposed (9)" : "existing (5)")
+        << lawOf(sc.controller).key() << " " << lawOf(sc.controller).equation()
         << (sc.avoidance.enabled ? ", collision avoidance (11) on" : "") << "\n"
         << "  performance index max ||x - x*|| = " << fmt(f.performanceIndex) << " at t = " << f.performanceIndexTime
         << "\n"

@@ -1,6 +1,7 @@
 #include "formation/controller.h"
 
 #include "formation/error.h"
+#include "formation/rules.h"
 
 #include <algorithm>
 
@@ -11,9 +12,8 @@ Topology Topology::fromEdges(int n, const std::vector<Edge>& edges) {
     t.n = n;
     std::vector<std::vector<int>> in(static_cast<std::size_t>(n));
     for (const Edge& e : edges) {
-        if (e.from < 0 || e.from >= n || e.to < 0 || e.to >= n || e.from == e.to)
-            throw InputError("edges", "invalid edge [" + std::to_string(e.from + 1) + ", " +
-                                          std::to_string(e.to + 1) + "]");
+        if (const std::string bad = rules::edgeEnds(e.from + 1LL, e.to + 1LL, n); !bad.empty())
+            throw InputError("edges", "[" + std::to_string(e.from + 1) + ", " + std::to_string(e.to + 1) + "]: " + bad);
         in[static_cast<std::size_t>(e.to)].push_back(e.from);
     }
     t.offset.assign(static_cast<std::size_t>(n) + 1, 0);
@@ -45,56 +45,34 @@ void StepInputs::resize(int n) {
     u1.resize(m); u2.resize(m); u3.resize(m); sat.resize(m); gx.resize(m); gy.resize(m);
 }
 
+namespace {
+/// The scenario's rules (formation/rules.h) before anything is built from it.
+const Scenario& validated(const Scenario& sc) {
+    requireValid(sc, ValidationScope{false, false});
+    return sc;
+}
+} // namespace
+
 FormationController::FormationController(const Scenario& sc)
-    : topology_(Topology::fromEdges(sc.robotCount(), sc.edges)),
+    : topology_(Topology::fromEdges(validated(sc).robotCount(), sc.edges)),
       formation_(sc.formation),
       params_(sc.controller),
-      avoidance_(sc.avoidance) {
-    if (sc.robots.empty()) throw InputError("robots", "needs at least one robot");
-    if (sc.formation.size() != sc.robots.size())
-        throw InputError("formation", "has " + std::to_string(sc.formation.size()) + " entries but there are " +
-                                          std::to_string(sc.robots.size()) + " robots");
-    auto positive = [](const char* path, double v) {
-        if (!(v > 0.0) || !std::isfinite(v)) throw InputError(path, "must be a finite number > 0");
-    };
-    positive("controller.kappa", params_.kappa);
-    positive("controller.k", params_.k);
-    positive("controller.vbar", params_.vbar);
-    positive("controller.step", params_.step);
-    if (avoidance_.enabled) {
-        positive("collision_avoidance.kappa_phi", avoidance_.kappaPhi);
-        positive("collision_avoidance.radius", avoidance_.radius);
-    }
-}
+      avoidance_(sc.avoidance),
+      law_(&lawOf(sc.controller)) {}
 
 void FormationController::desiredVelocity(const LoopState& s, Vec2 d1, StepInputs& out) const {
     const int n = topology_.n;
     out.resize(n);
-    // Leader: u-tilde_1(t) = d_1(t) (9); it ignores its in-edges.
+    // Leader: u-tilde_1(t) = d_1(t) (9); it ignores its in-edges. Followers: their law's rule.
     out.ux[0] = d1.x;
     out.uy[0] = d1.y;
     for (int i = 1; i < n; ++i) {
         const auto nb = topology_.in(i);
         double ax = 0.0, ay = 0.0;
         if (!nb.empty()) {
-            const Vec2 pi = formation_[static_cast<std::size_t>(i)];
-            if (params_.law == Law::Proposed) {
-                // (9): (1/|N_i|) sum_j (y_j - kappa (x_i - x_j - r_ij)), r_ij = p_i - p_j
-                for (int j : nb) {
-                    const Vec2 pj = formation_[static_cast<std::size_t>(j)];
-                    ax += s.yx[j] - params_.kappa * (s.x[i] - s.x[j] - (pi.x - pj.x));
-                    ay += s.yy[j] - params_.kappa * (s.y[i] - s.y[j] - (pi.y - pj.y));
-                }
-                ax /= static_cast<double>(nb.size());
-                ay /= static_cast<double>(nb.size());
-            } else {
-                // (5): -k sum_j (x_i - x_j - r_ij)
-                for (int j : nb) {
-                    const Vec2 pj = formation_[static_cast<std::size_t>(j)];
-                    ax -= params_.k * (s.x[i] - s.x[j] - (pi.x - pj.x));
-                    ay -= params_.k * (s.y[i] - s.y[j] - (pi.y - pj.y));
-                }
-            }
+            const Vec2 a = law_->followerVelocity(i, nb, s, formation_, params_);  // (9), (5), ...
+            ax = a.x;
+            ay = a.y;
         }
         if (avoidance_.enabled) {
             // (11): + kappa_phi sum_{j in N'_i(x)} (x_i - x_j) / ||x_i - x_j||_2^3,

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
 
 namespace formation {
 
@@ -23,13 +24,15 @@ int sectorFast(double vx, double vy, double theta, double c, double s) {
     return row >= 0 ? row : referenceSector(vx, vy, theta);
 }
 
+bool FastStepper::supports(const Scenario& sc) { return lawOf(sc.controller).fastKernel(sc.controller).has_value(); }
+
 FastStepper::FastStepper(const Scenario& sc) {
     const FormationController reference(sc);  // validation and the CSR of N_i
     const Topology& topo = reference.topology();
+    const std::optional<FastKernel> kernel = lawOf(sc.controller).fastKernel(sc.controller);
+    if (!kernel) throw std::logic_error("FastStepper: no kernel for this law (use FormationController)");
     n_ = topo.n;
-    law_ = sc.controller.law;
-    kappa_ = sc.controller.kappa;
-    k_ = sc.controller.k;
+    kernel_ = *kernel;
     vbar_ = sc.controller.vbar;
     step_ = sc.controller.step;
     invStep_ = 1.0 / step_;
@@ -83,9 +86,10 @@ void FastStepper::loadTrig(int i, double theta) {
 void FastStepper::desiredVelocity(const LoopState& s, Vec2 d1, StepInputs& out) {
     const EdgeArrays e{offset_.data(), nbr_.data(), rx_.data(), ry_.data(), s.x.data(),   s.y.data(),
                        s.yx.data(),    s.yy.data(), degree_.data(), out.ux.data(), out.uy.data()};
-    const bool proposed = law_ == Law::Proposed;
+    const bool proposed = kernel_.form == FastKernel::Form::NeighbourMean;  // (9); else (5)
+    const double gain = kernel_.gain;
     const bool divideNow = proposed && heavy_.empty();
-    firstTwoEdges(n_, proposed, proposed ? kappa_ : k_, divideNow, e);
+    firstTwoEdges(n_, proposed, gain, divideNow, e);
     // The third and later in-neighbours, in CSR order (the reference's order).
     for (const int i : heavy_) {
         double ax = out.ux[i], ay = out.uy[i];
@@ -93,11 +97,11 @@ void FastStepper::desiredVelocity(const LoopState& s, Vec2 d1, StepInputs& out) 
             const int j = nbr_[k];
             const double dx = s.x[i] - s.x[j] - rx_[k], dy = s.y[i] - s.y[j] - ry_[k];
             if (proposed) {
-                ax += s.yx[j] - kappa_ * dx;
-                ay += s.yy[j] - kappa_ * dy;
+                ax += s.yx[j] - gain * dx;
+                ay += s.yy[j] - gain * dy;
             } else {
-                ax -= k_ * dx;
-                ay -= k_ * dy;
+                ax -= gain * dx;
+                ay -= gain * dy;
             }
         }
         out.ux[i] = ax;

@@ -57,7 +57,7 @@ Scenario generateScenario(const GenerateOptions& o) {
         for (int j : picks) s.edges.push_back({j, i});
     }
     s.leaderVelocity = {"0.02", "0.01*sin(0.02*t)"};
-    s.controller = {Law::Proposed, 0.05, 0.05, 0.15, 0.05};
+    s.controller = ControllerParams{};  // law (9), kappa = k = 0.05, v-bar = 0.15, s = 0.05
     s.avoidance = {false, 0.01, 0.3};
     s.steps = o.steps;
     return s;

@@ -84,7 +84,7 @@ void simulate(const Scenario& scenario, const SimulationOptions& options,
     const int steps = options.steps < 0 ? scenario.steps : options.steps;
     requireHorizonWithinLimits(scenario, steps);  // also for an override of scenario.steps
     const std::vector<Vec2> d1 = sampleLeaderVelocity(scenario.leaderVelocity, steps);
-    if (options.reference) {
+    if (options.reference || !FastStepper::supports(scenario)) {  // a law without a fast kernel: the reference
         const FormationController controller(scenario);
         run(controller, scenario, options, steps, d1, observers);
     } else {

@@ -11,24 +11,19 @@ namespace formation::detail {
 Recurrence buildRecurrence(const Scenario& sc, const Topology& topo) {
     const int n = sc.robotCount();
     Recurrence r;
-    r.proposed = sc.controller.law == Law::Proposed;
+    const ControlLaw& law = lawOf(sc.controller);
+    r.proposed = law.theorem1HasMemory();
     r.cols = r.proposed ? 2 * n : n;
     std::vector<Eigen::Triplet<double>> tb, tc;
     tb.emplace_back(0, 0, 1.0);  // leader row: x_1(t+1) = x_1(t) + d_1(t)
     for (int i = 1; i < n; ++i) {
         const int deg = topo.degree(i);
         if (deg == 0) { tb.emplace_back(i, i, 1.0); continue; }  // u-tilde_i = 0
-        if (r.proposed) {
-            const double kap = sc.controller.kappa;
-            tb.emplace_back(i, i, 1.0 - kap);                 // I - kappa (DL)_ii
-            for (int j : topo.in(i)) {
-                tb.emplace_back(i, j, (1.0 + kap) / deg);      // (DA)_ij - kappa (DL)_ij
-                tc.emplace_back(i, j, 1.0 / deg);              // (DA)_ij
-            }
-        } else {
-            const double k = sc.controller.k;
-            tb.emplace_back(i, i, 1.0 - k * deg);
-            for (int j : topo.in(i)) tb.emplace_back(i, j, k);
+        const SeriesRow row = law.theorem1Row(deg, sc.controller);
+        tb.emplace_back(i, i, row.self);                     // (9): I - kappa (DL)_ii; (5): 1 - k |N_i|
+        for (int j : topo.in(i)) {
+            tb.emplace_back(i, j, row.neighbour);            // (9): (DA)_ij - kappa (DL)_ij; (5): k
+            if (r.proposed) tc.emplace_back(i, j, row.memory);  // (9): (DA)_ij
         }
     }
     r.b.resize(n, n);

@@ -16,12 +16,13 @@ namespace formation::detail {
 
 using SparseRows = Eigen::SparseMatrix<double, Eigen::RowMajor>;
 
-/// U_{l+1} = B U_l - C U_{l-1} on the top block row of E_l = G^l - Pi:
+/// U_{l+1} = B U_l - C U_{l-1} on the top block row of E_l = G^l - Pi, with
+/// the rows of B and C from the law (ControlLaw::theorem1Row):
 /// B = I + DA - kappa DL, C = DA (proposed law, 2n columns); B = I - k L with
 /// the leader row zero and C = 0 (existing law, Remark 1, n columns).
 struct Recurrence {
     SparseRows b, c;
-    bool proposed = true;
+    bool proposed = true;  ///< C != 0 (ControlLaw::theorem1HasMemory): 2n columns, as for law (9)
     int cols = 0;
 };
 Recurrence buildRecurrence(const Scenario& scenario, const Topology& topology);

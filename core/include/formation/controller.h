@@ -50,14 +50,15 @@ struct StepInputs {
 
 class FormationController {
 public:
-    /// Validates the scenario's parameters and graph (throws InputError).
+    /// Validates the scenario with requireValid() without the expressions and
+    /// the rules of a run from the file's start (throws InputError).
     explicit FormationController(const Scenario& scenario);
 
     int robotCount() const { return topology_.n; }
     const Topology& topology() const { return topology_; }
 
-    /// u-tilde_i(t) for every robot: d_1(t) for the leader; (9) or (5) for
-    /// the followers, plus the avoidance term of (11) when enabled.
+    /// u-tilde_i(t) for every robot: d_1(t) for the leader; the law's rule
+    /// (ControlLaw::followerVelocity: (9) or (5)) for the followers, plus the avoidance term of (11) when enabled.
     void desiredVelocity(const LoopState& s, Vec2 d1, StepInputs& out) const;
 
     /// K_i1 (6), K_i2 (7), K_i3 (8) given out.ux/uy. With quantized = false
@@ -78,6 +79,7 @@ private:
     std::vector<Vec2> formation_;
     ControllerParams params_;
     AvoidanceParams avoidance_;
+    const ControlLaw* law_;
 };
 
 } // namespace formation

@@ -25,8 +25,13 @@ namespace formation {
 
 class FastStepper {
 public:
-    /// Validates like FormationController (throws InputError).
+    /// Validates like FormationController (throws InputError). Throws
+    /// std::logic_error when supports(scenario) is false.
     explicit FastStepper(const Scenario& scenario);
+
+    /// True when the scenario's law has a kernel here (ControlLaw::fastKernel);
+    /// simulate() uses FormationController otherwise.
+    static bool supports(const Scenario& scenario);
 
     int robotCount() const { return n_; }
 
@@ -45,8 +50,8 @@ private:
     void loadTrig(int i, double theta);
 
     int n_ = 0;
-    Law law_ = Law::Proposed;
-    double kappa_ = 0.0, k_ = 0.0, vbar_ = 0.0, step_ = 0.0, invStep_ = 0.0;
+    FastKernel kernel_;                ///< the law's u-tilde_i: (9) or (5)
+    double vbar_ = 0.0, step_ = 0.0, invStep_ = 0.0;
     bool avoid_ = false;
     double kappaPhi_ = 0.0, radius_ = 0.0;
     std::vector<int> offset_, nbr_;    ///< CSR of N_i (nbr_ padded by two zeros)

@@ -34,7 +34,8 @@ struct SimulationOptions {
     bool twin = true;          ///< also run the unquantized twin
     const std::atomic<bool>* cancel = nullptr;  ///< raise to stop (throws Cancelled)
     /// Use the straightforward FormationController instead of FastStepper
-    /// (same results; for tests and benchmarks).
+    /// (same results; for tests and benchmarks). simulate() also uses it for
+    /// a law FastStepper has no kernel for (FastStepper::supports).
     bool reference = false;
 };
 
