@@ -10,12 +10,16 @@ add_library(formation_core STATIC
   src/scenario_io.cpp
   src/expression.cpp
   src/controller.cpp
+  src/laws.cpp
+  src/law_proposed.cpp
+  src/law_existing.cpp
   src/fast_stepper.cpp
   src/step_kernels.cpp
   src/neighbour_grid.cpp
   src/simulator.cpp
   src/history.cpp
   src/analysis.cpp
+  src/pipeline.cpp
   src/theorem1.cpp
   src/theorem1_reference.cpp
   src/theorem1_series.cpp

@@ -3,6 +3,7 @@
 #include "formation/controller.h"
 #include "formation/error.h"
 #include "formation/expression.h"
+#include "formation/pipeline.h"
 
 #include <Eigen/Dense>
 #include <boost/graph/adjacency_list.hpp>
@@ -18,33 +19,32 @@ namespace formation {
 namespace {
 using Digraph = boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS>;
 
-/// Follower-only matrix entries of block `members`: K = D_f A_f (proposed) or
-/// I - k L_ff (existing), both indexed by follower position in `members`.
-Eigen::MatrixXd followerBlock(const Scenario& sc, const Topology& topo, const std::vector<int>& members) {
+/// Follower-only matrix of block `members` (indexed by position in `members`)
+/// from the rows `row(degree)` of K: K_ii = self, K_ij = neighbour for the
+/// followers j in N_i. The law's c2Row gives D_f A_f for (9), I - k L_ff for (5).
+template <class RowOf>
+Eigen::MatrixXd followerBlock(const Scenario& sc, const Topology& topo, const std::vector<int>& members, RowOf row) {
     const int m = static_cast<int>(members.size());
     std::vector<int> pos(static_cast<std::size_t>(sc.robotCount()), -1);
     for (int a = 0; a < m; ++a) pos[members[a]] = a;
     Eigen::MatrixXd b = Eigen::MatrixXd::Zero(m, m);
-    const bool proposed = sc.controller.law == Law::Proposed;
     for (int a = 0; a < m; ++a) {
         const int i = members[a];
-        const int deg = topo.degree(i);
-        if (!proposed) b(a, a) = 1.0 - sc.controller.k * deg;
+        const FollowerRow k = row(topo.degree(i));
+        b(a, a) = k.self;
         for (int j : topo.in(i)) {
             if (j == 0 || pos[j] < 0) continue;  // the leader is not a follower
-            b(a, pos[j]) += proposed ? 1.0 / deg : sc.controller.k;
+            b(a, pos[j]) += k.neighbour;
         }
     }
     return b;
 }
 
-/// D_f A_f for all followers (dense, (n-1) x (n-1)).
+/// D_f A_f for all followers (dense, (n-1) x (n-1)): the K of M in (12).
 Eigen::MatrixXd followerMatrix(const Scenario& sc, const Topology& topo) {
     std::vector<int> all;
     for (int i = 1; i < sc.robotCount(); ++i) all.push_back(i);
-    Scenario proposed = sc;
-    proposed.controller.law = Law::Proposed;
-    return followerBlock(proposed, topo, all);
+    return followerBlock(sc, topo, all, [](int deg) { return FollowerRow{0.0, deg > 0 ? 1.0 / deg : 0.0}; });
 }
 
 } // namespace
@@ -89,7 +89,8 @@ C2Result checkC2(const Scenario& sc) {
                             : 0;
     std::vector<std::vector<int>> blocks(static_cast<std::size_t>(ncomp));
     for (int v = 0; v < f; ++v) blocks[comp[v]].push_back(v + 1);
-    const bool proposed = sc.controller.law == Law::Proposed;
+    const ControlLaw& law = lawOf(sc.controller);
+    auto row = [&](int deg) { return law.c2Row(deg, sc.controller); };
     for (const auto& members : blocks) {
         if (static_cast<int>(members.size()) > kMaxDenseAnalysisSize) {
             r.computed = false;
@@ -100,10 +101,10 @@ C2Result checkC2(const Scenario& sc) {
         }
         if (members.size() == 1) {
             const int i = members[0];
-            r.eigenvalues.emplace_back(proposed ? 0.0 : 1.0 - sc.controller.k * topo.degree(i), 0.0);
+            r.eigenvalues.emplace_back(row(topo.degree(i)).self, 0.0);
             continue;
         }
-        const Eigen::MatrixXd b = followerBlock(sc, topo, members);
+        const Eigen::MatrixXd b = followerBlock(sc, topo, members, row);
         Eigen::EigenSolver<Eigen::MatrixXd> es(b, false);
         if (es.info() != Eigen::Success) {
             r.computed = false;
@@ -115,21 +116,7 @@ C2Result checkC2(const Scenario& sc) {
     std::sort(r.eigenvalues.begin(), r.eigenvalues.end(), [](auto a, auto b) {
         return a.real() != b.real() ? a.real() > b.real() : a.imag() > b.imag();
     });
-    if (proposed) {
-        double km = 1.0;
-        for (auto l : r.eigenvalues) {
-            r.epsilon.push_back(epsilonOf(l));
-            km = std::min(km, r.epsilon.back());
-        }
-        r.kappaMax = km;
-        r.holds = r.computed && sc.controller.kappa < km;
-    } else {
-        double rho = 0.0;
-        for (auto l : r.eigenvalues) rho = std::max(rho, std::abs(l));
-        r.holds = r.computed && rho < 1.0;
-        if (r.note.empty())
-            r.note = "existing law (5): spectral radius of I - k L_ff = " + std::to_string(rho);
-    }
+    law.c2Verdict(sc.controller, r);
     return r;
 }
 
@@ -147,7 +134,7 @@ double rowSumNorm(const Eigen::MatrixXd& m) {
 
 std::optional<double> lemma1Bound(const Scenario& sc, double d1Bar) {
     const int n = sc.robotCount();
-    if (sc.controller.law != Law::Proposed || n - 1 > kMaxDenseAnalysisSize) return std::nullopt;
+    if (!lawOf(sc.controller).lemma1().applies || n - 1 > kMaxDenseAnalysisSize) return std::nullopt;
     if (n == 1) return 0.0;
     const Topology topo = Topology::fromEdges(n, sc.edges);
     const Eigen::MatrixXd k = followerMatrix(sc, topo);
@@ -188,29 +175,13 @@ double quantizationErrorBound(double s, double vbar) {
 }
 
 Report analyze(const Scenario& sc, const AnalysisOptions& options) {
-    requireValid(sc);
+    // The stages of formation/pipeline.h, the same the designer runs.
     Report r;
-    r.steps = options.steps < 0 ? sc.steps : options.steps;
-    if (r.steps < 1 || r.steps > Limits::kMaxSteps)
-        throw InputError("steps", "must be in 1.." + std::to_string(Limits::kMaxSteps));
-    r.c1 = checkC1(sc);
-    r.c2 = checkC2(sc);
-    r.d1Bar = leaderVelocityBound(sampleLeaderVelocity(sc.leaderVelocity, r.steps));
-    r.lemma1Bound = lemma1Bound(sc, r.d1Bar);
-    r.quantizationErrorBound = quantizationErrorBound(sc.controller.step, sc.controller.vbar);
-    Theorem1Options t1 = options.theorem1;
-    if (!t1.cancel) t1.cancel = options.cancel;
-    r.theorem1 = theorem1Sum(sc, t1);
-    if (r.theorem1.finite) r.theorem1Bound = (1.0 + r.theorem1.sum) * r.quantizationErrorBound;
-    if (options.simulate) {
-        FiguresObserver figures(sc.formation);
-        SimulationOptions so;
-        so.steps = r.steps;
-        so.cancel = options.cancel;
-        simulate(sc, so, {&figures});
-        r.run = figures.figures();
-        r.simulated = true;
-    }
+    PipelineHooks hooks;
+    hooks.cancel = options.cancel;
+    quickStage(sc, options.steps, r);
+    if (options.simulate) runStage(sc, r, hooks);
+    denseStage(sc, r, hooks, options.theorem1);
     return r;
 }
 

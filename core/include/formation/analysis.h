@@ -105,7 +105,8 @@ struct Report {
     RunFigures run;
 };
 
-/// Everything above for one scenario. Throws InputError / NumericalError /
+/// Everything above for one scenario: the quick, run and dense stages of
+/// formation/pipeline.h in that order. Throws InputError / NumericalError /
 /// Cancelled like simulate().
 Report analyze(const Scenario& scenario, const AnalysisOptions& options = {});
 

@@ -1,0 +1,67 @@
+#include "formation/pipeline.h"
+
+#include "formation/error.h"
+#include "formation/expression.h"
+
+#include <string>
+
+namespace formation {
+
+namespace {
+
+/// Reports the run stage's frames to the hooks.
+class RunProgress : public SimulationObserver {
+public:
+    explicit RunProgress(const PipelineHooks& hooks) : hooks_(hooks) {}
+    void onFrame(const Frame& f) override { hooks_.progress({Stage::Run, f.t, f.steps, 0.0}); }
+
+private:
+    const PipelineHooks& hooks_;
+};
+
+} // namespace
+
+void quickStage(const Scenario& sc, int steps, Report& r) {
+    requireValid(sc);
+    r.steps = steps < 0 ? sc.steps : steps;
+    if (r.steps < 1 || r.steps > Limits::kMaxSteps)
+        throw InputError("steps", "must be in 1.." + std::to_string(Limits::kMaxSteps));
+    r.c1 = checkC1(sc);
+    r.c2 = checkC2(sc);
+    r.d1Bar = leaderVelocityBound(sampleLeaderVelocity(sc.leaderVelocity, r.steps));
+    r.quantizationErrorBound = quantizationErrorBound(sc.controller.step, sc.controller.vbar);
+}
+
+void runStage(const Scenario& sc, Report& r, const PipelineHooks& hooks) {
+    FiguresObserver figures(sc.formation);
+    RunProgress progress(hooks);
+    std::vector<SimulationObserver*> observers{&figures};
+    observers.insert(observers.end(), hooks.observers.begin(), hooks.observers.end());
+    if (hooks.progress) observers.push_back(&progress);
+    SimulationOptions so;
+    so.steps = r.steps;
+    so.twin = true;
+    so.cancel = hooks.cancel;
+    simulate(sc, so, observers);
+    r.run = figures.figures();
+    r.simulated = true;
+}
+
+void denseStage(const Scenario& sc, Report& r, const PipelineHooks& hooks, const Theorem1Options& theorem1) {
+    if (hooks.cancel && hooks.cancel->load()) throw Cancelled();
+    r.lemma1Bound = lemma1Bound(sc, r.d1Bar);
+    Theorem1Options t1 = theorem1;
+    if (!t1.cancel) t1.cancel = hooks.cancel;
+    if (hooks.progress) {
+        t1.progress = [&hooks, &theorem1, max = t1.maxTerms](int terms, double tail) {
+            hooks.progress({Stage::Dense, terms, max, tail});
+            if (hooks.cancel && hooks.cancel->load()) return false;
+            return theorem1.progress ? theorem1.progress(terms, tail) : true;
+        };
+    }
+    r.theorem1 = theorem1Sum(sc, t1);
+    r.theorem1Bound.reset();
+    if (r.theorem1.finite) r.theorem1Bound = (1.0 + r.theorem1.sum) * r.quantizationErrorBound;
+}
+
+} // namespace formation
