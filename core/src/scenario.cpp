@@ -2,6 +2,7 @@
 
 #include "formation/error.h"
 #include "formation/expression.h"
+#include "formation/rules.h"
 
 #include <algorithm>
 #include <cmath>
@@ -27,17 +28,63 @@ struct Collector {
     void warning(std::string path, std::string msg) {
         out.push_back({Diagnostic::Severity::Warning, std::move(path), std::move(msg)});
     }
-    void finite(const std::string& path, double v) {
-        if (!std::isfinite(v)) error(path, "must be a finite number, got " + num(v));
-        else if (std::fabs(v) > Limits::kMaxMagnitude)
-            error(path, "magnitude " + num(v) + " exceeds the limit " + num(Limits::kMaxMagnitude));
-    }
-    void positive(const std::string& path, double v) {
-        if (!std::isfinite(v) || v <= 0.0) error(path, "must be a finite number > 0, got " + num(v));
-        else if (v > Limits::kMaxMagnitude)
-            error(path, "value " + num(v) + " exceeds the limit " + num(Limits::kMaxMagnitude));
+    /// Records `msg` as an error of `path` unless it is empty (a rule that holds).
+    bool check(const std::string& path, std::string msg) {
+        if (msg.empty()) return true;
+        error(path, std::move(msg));
+        return false;
     }
 };
+
+} // namespace
+
+namespace rules {
+
+std::string robotCount(std::size_t n) {
+    if (n == 0) return "needs at least one robot (robot 1 is the leader)";
+    if (n > static_cast<std::size_t>(Limits::kMaxRobots))
+        return std::to_string(n) + " robots exceed the limit of " + std::to_string(Limits::kMaxRobots);
+    return {};
+}
+
+std::string formationCount(std::size_t entries, std::size_t robots) {
+    if (entries == robots) return {};
+    return "has " + std::to_string(entries) + " entries but there are " + std::to_string(robots) + " robots";
+}
+
+std::string edgeCount(std::size_t edges) {
+    if (edges <= static_cast<std::size_t>(Limits::kMaxEdges)) return {};
+    return std::to_string(edges) + " edges exceed the limit of " + std::to_string(Limits::kMaxEdges);
+}
+
+std::string edgeEnds(long long from, long long to, long long robots) {
+    for (long long v : {from, to})
+        if (v < 1 || v > robots)
+            return "robot " + std::to_string(v) + " does not exist (robots are 1.." + std::to_string(robots) + ")";
+    if (from == to) return "self-loop on robot " + std::to_string(to) + " is not allowed";
+    return {};
+}
+
+std::string steps(long long steps) {
+    if (steps >= 1 && steps <= Limits::kMaxSteps) return {};
+    return "must be an integer in 1.." + std::to_string(Limits::kMaxSteps) + ", got " + std::to_string(steps);
+}
+
+std::string coordinate(double v) {
+    if (!std::isfinite(v)) return "must be a finite number, got " + num(v);
+    if (std::fabs(v) > Limits::kMaxMagnitude) return "magnitude " + num(v) + " exceeds the limit " + num(Limits::kMaxMagnitude);
+    return {};
+}
+
+std::string positive(double v) {
+    if (!std::isfinite(v) || v <= 0.0) return "must be a finite number > 0, got " + num(v);
+    if (v > Limits::kMaxMagnitude) return "value " + num(v) + " exceeds the limit " + num(Limits::kMaxMagnitude);
+    return {};
+}
+
+} // namespace rules
+
+namespace {
 
 std::string idx(const char* key, std::size_t i) { return std::string(key) + "[" + std::to_string(i) + "]"; }
 
@@ -66,62 +113,35 @@ void requireHorizonWithinLimits(const Scenario& scenario, int steps) {
     if (!d.message.empty()) throw InputError(d.path, d.message);
 }
 
-std::vector<Diagnostic> validate(const Scenario& sc, bool expressions) {
+std::vector<Diagnostic> validate(const Scenario& sc, ValidationScope scope) {
     Collector c;
     const std::size_t n = sc.robots.size();
-    if (n == 0) c.error("robots", "needs at least one robot (robot 1 is the leader)");
-    if (n > static_cast<std::size_t>(Limits::kMaxRobots))
-        c.error("robots", std::to_string(n) + " robots exceed the limit of " + std::to_string(Limits::kMaxRobots));
+    c.check("robots", rules::robotCount(n));
     for (std::size_t i = 0; i < n && i < 1000000; ++i) {
-        c.finite(idx("robots", i) + ".x", sc.robots[i].x);
-        c.finite(idx("robots", i) + ".y", sc.robots[i].y);
-        c.finite(idx("robots", i) + ".theta", sc.robots[i].theta);
+        c.check(idx("robots", i) + ".x", rules::coordinate(sc.robots[i].x));
+        c.check(idx("robots", i) + ".y", rules::coordinate(sc.robots[i].y));
+        c.check(idx("robots", i) + ".theta", rules::coordinate(sc.robots[i].theta));
     }
-    if (sc.formation.size() != n)
-        c.error("formation", "has " + std::to_string(sc.formation.size()) + " entries but there are " +
-                                 std::to_string(n) + " robots");
+    c.check("formation", rules::formationCount(sc.formation.size(), n));
     for (std::size_t i = 0; i < sc.formation.size() && i < 1000000; ++i) {
-        c.finite(idx("formation", i) + "[0]", sc.formation[i].x);
-        c.finite(idx("formation", i) + "[1]", sc.formation[i].y);
+        c.check(idx("formation", i) + "[0]", rules::coordinate(sc.formation[i].x));
+        c.check(idx("formation", i) + "[1]", rules::coordinate(sc.formation[i].y));
     }
-    if (sc.edges.size() > static_cast<std::size_t>(Limits::kMaxEdges))
-        c.error("edges", std::to_string(sc.edges.size()) + " edges exceed the limit of " +
-                             std::to_string(Limits::kMaxEdges));
-    else {
+    if (c.check("edges", rules::edgeCount(sc.edges.size()))) {
         std::set<std::pair<int, int>> seen;
         for (std::size_t e = 0; e < sc.edges.size(); ++e) {
             const Edge& ed = sc.edges[e];
             const std::string path = idx("edges", e);
-            bool ok = true;
-            for (int v : {ed.from, ed.to})
-                if (v < 0 || static_cast<std::size_t>(v) >= n) {
-                    c.error(path, "robot " + std::to_string(v + 1) + " does not exist (robots are 1.." +
-                                      std::to_string(n) + ")");
-                    ok = false;
-                    break;
-                }
-            if (!ok) continue;
-            if (ed.from == ed.to) {
-                c.error(path, "self-loop on robot " + std::to_string(ed.from + 1) + " is not allowed");
-                continue;
-            }
+            if (!c.check(path, rules::edgeEnds(ed.from + 1LL, ed.to + 1LL, static_cast<long long>(n)))) continue;
             if (!seen.insert({ed.from, ed.to}).second)
                 c.warning(path, "duplicate edge [" + std::to_string(ed.from + 1) + ", " +
                                     std::to_string(ed.to + 1) + "] counts once");
         }
     }
-    c.positive("controller.kappa", sc.controller.kappa);
-    c.positive("controller.k", sc.controller.k);
-    c.positive("controller.vbar", sc.controller.vbar);
-    c.positive("controller.step", sc.controller.step);
-    c.positive("collision_avoidance.kappa_phi", sc.avoidance.kappaPhi);
-    c.positive("collision_avoidance.radius", sc.avoidance.radius);
-    if (sc.steps < 1 || sc.steps > Limits::kMaxSteps)
-        c.error("simulation.steps", "must be an integer in 1.." + std::to_string(Limits::kMaxSteps) + ", got " +
-                                        std::to_string(sc.steps));
-    else if (const Diagnostic d = horizonLimit(sc, sc.steps); !d.message.empty())
-        c.out.push_back(d);
-    if (sc.avoidance.enabled && n > 1 && n <= static_cast<std::size_t>(Limits::kMaxRobots)) {
+    for (const ParameterSpec* p : allParameters()) c.check(p->path, rules::positive(p->get(sc)));
+    if (c.check("simulation.steps", rules::steps(sc.steps)) && scope.run)
+        if (const Diagnostic d = horizonLimit(sc, sc.steps); !d.message.empty()) c.out.push_back(d);
+    if (scope.run && sc.avoidance.enabled && n > 1 && n <= static_cast<std::size_t>(Limits::kMaxRobots)) {
         // (11) divides by ||x_i - x_j||_2: two robots on one point have no direction to move apart.
         // (Sorting needs finite keys; non-finite coordinates are reported above.)
         const bool finite = std::all_of(sc.robots.begin(), sc.robots.end(), [](const RobotPose& r) {
@@ -142,14 +162,11 @@ std::vector<Diagnostic> validate(const Scenario& sc, bool expressions) {
                 break;
             }
     }
-    if (sc.controller.law == Law::Proposed && std::isfinite(sc.controller.kappa) && sc.controller.kappa >= 1.0 &&
-        n > 1)
-        c.warning("controller.kappa", num(sc.controller.kappa) +
-                                          " >= 1: (C2) cannot hold (kappa_max = min{1, eps_i} <= 1, eq. (15))");
+    lawOf(sc.controller).diagnose(sc, c.out);
     const int horizon = (sc.steps >= 1 && sc.steps <= Limits::kMaxSteps) ? sc.steps : 1;
     for (auto [name, text] : {std::pair{"leader_velocity.x", &sc.leaderVelocity.x},
                               std::pair{"leader_velocity.y", &sc.leaderVelocity.y}}) {
-        if (!expressions) break;
+        if (!scope.expressions) break;
         const std::string err = checkExpression(name, *text, horizon);
         if (!err.empty()) {
             // checkExpression returns "path: message"; keep the path separate.
@@ -162,14 +179,22 @@ std::vector<Diagnostic> validate(const Scenario& sc, bool expressions) {
     return c.out;
 }
 
-std::vector<Diagnostic> requireValid(const Scenario& scenario, bool expressions) {
-    std::vector<Diagnostic> all = validate(scenario, expressions);
+std::vector<Diagnostic> validate(const Scenario& scenario, bool expressions) {
+    return validate(scenario, ValidationScope{expressions, true});
+}
+
+std::vector<Diagnostic> requireValid(const Scenario& scenario, ValidationScope scope) {
+    std::vector<Diagnostic> all = validate(scenario, scope);
     std::vector<Diagnostic> warnings;
     for (const Diagnostic& d : all) {
         if (d.severity == Diagnostic::Severity::Error) throw InputError(d.path, d.message);
         warnings.push_back(d);
     }
     return warnings;
+}
+
+std::vector<Diagnostic> requireValid(const Scenario& scenario, bool expressions) {
+    return requireValid(scenario, ValidationScope{expressions, true});
 }
 
 Scenario paperExample() {
@@ -179,7 +204,7 @@ Scenario paperExample() {
     s.formation = {{0.0, 0.0}, {-0.4, 0.3}, {-0.4, -0.3}, {-0.8, 0.6}, {-0.8, -0.6}};
     s.edges = {{0, 1}, {0, 2}, {1, 3}, {4, 3}, {2, 4}};
     s.leaderVelocity = {"0.02", "0.03*sin(0.05*t)"};
-    s.controller = {Law::Proposed, 0.05, 0.05, 0.15, 0.05};
+    s.controller = ControllerParams{};  // law (9), kappa = k = 0.05, v-bar = 0.15, s = 0.05
     s.avoidance = {false, 0.01, 0.3};
     s.steps = 120;
     return s;

@@ -1,6 +1,7 @@
 #include "formation/scenario_io.h"
 
 #include "formation/error.h"
+#include "formation/rules.h"
 
 #include <nlohmann/json.hpp>
 
@@ -101,12 +102,40 @@ const json& requireArray(const json& v, const std::string& path) {
     return v;
 }
 
+/// Throws the message of a rule that does not hold.
+void require(const std::string& path, const std::string& message) {
+    if (!message.empty()) throw InputError(path, message);
+}
+
 std::string item(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
 
 Vec2 pair(const json& v, const std::string& path) {
     requireArray(v, path);
     if (v.size() != 2) throw InputError(path, "expected [x, y] (2 numbers), got " + std::to_string(v.size()) + " values");
     return {Reader::asNumber(v[0], item(path, 0)), Reader::asNumber(v[1], item(path, 1))};
+}
+
+/// "\"proposed\" or \"existing\"": the registered laws' keys.
+std::string lawKeys() {
+    std::string out;
+    const auto laws = allLaws();
+    for (std::size_t i = 0; i < laws.size(); ++i)
+        out += std::string(i == 0 ? "" : i + 1 == laws.size() ? " or " : ", ") + "\"" + laws[i]->key() + "\"";
+    return out;
+}
+
+bool inObject(const ParameterSpec& p, std::string_view object) { return std::string_view(p.path).starts_with(object); }
+
+/// The numeric parameters of one file object (formation/laws.h), in file order.
+void readParameters(Reader& r, std::string_view object, Scenario& sc) {
+    for (const ParameterSpec* p : allParameters())
+        if (inObject(*p, object)) p->set(sc, r.number(p->key));
+}
+
+/// The same, written.
+void writeParameters(nlohmann::ordered_json& j, std::string_view object, const Scenario& sc) {
+    for (const ParameterSpec* p : allParameters())
+        if (inObject(*p, object)) j[p->key] = p->get(sc);
 }
 
 Scenario readScenario(const json& root, std::vector<std::string>& warnings) {
@@ -130,10 +159,8 @@ Scenario readScenario(const json& root, std::vector<std::string>& warnings) {
     else top.get("name");  // "missing key"
 
     const json& robots = requireArray(top.get("robots"), "robots");
-    if (robots.empty()) throw InputError("robots", "needs at least one robot (robot 1 is the leader)");
-    if (robots.size() > static_cast<std::size_t>(Limits::kMaxRobots))
-        throw InputError("robots", std::to_string(robots.size()) + " robots exceed the limit of " +
-                                       std::to_string(Limits::kMaxRobots));
+    // The rules of validate() (formation/rules.h), applied while reading.
+    require("robots", rules::robotCount(robots.size()));
     sc.robots.reserve(robots.size());
     for (std::size_t i = 0; i < robots.size(); ++i) {
         Reader r(robots[i], item("robots", i), warnings);
@@ -146,15 +173,11 @@ Scenario readScenario(const json& root, std::vector<std::string>& warnings) {
     }
 
     const json& formation = requireArray(top.get("formation"), "formation");
-    if (formation.size() != robots.size())
-        throw InputError("formation", "has " + std::to_string(formation.size()) + " entries but there are " +
-                                          std::to_string(robots.size()) + " robots");
+    require("formation", rules::formationCount(formation.size(), robots.size()));
     for (std::size_t i = 0; i < formation.size(); ++i) sc.formation.push_back(pair(formation[i], item("formation", i)));
 
     const json& edges = requireArray(top.get("edges"), "edges");
-    if (edges.size() > static_cast<std::size_t>(Limits::kMaxEdges))
-        throw InputError("edges", std::to_string(edges.size()) + " edges exceed the limit of " +
-                                      std::to_string(Limits::kMaxEdges));
+    require("edges", rules::edgeCount(edges.size()));
     const long long n = static_cast<long long>(robots.size());
     for (std::size_t e = 0; e < edges.size(); ++e) {
         const std::string path = item("edges", e);
@@ -164,11 +187,7 @@ Scenario readScenario(const json& root, std::vector<std::string>& warnings) {
                                        " values");
         const long long j = Reader::asInteger(ed[0], item(path, 0));
         const long long i = Reader::asInteger(ed[1], item(path, 1));
-        for (long long v : {j, i})
-            if (v < 1 || v > n)
-                throw InputError(path, "robot " + std::to_string(v) + " does not exist (robots are 1.." +
-                                           std::to_string(n) + ")");
-        if (i == j) throw InputError(path, "self-loop on robot " + std::to_string(i) + " is not allowed");
+        require(path, rules::edgeEnds(j, i, n));
         sc.edges.push_back({static_cast<int>(j - 1), static_cast<int>(i - 1)});
     }
 
@@ -181,28 +200,22 @@ Scenario readScenario(const json& root, std::vector<std::string>& warnings) {
     {
         Reader c(top.get("controller"), "controller", warnings);
         const std::string law = c.string("law");
-        if (law == "proposed") sc.controller.law = Law::Proposed;
-        else if (law == "existing") sc.controller.law = Law::Existing;
-        else throw InputError("controller.law", "unknown law \"" + displayKey(law) + "\" (expected \"proposed\" or \"existing\")");
-        sc.controller.kappa = c.number("kappa");
-        sc.controller.k = c.number("k");
-        sc.controller.vbar = c.number("vbar");
-        sc.controller.step = c.number("step");
+        const ControlLaw* found = findLaw(law);
+        if (!found) throw InputError("controller.law", "unknown law \"" + displayKey(law) + "\" (expected " + lawKeys() + ")");
+        sc.controller.law = found->id();
+        readParameters(c, "controller.", sc);
         c.warnUnknown();
     }
     {
         Reader a(top.get("collision_avoidance"), "collision_avoidance", warnings);
         sc.avoidance.enabled = a.boolean("enabled");
-        sc.avoidance.kappaPhi = a.number("kappa_phi");
-        sc.avoidance.radius = a.number("radius");
+        readParameters(a, "collision_avoidance.", sc);
         a.warnUnknown();
     }
     {
         Reader s(top.get("simulation"), "simulation", warnings);
         const long long steps = s.integer("steps");
-        if (steps < 1 || steps > Limits::kMaxSteps)
-            throw InputError("simulation.steps", "must be an integer in 1.." + std::to_string(Limits::kMaxSteps) +
-                                                     ", got " + std::to_string(steps));
+        require("simulation.steps", rules::steps(steps));
         sc.steps = static_cast<int>(steps);
         s.warnUnknown();
     }
@@ -361,13 +374,10 @@ std::string toJson(const Scenario& sc) {
     for (const Edge& e : sc.edges) edges.push_back({e.from + 1, e.to + 1});
     j["edges"] = edges;
     j["leader_velocity"] = {{"x", sc.leaderVelocity.x}, {"y", sc.leaderVelocity.y}};
-    j["controller"] = {{"law", sc.controller.law == Law::Proposed ? "proposed" : "existing"},
-                       {"kappa", sc.controller.kappa},
-                       {"k", sc.controller.k},
-                       {"vbar", sc.controller.vbar},
-                       {"step", sc.controller.step}};
-    j["collision_avoidance"] = {
-        {"enabled", sc.avoidance.enabled}, {"kappa_phi", sc.avoidance.kappaPhi}, {"radius", sc.avoidance.radius}};
+    j["controller"] = {{"law", lawOf(sc.controller).key()}};
+    writeParameters(j["controller"], "controller.", sc);
+    j["collision_avoidance"] = {{"enabled", sc.avoidance.enabled}};
+    writeParameters(j["collision_avoidance"], "collision_avoidance.", sc);
     j["simulation"] = {{"steps", sc.steps}};
     // Names and expressions set through the API may hold invalid UTF-8: replace, never throw.
     return j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";

@@ -6,6 +6,7 @@ add_executable(core_tests
   theorem1_test.cpp
   scenario_io_test.cpp
   expression_test.cpp
+  laws_test.cpp
 )
 target_link_libraries(core_tests PRIVATE formation_core GTest::gtest_main)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)

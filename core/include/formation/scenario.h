@@ -3,6 +3,7 @@
 // leader velocity d_1(t), controller and avoidance parameters, horizon.
 // Indices are 0-based here; every user-facing number (files, CLI, GUI) is 1-based.
 
+#include "formation/laws.h"
 #include "formation/types.h"
 
 #include <string>
@@ -42,13 +43,8 @@ struct Edge {
     friend bool operator==(const Edge&, const Edge&) = default;
 };
 
-enum class Law {
-    Proposed,  ///< K'_i0, eq. (9)
-    Existing   ///< K_i0, eq. (5), for the followers
-};
-
 struct ControllerParams {
-    Law law = Law::Proposed;
+    Law law = Law::Proposed;  ///< the followers' law (formation/laws.h)
     double kappa = 0.05;  ///< kappa of (9)
     double k = 0.05;      ///< k of (5)
     double vbar = 0.15;   ///< v-bar of sat in (6)
@@ -92,15 +88,27 @@ struct Diagnostic {
     std::string text() const { return path.empty() ? message : path + ": " + message; }
 };
 
-/// Checks everything the simulation and analysis rely on (sizes, ranges,
-/// finiteness, edges, expressions over the horizon). Duplicate edges are
-/// warnings; everything else is an error. Returns all problems, errors first.
-/// With expressions = false the d_1(t) expressions are not evaluated (for a
-/// caller that samples them next, with the same errors: sampleLeaderVelocity).
-std::vector<Diagnostic> validate(const Scenario& scenario, bool expressions = true);
+/// What validate() looks at besides the structure and the parameters.
+struct ValidationScope {
+    /// Evaluate the d_1(t) expressions over the horizon (false for a caller
+    /// that samples them next, with the same errors: sampleLeaderVelocity).
+    bool expressions = true;
+    /// The rules of a run from the file's start: the horizon and its size
+    /// limits, no two robots starting at one point with avoidance (11) on.
+    /// FormationController, which steps any state, leaves them out.
+    bool run = true;
+};
+
+/// The scenario's rules (formation/rules.h) for everything the simulation and
+/// analysis rely on (sizes, ranges, finiteness, edges, expressions over the
+/// horizon). Duplicate edges are warnings; everything else is an error.
+/// Returns all problems, errors first; each names its field and the value.
+std::vector<Diagnostic> validate(const Scenario& scenario, ValidationScope scope = {});
+std::vector<Diagnostic> validate(const Scenario& scenario, bool expressions);
 
 /// Throws InputError for the first error of validate(); returns the warnings.
-std::vector<Diagnostic> requireValid(const Scenario& scenario, bool expressions = true);
+std::vector<Diagnostic> requireValid(const Scenario& scenario, ValidationScope scope = {});
+std::vector<Diagnostic> requireValid(const Scenario& scenario, bool expressions);
 
 /// Throws InputError when a run of `steps` steps (e.g. a --steps override of
 /// scenario.steps) is outside 0..Limits::kMaxSteps or exceeds the robots x
