@@ -57,7 +57,7 @@ TEST(Laws, ChecksThatApply) {
 
 TEST(Laws, FollowerVelocityByHand) {
     // Follower 3 (index 2) with in-neighbours 1 and 2 (indices 0, 1).
-    Scenario sc = testing::fiveRobots({{1, 2}, {1, 3}, {2, 3}, {2, 4}, {3, 5}});
+    Scenario sc = formation::testing::fiveRobots({{1, 2}, {1, 3}, {2, 3}, {2, 4}, {3, 5}});
     LoopState s(sc.robots);
     s.yx = {0.01, 0.02, 0, 0, 0};
     s.yy = {0.03, -0.01, 0, 0, 0};
