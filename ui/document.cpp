@@ -12,8 +12,9 @@
 #include "commands/renamescenario.h"
 #include "commands/rotaterobot.h"
 #include "commands/setlaw.h"
-#include "commands/toggleavoidance.h"
+#include "commands/setavoidance.h"
 
+#include "formation/rules.h"
 #include "formation/scenario_io.h"
 
 #include <QFile>
@@ -22,6 +23,8 @@
 #include <QUndoStack>
 
 #include <exception>
+#include <iterator>
+#include <string_view>
 
 namespace fd {
 
@@ -150,6 +153,10 @@ void Document::disconnectEdges(const QList<int>& edges) {
 
 void Document::setParameter(Param p, double value) {
     if (parameter(scenario_, p) == value) return;
+    // The scenario's rules (formation/rules.h): an edit never makes the document invalid.
+    const formation::ParameterSpec* sp = spec(p);
+    if (!(sp ? formation::rules::positive(value) : formation::rules::steps(static_cast<long long>(value))).empty())
+        return;
     undoStack_->push(new ChangeParameter(this, p, value));
 }
 
@@ -164,7 +171,7 @@ void Document::setLaw(formation::Law law) {
 }
 
 void Document::setAvoidance(bool enabled) {
-    if (scenario_.avoidance.enabled != enabled) undoStack_->push(new ToggleAvoidance(this, enabled));
+    if (scenario_.avoidance.enabled != enabled) undoStack_->push(new SetAvoidance(this, enabled));
 }
 
 void Document::setName(const QString& name) {
@@ -180,29 +187,29 @@ int Document::newDragId() {
     return ++next;
 }
 
+namespace {
+constexpr const char* kParamKeys[] = {"kappa", "k", "vbar", "step", "kappa_phi", "radius"};  // Param order
+} // namespace
+
+const formation::ParameterSpec* Document::spec(Param p) {
+    const auto i = static_cast<std::size_t>(p);
+    return i < std::size(kParamKeys) ? formation::findParameter(kParamKeys[i]) : nullptr;
+}
+
+std::optional<Param> Document::param(const formation::ParameterSpec& spec) {
+    for (std::size_t i = 0; i < std::size(kParamKeys); ++i)
+        if (std::string_view(kParamKeys[i]) == spec.key) return static_cast<Param>(i);
+    return std::nullopt;
+}
+
 double Document::parameter(const Scenario& s, Param p) {
-    switch (p) {
-    case Param::Kappa: return s.controller.kappa;
-    case Param::K: return s.controller.k;
-    case Param::VBar: return s.controller.vbar;
-    case Param::Step: return s.controller.step;
-    case Param::KappaPhi: return s.avoidance.kappaPhi;
-    case Param::Radius: return s.avoidance.radius;
-    case Param::Steps: return s.steps;
-    }
-    return 0.0;
+    if (p == Param::Steps) return s.steps;
+    return spec(p)->get(s);
 }
 
 void Document::setParameter(Scenario& s, Param p, double value) {
-    switch (p) {
-    case Param::Kappa: s.controller.kappa = value; break;
-    case Param::K: s.controller.k = value; break;
-    case Param::VBar: s.controller.vbar = value; break;
-    case Param::Step: s.controller.step = value; break;
-    case Param::KappaPhi: s.avoidance.kappaPhi = value; break;
-    case Param::Radius: s.avoidance.radius = value; break;
-    case Param::Steps: s.steps = static_cast<int>(value); break;
-    }
+    if (p == Param::Steps) s.steps = static_cast<int>(value);
+    else spec(p)->set(s, value);
 }
 
 } // namespace fd

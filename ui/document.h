@@ -11,11 +11,15 @@
 #include <QPointF>
 #include <QString>
 
+#include <optional>
+
 class QUndoStack;
 
 namespace fd {
 
 /// Controller/avoidance/horizon parameters editable from the parameter panel.
+/// Each but Steps is a formation::ParameterSpec (Document::spec): its range,
+/// symbol and tooltip come from the law unit (formation/laws.h).
 enum class Param { Kappa, K, VBar, Step, KappaPhi, Radius, Steps };
 
 class Document : public QObject {
@@ -81,6 +85,10 @@ public:
     /// A fresh id for a drag gesture (see moveRobots).
     static int newDragId();
 
+    /// The core's description of p (nullptr for Steps, the integer horizon).
+    static const formation::ParameterSpec* spec(Param p);
+    /// The Param of a spec (by its key); nullopt for a parameter the designer has no Param for.
+    static std::optional<Param> param(const formation::ParameterSpec& spec);
     static double parameter(const formation::Scenario& s, Param p);
     static void setParameter(formation::Scenario& s, Param p, double value);
 

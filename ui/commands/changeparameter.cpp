@@ -4,16 +4,8 @@ namespace fd {
 
 namespace {
 QString paramName(Param p) {
-    switch (p) {
-    case Param::Kappa: return QStringLiteral("\u03ba");
-    case Param::K: return QStringLiteral("k");
-    case Param::VBar: return QStringLiteral("v\u0304");
-    case Param::Step: return QStringLiteral("s");
-    case Param::KappaPhi: return QStringLiteral("\u03ba_\u03c6");
-    case Param::Radius: return QStringLiteral("r");
-    case Param::Steps: return QObject::tr("horizon");
-    }
-    return {};
+    const formation::ParameterSpec* spec = Document::spec(p);
+    return spec ? QString::fromUtf8(spec->symbol) : QObject::tr("horizon");
 }
 } // namespace
 

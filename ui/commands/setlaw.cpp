@@ -5,8 +5,9 @@
 namespace fd {
 
 SetLaw::SetLaw(Document* doc, formation::Law law)
-    : Command(doc, law == formation::Law::Proposed ? QObject::tr("Use proposed law (9)")
-                                                   : QObject::tr("Use existing law (5)")),
+    : Command(doc, QObject::tr("Use %1 law %2")
+                       .arg(QString::fromUtf8(formation::lawOf(law).key()),
+                            QString::fromUtf8(formation::lawOf(law).equation()))),
       old_(doc->scenario().controller.law), new_(law) {}
 
 void SetLaw::redo() {

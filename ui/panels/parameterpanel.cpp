@@ -3,6 +3,7 @@
 #include "panels/expressionfield.h"
 
 #include "formation/expression.h"
+#include "formation/laws.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -15,6 +16,9 @@
 #include <QSpinBox>
 #include <QVBoxLayout>
 #include <qcustomplot.h>
+
+#include <algorithm>
+#include <string_view>
 
 namespace fd {
 
@@ -73,22 +77,19 @@ ParameterPanel::ParameterPanel(Document* doc, QWidget* parent) : QWidget(parent)
 
     auto* ctl = new QGroupBox(tr("Controller"), this);
     auto* cf = new QFormLayout(ctl);
+    // The laws, their parameters and the shared ones come from the law units (formation/laws.h).
     law_ = new QComboBox(ctl);
-    law_->addItem(tr("Proposed K\u2032\u1d62\u2080, eq. (9)"));
-    law_->addItem(tr("Existing K\u1d62\u2080, eq. (5)"));
-    law_->setToolTip(tr("Followers' position law: the proposed law (9) with gain \u03ba, or the existing "
-                        "consensus law (5) with gain k (Fig. 11)."));
+    QString lawTips;
+    for (const formation::ControlLaw* l : formation::allLaws()) {
+        law_->addItem(QString::fromUtf8(l->title()), static_cast<int>(l->id()));
+        law_->setItemData(law_->count() - 1, QString::fromUtf8(l->tooltip()), Qt::ToolTipRole);
+        lawTips += QStringLiteral("\n\u2022 ") + QString::fromUtf8(l->title());
+    }
+    law_->setToolTip(tr("Followers' position law:") + lawTips);
     connect(law_, &QComboBox::activated, this, [this](int i) {
-        doc_->setLaw(i == 0 ? formation::Law::Proposed : formation::Law::Existing);
+        doc_->setLaw(static_cast<formation::Law>(law_->itemData(i).toInt()));
     });
     cf->addRow(tr("Law"), law_);
-    cf->addRow(tr("\u03ba"), addSpin(Param::Kappa, 0.0001, 10, 0.01, 4, {},
-                                    tr("\u03ba: gain of the proposed law (9); (C2) needs \u03ba < \u03ba_max \u2264 1.")));
-    cf->addRow(tr("k"), addSpin(Param::K, 0.0001, 10, 0.01, 4, {}, tr("k: gain of the existing law (5).")));
-    cf->addRow(tr("v\u0304"), addSpin(Param::VBar, 0.001, 10, 0.01, 3, tr(" m"),
-                                    tr("v\u0304: saturation bound of sat_v\u0304 in (6), the largest step length (m).")));
-    cf->addRow(tr("s"), addSpin(Param::Step, 0.001, 5, 0.01, 3, tr(" m"),
-                                tr("s: step of the quantizer q in (8), the resolution of u_i1 (m).")));
     outer->addWidget(ctl);
 
     auto* av = new QGroupBox(tr("Collision avoidance (10)\u2013(11)"), this);
@@ -97,11 +98,14 @@ ParameterPanel::ParameterPanel(Document* doc, QWidget* parent) : QWidget(parent)
     avoidance_->setToolTip(tr("Adds the repulsion term (11) for followers within radius r of any robot."));
     connect(avoidance_, &QCheckBox::clicked, this, [this](bool on) { doc_->setAvoidance(on); });
     af->addRow(avoidance_);
-    af->addRow(tr("\u03ba_\u03c6"), addSpin(Param::KappaPhi, 0.0001, 10, 0.005, 4, {},
-                                            tr("\u03ba_\u03c6: gain of the avoidance potential in (10).")));
-    af->addRow(tr("r"), addSpin(Param::Radius, 0.01, 100, 0.05, 3, tr(" m"),
-                                tr("r: radius of the neighbourhood N\u2032_i(x) in (10) (m).")));
     outer->addWidget(av);
+
+    for (const formation::ParameterSpec* spec : formation::allParameters()) {
+        const std::optional<Param> p = Document::param(*spec);
+        if (!p) continue;
+        const bool avoidance = std::string_view(spec->path).starts_with("collision_avoidance.");
+        (avoidance ? af : cf)->addRow(QString::fromUtf8(spec->symbol), addSpin(*p, *spec));
+    }
 
     auto* sim = new QGroupBox(tr("Simulation"), this);
     auto* sf = new QFormLayout(sim);
@@ -119,15 +123,14 @@ ParameterPanel::ParameterPanel(Document* doc, QWidget* parent) : QWidget(parent)
     syncWithModel();
 }
 
-QDoubleSpinBox* ParameterPanel::addSpin(Param p, double min, double max, double step, int decimals,
-                                        const QString& suffix, const QString& tip) {
+QDoubleSpinBox* ParameterPanel::addSpin(Param p, const formation::ParameterSpec& spec) {
     auto* s = new QDoubleSpinBox(this);
-    s->setRange(min, max);
-    s->setSingleStep(step);
-    s->setDecimals(decimals);
-    s->setSuffix(suffix);
+    s->setRange(spec.uiMin, spec.uiMax);
+    s->setSingleStep(spec.uiStep);
+    s->setDecimals(spec.decimals);
+    s->setSuffix(QString::fromUtf8(spec.unit));
     s->setKeyboardTracking(false);
-    s->setToolTip(tip);
+    s->setToolTip(QString::fromUtf8(spec.tooltip));
     s->setAccelerated(true);
     connect(s, &QDoubleSpinBox::valueChanged, this, [this, p](double v) { doc_->setParameter(p, v); });
     spins_.insert(p, s);
@@ -149,12 +152,20 @@ void ParameterPanel::syncWithModel(Document::Changes what) {
         }
         const QSignalBlocker b1(steps_), b2(law_), b3(avoidance_);
         steps_->setValue(s.steps);
-        law_->setCurrentIndex(s.controller.law == formation::Law::Proposed ? 0 : 1);
+        law_->setCurrentIndex(law_->findData(static_cast<int>(s.controller.law)));
         avoidance_->setChecked(s.avoidance.enabled);
-        spins_[Param::Kappa]->setEnabled(s.controller.law == formation::Law::Proposed);
-        spins_[Param::K]->setEnabled(s.controller.law == formation::Law::Existing);
-        spins_[Param::KappaPhi]->setEnabled(s.avoidance.enabled);
-        spins_[Param::Radius]->setEnabled(s.avoidance.enabled);
+        // A law's own parameters are editable while it is in force; the avoidance ones while (11) is on.
+        const auto own = formation::lawOf(s.controller).parameters();
+        for (auto it = spins_.begin(); it != spins_.end(); ++it) {
+            const formation::ParameterSpec* spec = Document::spec(it.key());
+            bool enabled = std::string_view(spec->path).starts_with("collision_avoidance.") ? s.avoidance.enabled
+                                                                                           : true;
+            bool lawSpecific = false;
+            for (const formation::ControlLaw* l : formation::allLaws())
+                for (const formation::ParameterSpec* q : l->parameters()) lawSpecific |= q == spec;
+            if (lawSpecific) enabled = std::find(own.begin(), own.end(), spec) != own.end();
+            it.value()->setEnabled(enabled);
+        }
         exprX_->setHorizon(s.steps);
         exprY_->setHorizon(s.steps);
     }

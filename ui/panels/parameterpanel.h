@@ -1,7 +1,8 @@
 #pragma once
 // The parameter dock: scenario name, leader velocity d_1(t) (two validated
-// expression fields and a preview plot), the law, kappa, k, v-bar, s,
-// collision avoidance (kappa_phi, r) and the horizon. Every edit pushes one
+// expression fields and a preview plot), the law and the numeric parameters
+// (kappa, k, v-bar, s, kappa_phi, r: their ranges and tooltips come from
+// formation/laws.h) and the horizon. Every edit pushes one
 // undoable command; syncWithModel() mirrors the document.
 
 #include "document.h"
@@ -36,8 +37,7 @@ public slots:
     void syncWithModel(fd::Document::Changes what = fd::Document::Everything);
 
 private:
-    QDoubleSpinBox* addSpin(Param p, double min, double max, double step, int decimals, const QString& suffix,
-                            const QString& tip);
+    QDoubleSpinBox* addSpin(Param p, const formation::ParameterSpec& spec);
     void updatePreview();
     Document* doc_;
     QLineEdit* name_;

@@ -85,8 +85,8 @@ CheckItem lemma1Item(const SimResult& res) {
     }
     if (!r.lemma1Bound) {
         it.state = State::Fail;
-        if (res.scenario.controller.law != formation::Law::Proposed)
-            it.text = QStringLiteral("not finite: Lemma 1 is about the proposed law (9)");
+        if (const auto a = formation::lawOf(res.scenario.controller).lemma1(); !a.applies)
+            it.text = QStringLiteral("not finite: ") + QString::fromUtf8(a.reason);
         else if (res.scenario.robotCount() - 1 > formation::kMaxDenseAnalysisSize)
             it.text = QStringLiteral("not computed: more than %1 followers").arg(formation::kMaxDenseAnalysisSize);
         else
