@@ -2,6 +2,7 @@
 
 #include "formation/error.h"
 #include "formation/expression.h"
+#include "formation/pipeline.h"
 
 #include <algorithm>
 #include <chrono>
@@ -14,23 +15,25 @@ namespace {
 
 using namespace formation;
 
-/// Reports simulation progress every few frames.
-class ProgressObserver : public SimulationObserver {
+/// The pipeline's progress as the worker's percent: run 0..40, dense 45..99.
+class PercentProgress {
 public:
-    ProgressObserver(const SimProgress& progress, int from, int to)
-        : progress_(progress), from_(from), to_(to) {}
-    void onFrame(const Frame& f) override {
-        if (!progress_ || f.steps <= 0) return;
-        const int pct = from_ + static_cast<int>(static_cast<long long>(to_ - from_) * f.t / f.steps);
-        if (pct != last_) {
+    explicit PercentProgress(const SimProgress& progress) : progress_(progress) {}
+    void operator()(const StageProgress& p) {
+        if (p.stage == Stage::Run) {
+            if (p.total <= 0) return;
+            const int pct = static_cast<int>(40LL * p.done / p.total);
+            if (pct == last_) return;
             last_ = pct;
-            progress_(pct, QStringLiteral("simulating t = %1 of %2").arg(f.t).arg(f.steps));
+            progress_(pct, QStringLiteral("simulating t = %1 of %2").arg(p.done).arg(p.total));
+        } else if (p.stage == Stage::Dense) {
+            progress_(std::min(99, 45 + p.done / 50),
+                      QStringLiteral("Theorem 1: %1 terms, tail %2").arg(p.done).arg(p.tail, 0, 'g', 3));
         }
     }
 
 private:
     const SimProgress& progress_;
-    int from_, to_;
     int last_ = -1;
 };
 
@@ -90,15 +93,15 @@ SimResultPtr computeSimulation(const Scenario& sc, std::uint64_t generation, con
         r->error = QStringLiteral("no robots: add a leader (robot 1) and followers");
         return r;
     }
-    // The cheap part of the analysis (same steps as formation::analyze()).
+    // The stages of formation/pipeline.h (the same formation::analyze() runs);
+    // an error of one stage is shown and the others still run where they can.
     Report& rep = r->report;
+    PipelineHooks hooks;
+    hooks.cancel = cancel;
+    PercentProgress percent(progress);
+    if (progress) hooks.progress = [&percent](const StageProgress& p) { percent(p); };
     try {
-        requireValid(sc);
-        rep.steps = sc.steps;
-        rep.c1 = checkC1(sc);
-        rep.c2 = checkC2(sc);
-        rep.d1Bar = leaderVelocityBound(sampleLeaderVelocity(sc.leaderVelocity, rep.steps));
-        rep.quantizationErrorBound = quantizationErrorBound(sc.controller.step, sc.controller.vbar);
+        quickStage(sc, sc.steps, rep);
         rep.theorem1.reason = "being computed";
         r->hasReport = true;
     } catch (const std::exception& e) {
@@ -106,20 +109,13 @@ SimResultPtr computeSimulation(const Scenario& sc, std::uint64_t generation, con
         return r;
     }
     if (cancel && cancel->load()) throw Cancelled();
-    // Simulation with the unquantized twin (Sect. 4).
     try {
         auto history = std::make_shared<History>();
-        FiguresObserver figures(sc.formation);
-        ProgressObserver prog(progress, 0, 40);
-        SimulationOptions so;
-        so.steps = rep.steps;
-        so.twin = true;
-        so.cancel = cancel;
-        simulate(sc, so, {history.get(), &figures, &prog});
+        hooks.observers = {history.get()};
+        runStage(sc, rep, hooks);
+        hooks.observers.clear();
         if (progress) progress(42, QStringLiteral("deriving plotted series"));
         deriveSeries(sc, *history, r->series);
-        rep.run = figures.figures();
-        rep.simulated = true;
         r->history = std::move(history);
     } catch (const Cancelled&) {
         throw;
@@ -130,25 +126,15 @@ SimResultPtr computeSimulation(const Scenario& sc, std::uint64_t generation, con
         r->simError = oneLine(e.what());
         r->series = {};
     }
+    hooks.observers.clear();
     if (early) {
         auto first = std::make_shared<SimResult>(*r);
         first->complete = false;
         first->elapsedMs = elapsed();
         early(first);
     }
-    // The dense parts: Lemma 1, eqs. (12)-(13), and the series of Theorem 1, (21)-(22).
     try {
-        rep.lemma1Bound = lemma1Bound(sc, rep.d1Bar);
-        Theorem1Options t1;
-        t1.cancel = cancel;
-        if (progress)
-            t1.progress = [&](int terms, double tail) {
-                progress(std::min(99, 45 + terms / 50),
-                         QStringLiteral("Theorem 1: %1 terms, tail %2").arg(terms).arg(tail, 0, 'g', 3));
-                return !(cancel && cancel->load());
-            };
-        rep.theorem1 = theorem1Sum(sc, t1);
-        if (rep.theorem1.finite) rep.theorem1Bound = (1.0 + rep.theorem1.sum) * rep.quantizationErrorBound;
+        denseStage(sc, rep, hooks);
     } catch (const Cancelled&) {
         throw;
     } catch (const std::exception& e) {
