@@ -4,7 +4,7 @@
 #include "filecontroller.h"
 #include "mainwindow.h"
 #include "recovery/recoverysetup.h"
-#include "sim/simulationdocks.h"
+#include "sim/simdocks.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
     const bool screenshot = parser.isSet(shot);
 
     fd::MainWindow window(!screenshot);
-    auto* simulation = new fd::SimulationDocks(&window);
+    auto* simulation = new fd::SimDocks(&window);
     if (screenshot) window.files()->setQuiet(true);
     if (!args.isEmpty() && !window.openFile(args.front()) && screenshot) return 2;
     if (screenshot) {

@@ -1,10 +1,10 @@
-// UI benchmarks of the designer at scale (issue 5), with the real main window
+// UI benchmarks of the designer at scale, with the real main window
 // the app shows (canvas, simulation overlay, Checks dock, plot docks) at
 // 1280 x 800 on the offscreen platform, for `formation-cli generate --robots N
 // --seed 42 --degree 2` scenarios.
 //
 // BM_PlayFrame/N/T0: one frame of Play from t = T0 on: the time cursor
-// advances one step the way the play timer does (SimulationModel::step),
+// advances one step the way the play timer does (SimModel::step),
 // everything that listens runs (overlay items, plot cursors and queued
 // replots, toolbar), and the window's dirty region is painted synchronously.
 // Counters: ms/frame, frames/s, and paints/frame (viewport paint events per
@@ -34,8 +34,8 @@
 #include "document.h"
 #include "formation/generate.h"
 #include "mainwindow.h"
-#include "sim/simulationdocks.h"
-#include "sim/simulationmodel.h"
+#include "sim/simdocks.h"
+#include "sim/simmodel.h"
 
 #include <QApplication>
 #include <qcustomplot.h>
@@ -65,11 +65,11 @@ public:
 
 struct Designer {
     std::unique_ptr<fd::MainWindow> window;
-    fd::SimulationDocks* docks = nullptr;
+    fd::SimDocks* docks = nullptr;
     PaintCounter counter;
 
     explicit Designer(int n) : window(std::make_unique<fd::MainWindow>(false)) {
-        docks = new fd::SimulationDocks(window.get());
+        docks = new fd::SimDocks(window.get());
         formation::GenerateOptions g;
         g.robots = n;
         g.seed = 42;
@@ -81,7 +81,7 @@ struct Designer {
         window->view()->fitDesign();
         window->view()->viewport()->installEventFilter(&counter);
     }
-    fd::SimulationModel* model() const { return docks->model(); }
+    fd::SimModel* model() const { return docks->model(); }
     fd::canvas::CanvasView* view() const { return window->view(); }
     /// Waits for the complete result (simulation and analysis) and shows t.
     bool settle(int t) { return docks->showTime(t, 120000); }
@@ -98,7 +98,7 @@ void BM_PlayFrame(benchmark::State& st) {
     Designer d(static_cast<int>(st.range(0)));
     const int t0 = static_cast<int>(st.range(1));
     if (!d.settle(t0)) return st.SkipWithError("the simulation did not finish");
-    fd::SimulationModel* m = d.model();
+    fd::SimModel* m = d.model();
     d.flush();
     const long long paints0 = d.counter.paints;
     long long frames = 0, replots = 0;
@@ -138,7 +138,7 @@ void BM_DragRobot(benchmark::State& st) {
     send(QEvent::MouseButtonPress, start, Qt::LeftButton, Qt::LeftButton);
     d.flush();
     int results = 0;
-    QObject::connect(d.model(), &fd::SimulationModel::resultChanged, d.model(), [&results] { ++results; });
+    QObject::connect(d.model(), &fd::SimModel::resultChanged, d.model(), [&results] { ++results; });
     const std::uint64_t gen0 = d.model()->worker()->generation();
     double worst = 0;
     long long k = 0, busy = 0;

@@ -18,7 +18,7 @@ add_library(formation_ui STATIC
   commands/changeparameter.h commands/changeparameter.cpp
   commands/changeexpression.h commands/changeexpression.cpp
   commands/setlaw.h commands/setlaw.cpp
-  commands/toggleavoidance.h commands/toggleavoidance.cpp
+  commands/setavoidance.h commands/setavoidance.cpp
   commands/formationfrompositions.h commands/formationfrompositions.cpp
   commands/renamescenario.h commands/renamescenario.cpp
   canvas/canvas.h
@@ -34,8 +34,8 @@ add_library(formation_ui STATIC
   filecontroller.h filecontroller.cpp
   mainwindow.h mainwindow.cpp
 )
-include(${CMAKE_CURRENT_SOURCE_DIR}/sim/sim.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/recovery/recovery.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/sim/sim.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/recovery/recovery.cmake)
 
 target_include_directories(formation_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(formation_ui

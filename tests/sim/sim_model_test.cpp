@@ -1,7 +1,7 @@
-// Simulation model, worker and checks (issue 4).
+// Simulation model, worker and checks.
 #include "panels/checkspanel.h"
 #include "sim/simcompute.h"
-#include "sim/simulationmodel.h"
+#include "sim/simmodel.h"
 
 #include "formation/history.h"
 #include "formation/simulator.h"
@@ -21,8 +21,8 @@ formation::History coreHistory(const formation::Scenario& sc) {
 }
 
 /// Sets the scenario and waits for the worker's result.
-bool computeAndWait(SimulationModel& m, const formation::Scenario& sc) {
-    QSignalSpy spy(m.worker(), &SimulationWorker::finished);  // the final result
+bool computeAndWait(SimModel& m, const formation::Scenario& sc) {
+    QSignalSpy spy(m.worker(), &SimWorker::finished);  // the final result
     m.setScenario(sc);
     return spy.wait(60000) && m.result() && m.result()->complete;
 }
@@ -33,7 +33,7 @@ class SimModelTest : public QObject {
     Q_OBJECT
 private slots:
     void stepAdvancesOneAndMatchesCore() {
-        SimulationModel m;
+        SimModel m;
         const formation::Scenario sc = formation::paperExample();
         QVERIFY(computeAndWait(m, sc));
         QVERIFY(m.errorText().isEmpty());
@@ -58,12 +58,12 @@ private slots:
     }
 
     void scrubEqualsStepping() {
-        SimulationModel a, b;
+        SimModel a, b;
         const formation::Scenario sc = formation::paperExample();
         QVERIFY(computeAndWait(a, sc));
         QVERIFY(computeAndWait(b, sc));
         for (int k = 0; k < 37; ++k) a.step();
-        QSignalSpy spy(&b, &SimulationModel::timeChanged);
+        QSignalSpy spy(&b, &SimModel::timeChanged);
         b.setTime(37);
         QCOMPARE(spy.count(), 1);
         QCOMPARE(a.time(), b.time());
@@ -72,12 +72,12 @@ private slots:
     }
 
     void playAdvancesAndStopsAtEnd() {
-        SimulationModel m;
+        SimModel m;
         formation::Scenario sc = formation::paperExample();
         sc.steps = 10;
         QVERIFY(computeAndWait(m, sc));
         m.setSpeed(500);
-        QSignalSpy spy(&m, &SimulationModel::playingChanged);
+        QSignalSpy spy(&m, &SimModel::playingChanged);
         m.play();
         QVERIFY(m.isPlaying());
         QTRY_COMPARE_WITH_TIMEOUT(m.time(), 10, 5000);
@@ -85,7 +85,7 @@ private slots:
     }
 
     void kappaAboveMaxTurnsC2Red() {
-        SimulationModel m;
+        SimModel m;
         ChecksPanel panel(&m);
         formation::Scenario sc = formation::paperExample();
         QVERIFY(computeAndWait(m, sc));
@@ -96,7 +96,7 @@ private slots:
         QVERIFY(computeAndWait(m, sc));
         QCOMPARE(panel.state(CheckId::C2), CheckItem::State::Pass);
         sc.controller.kappa = 0.99;  // above kappa_max of that graph
-        QSignalSpy done(m.worker(), &SimulationWorker::finished);
+        QSignalSpy done(m.worker(), &SimWorker::finished);
         m.setScenario(sc);
         QVERIFY(done.wait(20000));
         // The panel is updated in the same turn as the worker's finished().
@@ -105,7 +105,7 @@ private slots:
     }
 
     void missingEdgeTurnsC1RedAndNamesIt() {
-        SimulationModel m;
+        SimModel m;
         ChecksPanel panel(&m);
         formation::Scenario sc = formation::paperExample();
         // Remove every edge into robot 3 (0-based 2): 1->3.
@@ -120,8 +120,8 @@ private slots:
     }
 
     void newerRequestSupersedesOlder() {
-        SimulationModel m;
-        QSignalSpy spy(m.worker(), &SimulationWorker::finished);
+        SimModel m;
+        QSignalSpy spy(m.worker(), &SimWorker::finished);
         formation::Scenario sc = formation::paperExample();
         sc.steps = 200000;  // long: will be cancelled
         m.setScenario(sc);
@@ -136,7 +136,7 @@ private slots:
     }
 
     void badScenarioGivesErrorNotCrash() {
-        SimulationModel m;
+        SimModel m;
         ChecksPanel panel(&m);
         formation::Scenario sc = formation::paperExample();
         sc.leaderVelocity.x = "1/(t-3)";  // infinite at t = 3

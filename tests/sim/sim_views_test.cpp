@@ -1,4 +1,4 @@
-// Plots, overlay, controls and exports of the simulation (issue 4).
+// Plots, overlay, controls and exports of the simulation.
 #include "panels/checkspanel.h"
 #include "plots/plotpanel.h"
 #include "sim/simcontrols.h"
@@ -34,8 +34,8 @@ formation::History coreHistory(const formation::Scenario& sc) {
     return h;
 }
 
-bool computeAndWait(SimulationModel& m, const formation::Scenario& sc) {
-    QSignalSpy spy(m.worker(), &SimulationWorker::finished);  // the final result
+bool computeAndWait(SimModel& m, const formation::Scenario& sc) {
+    QSignalSpy spy(m.worker(), &SimWorker::finished);  // the final result
     m.setScenario(sc);
     return spy.wait(60000) && m.result() && m.result()->complete;
 }
@@ -52,7 +52,7 @@ class SimViewsTest : public QObject {
     Q_OBJECT
 private slots:
     void plotDataEqualsCoreSeries() {
-        SimulationModel m;
+        SimModel m;
         PlotPanel panel(&m, {SimPlot::Kind::Inputs, SimPlot::Kind::TwinDeviation, SimPlot::Kind::FormationError,
                              SimPlot::Kind::MinDistance});
         const formation::Scenario sc = formation::paperExample();
@@ -92,7 +92,7 @@ private slots:
     }
 
     void cursorFollowsTimeAndClickSetsTime() {
-        SimulationModel m;
+        SimModel m;
         PlotPanel panel(&m, {SimPlot::Kind::TwinDeviation});
         panel.resize(600, 300);
         panel.show();
@@ -106,7 +106,7 @@ private slots:
     }
 
     void controlsAndOverlayFollowTheCore() {
-        SimulationModel m;
+        SimModel m;
         QGraphicsScene scene;
         SimOverlay overlay(&m, &scene);
         SimControls controls(&m);
@@ -144,7 +144,7 @@ private slots:
     }
 
     void framesExport() {
-        SimulationModel m;
+        SimModel m;
         QGraphicsScene scene;
         SimOverlay overlay(&m, &scene);
         formation::Scenario sc = formation::paperExample();
@@ -164,7 +164,7 @@ private slots:
         go.robots = 500;
         go.steps = 300;
         const formation::Scenario sc = formation::generateScenario(go);
-        SimulationModel m;
+        SimModel m;
         QGraphicsScene scene;
         SimOverlay overlay(&m, &scene);
         QElapsedTimer clock;
@@ -191,7 +191,7 @@ private slots:
         const QByteArray out = qgetenv("FD_SIM_SHOTS");
         if (out.isEmpty()) QSKIP("set FD_SIM_SHOTS to a folder to render the views");
         QMainWindow w;
-        SimulationModel m;
+        SimModel m;
         auto* scene = new QGraphicsScene(&w);
         auto* view = new QGraphicsView(scene);
         view->setRenderHint(QPainter::Antialiasing);

@@ -1,19 +1,19 @@
-#include "commands/toggleavoidance.h"
+#include "commands/setavoidance.h"
 
 #include "document.h"
 
 namespace fd {
 
-ToggleAvoidance::ToggleAvoidance(Document* doc, bool enabled)
+SetAvoidance::SetAvoidance(Document* doc, bool enabled)
     : Command(doc, enabled ? QObject::tr("Enable collision avoidance") : QObject::tr("Disable collision avoidance")),
-      enabled_(enabled) {}
+      old_(doc->scenario().avoidance.enabled), new_(enabled) {}
 
-void ToggleAvoidance::apply(bool on) {
+void SetAvoidance::apply(bool on) {
     doc_->mutableScenario().avoidance.enabled = on;
     doc_->notify(Document::Parameters);
 }
 
-void ToggleAvoidance::redo() { apply(enabled_); }
-void ToggleAvoidance::undo() { apply(!enabled_); }
+void SetAvoidance::redo() { apply(new_); }
+void SetAvoidance::undo() { apply(old_); }
 
 } // namespace fd

@@ -3,16 +3,17 @@
 
 namespace fd {
 
-/// Switches collision avoidance (10)-(11) on or off.
-class ToggleAvoidance : public Command {
+/// Sets collision avoidance (10)-(11) on or off.
+class SetAvoidance : public Command {
 public:
-    ToggleAvoidance(Document* doc, bool enabled);
+    SetAvoidance(Document* doc, bool enabled);
     void redo() override;
     void undo() override;
 
 private:
     void apply(bool on);
-    bool enabled_;
+    bool old_;
+    bool new_;
 };
 
 } // namespace fd

@@ -18,7 +18,7 @@ QString dotHtml(CheckItem::State s) {
 
 } // namespace
 
-ChecksPanel::ChecksPanel(SimulationModel* model, QWidget* parent) : QWidget(parent), model_(model) {
+ChecksPanel::ChecksPanel(SimModel* model, QWidget* parent) : QWidget(parent), model_(model) {
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(6, 6, 6, 6);
     status_ = new QLabel(tr("No result yet"), this);
@@ -41,9 +41,9 @@ ChecksPanel::ChecksPanel(SimulationModel* model, QWidget* parent) : QWidget(pare
     layout->addWidget(progress_);
     layout->addWidget(scroll, 1);
 
-    connect(model_, &SimulationModel::resultChanged, this, &ChecksPanel::showResult);
-    connect(model_, &SimulationModel::staleChanged, this, &ChecksPanel::showStatus);
-    connect(model_, &SimulationModel::progress, this, [this](int pct, const QString& what) {
+    connect(model_, &SimModel::resultChanged, this, &ChecksPanel::showResult);
+    connect(model_, &SimModel::staleChanged, this, &ChecksPanel::showStatus);
+    connect(model_, &SimModel::progress, this, [this](int pct, const QString& what) {
         progress_->setValue(pct);
         const bool busy = model_->isStale() || (model_->result() && !model_->result()->complete);
         progress_->setVisible(busy);

@@ -5,7 +5,7 @@
 // latest result, and shows progress while a newer one is computed.
 
 #include "sim/checks.h"
-#include "sim/simulationmodel.h"
+#include "sim/simmodel.h"
 
 #include <QWidget>
 
@@ -18,7 +18,7 @@ namespace fd {
 class ChecksPanel : public QWidget {
     Q_OBJECT
 public:
-    explicit ChecksPanel(SimulationModel* model, QWidget* parent = nullptr);
+    explicit ChecksPanel(SimModel* model, QWidget* parent = nullptr);
 
     const QVector<CheckItem>& items() const { return items_; }
     /// State of one check (Unknown when it is not shown).
@@ -34,7 +34,7 @@ private:
     void showResult(const SimResultPtr& result);
     void showStatus();
 
-    SimulationModel* model_;
+    SimModel* model_;
     QVector<CheckItem> items_;
     QLabel* status_;
     QProgressBar* progress_;

@@ -11,7 +11,7 @@
 
 namespace fd {
 
-PlotPanel::PlotPanel(SimulationModel* model, const QList<SimPlot::Kind>& kinds, QWidget* parent)
+PlotPanel::PlotPanel(SimModel* model, const QList<SimPlot::Kind>& kinds, QWidget* parent)
     : QWidget(parent), model_(model) {
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
@@ -28,8 +28,8 @@ PlotPanel::PlotPanel(SimulationModel* model, const QList<SimPlot::Kind>& kinds, 
         if (tabs_) tabs_->addTab(p, tabNames.value(static_cast<int>(k)));
         else layout->addWidget(p, 1);
         plots_ << p;
-        connect(p, &SimPlot::timeClicked, model_, &SimulationModel::setTime);
-        connect(model_, &SimulationModel::timeChanged, p, &SimPlot::setTime);
+        connect(p, &SimPlot::timeClicked, model_, &SimModel::setTime);
+        connect(model_, &SimModel::timeChanged, p, &SimPlot::setTime);
         if (k == SimPlot::Kind::Inputs) {
             robot_ = new QSpinBox(this);
             robot_->setPrefix(tr("robot "));
@@ -47,7 +47,7 @@ PlotPanel::PlotPanel(SimulationModel* model, const QList<SimPlot::Kind>& kinds, 
     exportButton->setToolTip(tr("Save the plot as PNG or PDF"));
     bar->addWidget(exportButton);
     connect(exportButton, &QToolButton::clicked, this, &PlotPanel::exportPlot);
-    connect(model_, &SimulationModel::resultChanged, this, &PlotPanel::onResult);
+    connect(model_, &SimModel::resultChanged, this, &PlotPanel::onResult);
     if (model_->result()) onResult(model_->result());
 }
 

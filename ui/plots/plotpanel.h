@@ -1,10 +1,10 @@
 #pragma once
 // A dock body with one SimPlot or several as tabs, a robot
-// selector for the inputs plot and PNG/PDF export. Mirrors a SimulationModel:
+// selector for the inputs plot and PNG/PDF export. Mirrors a SimModel:
 // result -> data, time -> cursor; a click in a plot sets the model's t.
 
 #include "plots/simplot.h"
-#include "sim/simulationmodel.h"
+#include "sim/simmodel.h"
 
 #include <QWidget>
 
@@ -16,7 +16,7 @@ namespace fd {
 class PlotPanel : public QWidget {
     Q_OBJECT
 public:
-    PlotPanel(SimulationModel* model, const QList<SimPlot::Kind>& kinds, QWidget* parent = nullptr);
+    PlotPanel(SimModel* model, const QList<SimPlot::Kind>& kinds, QWidget* parent = nullptr);
 
     SimPlot* plot(SimPlot::Kind kind) const;
     const QList<SimPlot*>& plots() const { return plots_; }
@@ -30,7 +30,7 @@ public slots:
 private:
     void onResult(const SimResultPtr& result);
 
-    SimulationModel* model_;
+    SimModel* model_;
     QList<SimPlot*> plots_;
     QSpinBox* robot_ = nullptr;
     QTabWidget* tabs_ = nullptr;

@@ -1,4 +1,4 @@
-# No lost work (issue 6): autosave to recovery files and the start-up prompt.
+# No lost work: autosave to recovery files and the start-up prompt.
 # Included by ui/CMakeLists.txt; adds its sources to formation_ui.
 set(_fd_rec "${CMAKE_CURRENT_LIST_DIR}")
 target_sources(formation_ui PRIVATE

@@ -8,7 +8,7 @@
 
 namespace fd {
 
-SimControls::SimControls(SimulationModel* model, QWidget* parent) : QToolBar(tr("Simulation"), parent), model_(model) {
+SimControls::SimControls(SimModel* model, QWidget* parent) : QToolBar(tr("Simulation"), parent), model_(model) {
     setObjectName(QStringLiteral("simulationToolBar"));
     reset_ = addAction(style()->standardIcon(QStyle::SP_MediaSkipBackward), tr("Reset"));
     reset_->setShortcut(Qt::Key_Home);
@@ -42,16 +42,16 @@ SimControls::SimControls(SimulationModel* model, QWidget* parent) : QToolBar(tr(
     speed_->setToolTip(tr("Playback speed"));
     addWidget(speed_);
 
-    connect(reset_, &QAction::triggered, model_, &SimulationModel::reset);
-    connect(back_, &QAction::triggered, model_, &SimulationModel::stepBack);
-    connect(step_, &QAction::triggered, model_, &SimulationModel::step);
-    connect(play_, &QAction::triggered, model_, &SimulationModel::togglePlay);
-    connect(slider_, &QSlider::valueChanged, model_, &SimulationModel::setTime);
-    connect(speed_, &QDoubleSpinBox::valueChanged, model_, &SimulationModel::setSpeed);
-    connect(model_, &SimulationModel::timeChanged, this, &SimControls::sync);
-    connect(model_, &SimulationModel::resultChanged, this, &SimControls::sync);
-    connect(model_, &SimulationModel::playingChanged, this, &SimControls::sync);
-    connect(model_, &SimulationModel::staleChanged, this, &SimControls::sync);
+    connect(reset_, &QAction::triggered, model_, &SimModel::reset);
+    connect(back_, &QAction::triggered, model_, &SimModel::stepBack);
+    connect(step_, &QAction::triggered, model_, &SimModel::step);
+    connect(play_, &QAction::triggered, model_, &SimModel::togglePlay);
+    connect(slider_, &QSlider::valueChanged, model_, &SimModel::setTime);
+    connect(speed_, &QDoubleSpinBox::valueChanged, model_, &SimModel::setSpeed);
+    connect(model_, &SimModel::timeChanged, this, &SimControls::sync);
+    connect(model_, &SimModel::resultChanged, this, &SimControls::sync);
+    connect(model_, &SimModel::playingChanged, this, &SimControls::sync);
+    connect(model_, &SimModel::staleChanged, this, &SimControls::sync);
     sync();
 }
 

@@ -1,9 +1,9 @@
 #pragma once
 // The simulation toolbar: Reset (Home), Step back (Left), Step (Right),
 // Play/Pause (Space), a time slider 0..N with the current t, and the speed in
-// steps per second. Mirrors a SimulationModel.
+// steps per second. Mirrors a SimModel.
 
-#include "sim/simulationmodel.h"
+#include "sim/simmodel.h"
 
 #include <QToolBar>
 
@@ -17,7 +17,7 @@ namespace fd {
 class SimControls : public QToolBar {
     Q_OBJECT
 public:
-    explicit SimControls(SimulationModel* model, QWidget* parent = nullptr);
+    explicit SimControls(SimModel* model, QWidget* parent = nullptr);
 
     QAction* playAction() const { return play_; }
     QAction* stepAction() const { return step_; }
@@ -29,7 +29,7 @@ public:
 private:
     void sync();
 
-    SimulationModel* model_;
+    SimModel* model_;
     QAction *play_, *step_, *back_, *reset_;
     QSlider* slider_;
     QLabel* time_;

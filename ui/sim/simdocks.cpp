@@ -1,4 +1,4 @@
-#include "sim/simulationdocks.h"
+#include "sim/simdocks.h"
 
 #include "canvas/canvasview.h"
 #include "canvas/formationscene.h"
@@ -33,8 +33,8 @@ QDockWidget* makeDock(MainWindow* w, const QString& title, const char* name, QWi
 }
 } // namespace
 
-SimulationDocks::SimulationDocks(MainWindow* window) : QObject(window), window_(window) {
-    model_ = new SimulationModel(this);
+SimDocks::SimDocks(MainWindow* window) : QObject(window), window_(window) {
+    model_ = new SimModel(this);
     overlay_ = new SimOverlay(model_, window->scene(), this);
     controls_ = new SimControls(model_, window);
     window->addToolBarBreak();
@@ -58,7 +58,7 @@ SimulationDocks::SimulationDocks(MainWindow* window) : QObject(window), window_(
     createMenu();
 
     connect(checks_, &ChecksPanel::highlightRobots, overlay_, &SimOverlay::setHighlightedRobots);
-    connect(model_, &SimulationModel::resultChanged, this, [this](const SimResultPtr& r) {
+    connect(model_, &SimModel::resultChanged, this, [this](const SimResultPtr& r) {
         if (!r) return;
         QGraphicsScene* scene = window_->scene();
         scene->setSceneRect(scene->sceneRect().united(trajectoryBounds(*r, 200.0)));
@@ -66,12 +66,12 @@ SimulationDocks::SimulationDocks(MainWindow* window) : QObject(window), window_(
             window_->statusBar()->showMessage(tr("Simulation: %1").arg(model_->errorText()), 8000);
     });
     Document* doc = window->document();
-    connect(doc, &Document::changed, this, &SimulationDocks::recompute);
-    connect(doc, &Document::replaced, this, &SimulationDocks::recompute);
+    connect(doc, &Document::changed, this, &SimDocks::recompute);
+    connect(doc, &Document::replaced, this, &SimDocks::recompute);
     recompute();
 }
 
-void SimulationDocks::recompute() {
+void SimDocks::recompute() {
     // Several changes in one event-loop turn give one request.
     if (pending_) return;
     pending_ = true;
@@ -81,7 +81,7 @@ void SimulationDocks::recompute() {
     });
 }
 
-void SimulationDocks::createMenu() {
+void SimDocks::createMenu() {
     QMenu* menu = new QMenu(tr("&Simulation"), window_);
     window_->menuBar()->insertMenu(window_->viewMenu()->menuAction(), menu);
     menu->addAction(controls_->playAction());
@@ -102,16 +102,16 @@ void SimulationDocks::createMenu() {
     toggle(tr("Show simulation &overlay"), true, &SimOverlay::setVisible);
     menu->addAction(tr("Add &snapshot at current t"), overlay_, &SimOverlay::addSnapshotAtCurrentTime);
     menu->addAction(tr("&Clear snapshots"), overlay_, &SimOverlay::clearSnapshots);
-    menu->addAction(tr("&Fit trajectories in view"), this, &SimulationDocks::fitAll);
+    menu->addAction(tr("&Fit trajectories in view"), this, &SimDocks::fitAll);
     menu->addSeparator();
     menu->addAction(tr("Export trajectories as CSV…"), this, [this] { exportCsv(false); });
     menu->addAction(tr("Export unquantized twin as CSV…"), this, [this] { exportCsv(true); });
-    menu->addAction(tr("Export current frame as PNG…"), this, &SimulationDocks::exportFrame);
-    menu->addAction(tr("Export frame sequence (PNG per t)…"), this, &SimulationDocks::exportFrames);
+    menu->addAction(tr("Export current frame as PNG…"), this, &SimDocks::exportFrame);
+    menu->addAction(tr("Export frame sequence (PNG per t)…"), this, &SimDocks::exportFrames);
     menu->addAction(tr("Export plot…"), analysis_, &PlotPanel::exportPlot);
 }
 
-void SimulationDocks::fitAll() {
+void SimDocks::fitAll() {
     QRectF r = window_->scene()->designRect();
     if (const SimResultPtr res = model_->result()) r = r.united(trajectoryBounds(*res));
     if (r.isEmpty()) return window_->view()->fitDesign();
@@ -119,7 +119,7 @@ void SimulationDocks::fitAll() {
     window_->view()->fitInView(r.adjusted(-margin, -margin, margin, margin), Qt::KeepAspectRatio);
 }
 
-bool SimulationDocks::showTime(int t, int timeoutMs) {
+bool SimDocks::showTime(int t, int timeoutMs) {
     QElapsedTimer clock;
     clock.start();
     auto busy = [this] { return pending_ || model_->isStale() || !model_->result() || !model_->result()->complete; };
@@ -133,7 +133,7 @@ bool SimulationDocks::showTime(int t, int timeoutMs) {
     return true;
 }
 
-void SimulationDocks::exportCsv(bool twin) {
+void SimDocks::exportCsv(bool twin) {
     const QString file = QFileDialog::getSaveFileName(window_, tr("Export trajectories"),
                                                       twin ? "trajectories-twin.csv" : "trajectories.csv",
                                                       tr("CSV (*.csv)"));
@@ -145,14 +145,14 @@ void SimulationDocks::exportCsv(bool twin) {
         window_->statusBar()->showMessage(tr("Wrote %1").arg(file), 5000);
 }
 
-void SimulationDocks::exportFrame() {
+void SimDocks::exportFrame() {
     const QString file = QFileDialog::getSaveFileName(window_, tr("Export frame"), "frame.png", tr("PNG (*.png)"));
     if (file.isEmpty()) return;
     QString error;
     if (!exportFramePng(window_->scene(), file, &error)) QMessageBox::warning(window_, tr("Export frame"), error);
 }
 
-void SimulationDocks::exportFrames() {
+void SimDocks::exportFrames() {
     const QString dir = QFileDialog::getExistingDirectory(window_, tr("Folder for the frames"));
     if (dir.isEmpty()) return;
     QProgressDialog progress(tr("Writing frames…"), tr("Cancel"), 0, model_->steps(), window_);

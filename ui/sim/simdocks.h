@@ -9,18 +9,18 @@
 namespace fd {
 
 class MainWindow;
-class SimulationModel;
+class SimModel;
 class SimOverlay;
 class SimControls;
 class ChecksPanel;
 class PlotPanel;
 
-class SimulationDocks : public QObject {
+class SimDocks : public QObject {
     Q_OBJECT
 public:
-    explicit SimulationDocks(MainWindow* window);
+    explicit SimDocks(MainWindow* window);
 
-    SimulationModel* model() const { return model_; }
+    SimModel* model() const { return model_; }
     SimOverlay* overlay() const { return overlay_; }
     ChecksPanel* checks() const { return checks_; }
     PlotPanel* inputsPlot() const { return inputs_; }
@@ -40,7 +40,7 @@ private:
     void exportFrames();
 
     MainWindow* window_;
-    SimulationModel* model_;
+    SimModel* model_;
     SimOverlay* overlay_;
     SimControls* controls_;
     ChecksPanel* checks_;

@@ -53,7 +53,7 @@ bool exportFramePng(QGraphicsScene* scene, const QString& path, QString* error, 
     return false;
 }
 
-int exportFrameSequence(SimulationModel* model, QGraphicsScene* scene, const QString& dir, const QString& prefix,
+int exportFrameSequence(SimModel* model, QGraphicsScene* scene, const QString& dir, const QString& prefix,
                         QString* error, const std::function<bool(int, int)>& progress) {
     if (!QDir().mkpath(dir)) {
         if (error) *error = QStringLiteral("%1: cannot create the folder").arg(dir);

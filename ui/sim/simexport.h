@@ -3,7 +3,7 @@
 // `formation-cli simulate --csv`, written by the core's CsvWriter), the
 // current frame as PNG, and a PNG per t for making videos.
 
-#include "sim/simulationmodel.h"
+#include "sim/simmodel.h"
 
 #include <QImage>
 #include <QString>
@@ -25,7 +25,7 @@ bool exportFramePng(QGraphicsScene* scene, const QString& path, QString* error, 
 
 /// Sets t = 0..N on the model and writes dir/prefix0000.png …; restores t.
 /// `progress(t, N)` may return false to stop. Returns the number of frames written.
-int exportFrameSequence(SimulationModel* model, QGraphicsScene* scene, const QString& dir,
+int exportFrameSequence(SimModel* model, QGraphicsScene* scene, const QString& dir,
                         const QString& prefix, QString* error,
                         const std::function<bool(int, int)>& progress = {});
 

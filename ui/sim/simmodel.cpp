@@ -1,11 +1,11 @@
-#include "sim/simulationmodel.h"
+#include "sim/simmodel.h"
 
 #include <algorithm>
 #include <cmath>
 
 namespace fd {
 
-SimulationModel::SimulationModel(QObject* parent) : QObject(parent) {
+SimModel::SimModel(QObject* parent) : QObject(parent) {
     timer_.setTimerType(Qt::PreciseTimer);
     timer_.setInterval(static_cast<int>(std::lround(1000.0 / speed_)));
     connect(&timer_, &QTimer::timeout, this, [this] {
@@ -13,17 +13,17 @@ SimulationModel::SimulationModel(QObject* parent) : QObject(parent) {
         else setTime(t_ + 1);
         if (t_ >= steps()) pause();
     });
-    connect(&worker_, &SimulationWorker::resultReady, this, &SimulationModel::onFinished);
-    connect(&worker_, &SimulationWorker::progress, this,
+    connect(&worker_, &SimWorker::resultReady, this, &SimModel::onFinished);
+    connect(&worker_, &SimWorker::progress, this,
             [this](quint64, int pct, const QString& what) { emit progress(pct, what); });
 }
 
-QString SimulationModel::errorText() const {
+QString SimModel::errorText() const {
     if (!result_) return {};
     return result_->ok() ? result_->simError : result_->error;
 }
 
-void SimulationModel::setScenario(const formation::Scenario& scenario) {
+void SimModel::setScenario(const formation::Scenario& scenario) {
     pause();
     setTime(0);
     worker_.request(scenario);
@@ -33,7 +33,7 @@ void SimulationModel::setScenario(const formation::Scenario& scenario) {
     }
 }
 
-void SimulationModel::onFinished(SimResultPtr result) {
+void SimModel::onFinished(SimResultPtr result) {
     result_ = std::move(result);
     t_ = std::clamp(t_, 0, steps());
     const bool wasStale = stale_;
@@ -43,37 +43,37 @@ void SimulationModel::onFinished(SimResultPtr result) {
     emit timeChanged(t_);
 }
 
-void SimulationModel::setTime(int t) {
+void SimModel::setTime(int t) {
     t = std::clamp(t, 0, steps());
     if (t == t_) return;
     t_ = t;
     emit timeChanged(t_);
 }
 
-void SimulationModel::step() { setTime(t_ + 1); }
-void SimulationModel::stepBack() { setTime(t_ - 1); }
+void SimModel::step() { setTime(t_ + 1); }
+void SimModel::stepBack() { setTime(t_ - 1); }
 
-void SimulationModel::play() {
+void SimModel::play() {
     if (isPlaying() || steps() == 0) return;
     if (t_ >= steps()) setTime(0);
     timer_.start();
     emit playingChanged(true);
 }
 
-void SimulationModel::pause() {
+void SimModel::pause() {
     if (!isPlaying()) return;
     timer_.stop();
     emit playingChanged(false);
 }
 
-void SimulationModel::togglePlay() { isPlaying() ? pause() : play(); }
+void SimModel::togglePlay() { isPlaying() ? pause() : play(); }
 
-void SimulationModel::reset() {
+void SimModel::reset() {
     pause();
     setTime(0);
 }
 
-void SimulationModel::setSpeed(double sps) {
+void SimModel::setSpeed(double sps) {
     if (!std::isfinite(sps)) return;
     sps = std::clamp(sps, 0.5, 1000.0);
     speed_ = sps;

@@ -10,12 +10,12 @@
 
 namespace fd {
 
-class SimulationModel : public QObject {
+class SimModel : public QObject {
     Q_OBJECT
 public:
-    explicit SimulationModel(QObject* parent = nullptr);
+    explicit SimModel(QObject* parent = nullptr);
 
-    SimulationWorker* worker() { return &worker_; }
+    SimWorker* worker() { return &worker_; }
     /// The latest finished result (null before the first one).
     SimResultPtr result() const { return result_; }
     /// True while a newer scenario than result()'s is being computed.
@@ -52,7 +52,7 @@ signals:
 private:
     void onFinished(SimResultPtr result);
 
-    SimulationWorker worker_;
+    SimWorker worker_;
     SimResultPtr result_;
     QTimer timer_;
     int t_ = 0;

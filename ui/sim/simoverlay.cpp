@@ -7,7 +7,7 @@
 
 namespace fd {
 
-SimOverlay::SimOverlay(SimulationModel* model, QGraphicsScene* scene, QObject* parent)
+SimOverlay::SimOverlay(SimModel* model, QGraphicsScene* scene, QObject* parent)
     : QObject(parent), model_(model), root_(new OverlayRoot) {
     desiredPath_ = new SimPathItem(root_);
     trailsItem_ = new SimTrailsItem(root_);
@@ -18,9 +18,9 @@ SimOverlay::SimOverlay(SimulationModel* model, QGraphicsScene* scene, QObject* p
     twinItem_->setVisible(twin_);
     scene->addItem(root_);
     connect(scene, &QObject::destroyed, this, [this] { root_ = nullptr; });  // it deleted our items
-    connect(model_, &SimulationModel::resultChanged, this, &SimOverlay::onResult);
-    connect(model_, &SimulationModel::timeChanged, this, &SimOverlay::onTime);
-    connect(model_, &SimulationModel::staleChanged, this, [this](bool stale) { root_->setOpacity(stale ? 0.35 : 1.0); });
+    connect(model_, &SimModel::resultChanged, this, &SimOverlay::onResult);
+    connect(model_, &SimModel::timeChanged, this, &SimOverlay::onTime);
+    connect(model_, &SimModel::staleChanged, this, [this](bool stale) { root_->setOpacity(stale ? 0.35 : 1.0); });
     if (model_->result()) onResult(model_->result());
 }
 

@@ -7,7 +7,7 @@
 // collision markers and rings around robots the checks point at.
 // A handful of items, built once per result; a new t only updates them.
 
-#include "sim/simulationmodel.h"
+#include "sim/simmodel.h"
 
 #include <QObject>
 #include <QVector>
@@ -26,7 +26,7 @@ class SimMarksItem;
 class SimOverlay : public QObject {
     Q_OBJECT
 public:
-    SimOverlay(SimulationModel* model, QGraphicsScene* scene, QObject* parent = nullptr);
+    SimOverlay(SimModel* model, QGraphicsScene* scene, QObject* parent = nullptr);
     ~SimOverlay() override;
 
     bool showTrails() const { return trails_; }
@@ -54,7 +54,7 @@ private:
     void onResult(const SimResultPtr& result);
     void onTime(int t);
 
-    SimulationModel* model_;
+    SimModel* model_;
     OverlayRoot* root_;
     bool designDimmed_ = false;  ///< design items shown at low opacity (t > 0)
     SimPathItem* desiredPath_;

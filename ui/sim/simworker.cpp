@@ -12,23 +12,23 @@
 
 namespace fd {
 
-struct SimulationWorker::Job {
+struct SimWorker::Job {
     std::uint64_t generation = 0;
     std::shared_ptr<std::atomic<bool>> cancel = std::make_shared<std::atomic<bool>>(false);
     QFutureWatcher<SimResultPtr>* watcher = nullptr;
 };
 
-SimulationWorker::SimulationWorker(QObject* parent) : QObject(parent) {
+SimWorker::SimWorker(QObject* parent) : QObject(parent) {
     qRegisterMetaType<fd::SimResultPtr>("fd::SimResultPtr");
     pool_.setMaxThreadCount(2);
 }
 
-SimulationWorker::~SimulationWorker() {
+SimWorker::~SimWorker() {
     cancel();
     pool_.waitForDone();
 }
 
-std::uint64_t SimulationWorker::request(const formation::Scenario& scenario) {
+std::uint64_t SimWorker::request(const formation::Scenario& scenario) {
     const bool wasBusy = isBusy();
     if (current_) current_->cancel->store(true);
     auto* job = new Job;
@@ -39,7 +39,7 @@ std::uint64_t SimulationWorker::request(const formation::Scenario& scenario) {
 
     const std::uint64_t gen = job->generation;
     auto cancelFlag = job->cancel;
-    QPointer<SimulationWorker> self(this);
+    QPointer<SimWorker> self(this);
     auto run = [scenario, gen, cancelFlag, self]() -> SimResultPtr {
         auto last = std::chrono::steady_clock::now();
         SimProgress progress = [&](int pct, const QString& what) {
@@ -75,16 +75,16 @@ std::uint64_t SimulationWorker::request(const formation::Scenario& scenario) {
     return gen;
 }
 
-void SimulationWorker::cancel() {
+void SimWorker::cancel() {
     if (!current_) return;
     current_->cancel->store(true);
     current_ = nullptr;
     emit busyChanged(false);
 }
 
-void SimulationWorker::waitForDone() { pool_.waitForDone(); }
+void SimWorker::waitForDone() { pool_.waitForDone(); }
 
-void SimulationWorker::onJobDone(Job* job) {
+void SimWorker::onJobDone(Job* job) {
     --running_;
     SimResultPtr result = job->watcher->future().result();
     job->watcher->deleteLater();

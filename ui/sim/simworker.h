@@ -16,12 +16,12 @@ template <typename T> class QFutureWatcher;
 
 namespace fd {
 
-class SimulationWorker : public QObject {
+class SimWorker : public QObject {
     Q_OBJECT
 public:
-    explicit SimulationWorker(QObject* parent = nullptr);
+    explicit SimWorker(QObject* parent = nullptr);
     /// Cancels running work and waits for it (a few ms: the core polls cancel every t).
-    ~SimulationWorker() override;
+    ~SimWorker() override;
 
     /// Starts work for a copy of `scenario`; returns its generation.
     std::uint64_t request(const formation::Scenario& scenario);
