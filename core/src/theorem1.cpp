@@ -1,6 +1,6 @@
 // Theorem 1, eqs. (21)-(22): the series sum_{l>=0} ||F*^{l+1} - F*^l||_inf.
 //
-// Kronecker reduction (NOTES.md): F* = G (x) I_2 up to a permutation, with
+// Kronecker reduction (docs/paper-notes.md, "(22)"): F* = G (x) I_2 up to a permutation, with
 //   G = [[B, -C], [I, 0]],  B = I + DA - kappa DL,  C = DA   (2n x 2n),
 // and the inf-norm is unchanged, so we work with G. Per Remark 1 the
 // existing law uses G = I - k L (leader row zero, n x n).

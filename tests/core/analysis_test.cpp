@@ -19,7 +19,7 @@ TEST(C1, UnreachableFollowersAreNamed) {
 }
 
 TEST(Lemma2, QuantizationErrorBoundEq20) {
-    EXPECT_NEAR(quantizationErrorBound(0.05, 0.15), 0.0910122, 1e-7);  // NOTES.md
+    EXPECT_NEAR(quantizationErrorBound(0.05, 0.15), 0.0910122, 1e-7);  // docs/paper-notes.md, (20)
 }
 
 TEST(C2, AcyclicGraphHasNilpotentDfAf) {

@@ -46,7 +46,7 @@ TEST(Saturation, ClampsEachElement) {
 }
 
 TEST(Displacement, StraightLateralAndBackwards) {
-    // u3 = 0 walks along theta + u2; u3 = 1 walks to the right of it (NOTES.md).
+    // u3 = 0 walks along theta + u2; u3 = 1 walks to the right of it (docs/paper-notes.md, (1)).
     Vec2 g = displacement(0.0, {0.05, 0.0, 0});
     EXPECT_NEAR(g.x, 0.05, 1e-15); EXPECT_NEAR(g.y, 0.0, 1e-15);
     g = displacement(0.0, {0.05, 0.0, 1});
@@ -61,7 +61,7 @@ struct Row {
     double sign, u2; int u3;
     double direction;  // expected direction of motion relative to theta, units of pi/4
 };
-// Eq. (8) row by row, with the direction NOTES.md derives for each.
+// Eq. (8) row by row, with the direction docs/paper-notes.md derives for each.
 const Row kRows[8] = {
     {-1, 1, +1, 0.0, 0, 0},  {-5, -3, +1, 0.0, 1, -2}, {1, 3, +1, kPi / 4, 0, 1},  {-3, -1, +1, kPi / 4, 1, -1},
     {3, 5, -1, 0.0, 1, 2},   {-7, -5, -1, kPi / 4, 0, -3}, {5, 7, -1, kPi / 4, 1, 3}, {7, 9, -1, 0.0, 0, 4},

@@ -5,7 +5,7 @@
 
 namespace formation::testing {
 
-/// Five robots, kappa = 0.05, s = 0.05, vbar = 0.15 (NOTES.md reproduction
+/// Five robots, kappa = 0.05, s = 0.05, vbar = 0.15 (docs/paper-notes.md reproduction
 /// setting) with the given 1-based edges.
 inline Scenario fiveRobots(std::vector<std::pair<int, int>> edges) {
     Scenario s = paperExample();

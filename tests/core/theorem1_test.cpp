@@ -1,4 +1,4 @@
-// Theorem 1 (21)-(22): the NOTES.md reproduction figures and the stop rule.
+// Theorem 1 (21)-(22): the reproduction figures of docs/paper-notes.md and the stop rule.
 #include "formation/analysis.h"
 #include "formation/error.h"
 #include "test_support.h"

@@ -1,6 +1,6 @@
 #pragma once
 // Robot model (1) and the pure functions of the subcontrollers K_i1..K_i3
-// (6)-(8), as fixed by NOTES.md.
+// (6)-(8), as read in docs/paper-notes.md.
 
 #include "formation/types.h"
 
