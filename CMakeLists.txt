@@ -11,8 +11,12 @@ endif()
 option(FD_BUILD_GUI "Build the Qt designer (ui/ and formation-designer)" ON)
 option(FD_BUILD_TESTS "Build the tests" ON)
 option(FD_BUILD_BENCH "Build the benchmarks" ON)
+option(FD_WERROR "Treat compiler warnings as errors (on in .ci/run)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+if(FD_WERROR)
+  add_compile_options(-Werror)
+endif()
 
 enable_testing()
 add_subdirectory(core)

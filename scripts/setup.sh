@@ -24,5 +24,7 @@ if ((${#missing[@]})); then
 fi
 
 jobs=$(nproc 2>/dev/null || echo 2)
-cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo
+# FD_CMAKE_ARGS: more configure options, e.g. FD_CMAKE_ARGS="-DFD_WERROR=ON" (.ci/run).
+# shellcheck disable=SC2086
+cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo ${FD_CMAKE_ARGS:-}
 cmake --build build -j"$jobs"
