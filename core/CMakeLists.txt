@@ -2,7 +2,10 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)  # the rows of the Theorem 1 sum run on std::thread
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)  # the C library (libhdf5-dev)
 pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
+find_package(TBB REQUIRED)
 
 add_library(formation_core STATIC
   src/robot_model.cpp
@@ -18,18 +21,24 @@ add_library(formation_core STATIC
   src/neighbour_grid.cpp
   src/simulator.cpp
   src/history.cpp
+  src/csv_writer.cpp
+  src/h5_writer.cpp
   src/analysis.cpp
   src/pipeline.cpp
+  src/analysis_premises.cpp
   src/theorem1.cpp
+  src/theorem1_rows.cpp
   src/theorem1_reference.cpp
   src/theorem1_series.cpp
   src/report_json.cpp
   src/generate.cpp
+  src/estimate.cpp
+  src/estimate_json.cpp
 )
 target_include_directories(formation_core PUBLIC include)
 target_link_libraries(formation_core
-  PUBLIC Eigen3::Eigen
-  PRIVATE Boost::boost nlohmann_json::nlohmann_json PkgConfig::MUPARSER)
+  PUBLIC Eigen3::Eigen Threads::Threads
+  PRIVATE Boost::boost nlohmann_json::nlohmann_json PkgConfig::MUPARSER PkgConfig::HDF5 TBB::tbb)
 set_target_properties(formation_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The hot loops (simulation step, Theorem 1 blocks) vectorise at -O3; the
 # arithmetic is the same (no fast-math, no FMA contraction in ISO mode;
@@ -37,5 +46,6 @@ set_target_properties(formation_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # semantics so that sqrt is one instruction and selects need no branch:
 # every value stays the same, which the equality tests check).
 set_source_files_properties(src/theorem1.cpp PROPERTIES COMPILE_OPTIONS "-O3")
+set_source_files_properties(src/theorem1_rows.cpp PROPERTIES COMPILE_OPTIONS "-O3")
 set_source_files_properties(src/fast_stepper.cpp PROPERTIES COMPILE_OPTIONS "-O3")
 set_source_files_properties(src/step_kernels.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno;-fno-trapping-math;-ffp-contract=off")

@@ -105,7 +105,8 @@ void FormationController::discreteInputs(const LoopState& s, bool quantized, Ste
         out.vy[i] = v.y;
         out.sat[i] = (v.x != raw.x || v.y != raw.y) ? 1 : 0;
         if (quantized) {
-            const Input u = subcontrollerK3(subcontrollerK2(v, s.theta[i]), params_.step);  // (7), (8)
+            const Input u = subcontrollerK3(subcontrollerK2(v, s.theta[i]), params_.step,
+                                            params_.rotationDivisions);  // (7), (8)
             out.u1[i] = u.u1;
             out.u2[i] = u.u2;
             out.u3[i] = static_cast<std::int8_t>(u.u3);

@@ -51,8 +51,10 @@ public:
     void c2Verdict(const ControllerParams&, C2Result& r) const override {
         double rho = 0.0;
         for (auto l : r.eigenvalues) rho = std::max(rho, std::abs(l));
+        if (!r.closedGroups.empty()) rho = std::max(rho, 1.0);
         r.holds = r.computed && rho < 1.0;
-        if (r.note.empty()) r.note = "existing law (5): spectral radius of I - k L_ff = " + std::to_string(rho);
+        const std::string rhoNote = "existing law (5): spectral radius of I - k L_ff = " + std::to_string(rho);
+        if (r.computed) r.note = r.note.empty() ? rhoNote : rhoNote + "; " + r.note;
     }
 
     // Remark 1: F = I - k L with the leader's row e_1, no memory term.

@@ -57,9 +57,12 @@ public:
     void c2Verdict(const ControllerParams& p, C2Result& r) const override {
         double km = 1.0;  // kappa_max = min{1, eps_i}
         for (auto l : r.eigenvalues) {
-            r.epsilon.push_back(epsilonOf(l));
+            // |lambda| <= 1 (D_f A_f is substochastic), so eps >= 0: a negative
+            // value is rounding on the unit circle (a periodic closed group).
+            r.epsilon.push_back(std::max(0.0, epsilonOf(l)));
             km = std::min(km, r.epsilon.back());
         }
+        if (!r.closedGroups.empty()) km = 0.0;  // lambda = 1: eps = 0
         r.kappaMax = km;
         r.holds = r.computed && p.kappa < km;
     }

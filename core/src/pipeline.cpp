@@ -28,8 +28,13 @@ void quickStage(const Scenario& sc, int steps, Report& r) {
         throw InputError("steps", "must be in 1.." + std::to_string(Limits::kMaxSteps));
     r.c1 = checkC1(sc);
     r.c2 = checkC2(sc);
-    r.d1Bar = leaderVelocityBound(sampleLeaderVelocity(sc.leaderVelocity, r.steps));
-    r.quantizationErrorBound = quantizationErrorBound(sc.controller.step, sc.controller.vbar);
+    sampleLeaderVelocity(sc.leaderVelocity, r.steps);  // the simulated horizon must be finite (throws)
+    const LeaderVelocityBound d1 = leaderVelocityBoundOver(sc.leaderVelocity, r.steps);
+    r.d1Bar = d1.bar;
+    r.d1Horizon = d1.horizon;
+    r.d1Note = d1.note;
+    r.quantizationErrorBound =
+        quantizationErrorBound(sc.controller.step, sc.controller.vbar, sc.controller.rotationDivisions);
 }
 
 void runStage(const Scenario& sc, Report& r, const PipelineHooks& hooks) {
@@ -49,7 +54,7 @@ void runStage(const Scenario& sc, Report& r, const PipelineHooks& hooks) {
 
 void denseStage(const Scenario& sc, Report& r, const PipelineHooks& hooks, const Theorem1Options& theorem1) {
     if (hooks.cancel && hooks.cancel->load()) throw Cancelled();
-    r.lemma1Bound = lemma1Bound(sc, r.d1Bar);
+    applyLemma1(sc, r);  // with its premises (needs the run's figures when simulated)
     Theorem1Options t1 = theorem1;
     if (!t1.cancel) t1.cancel = hooks.cancel;
     if (hooks.progress) {
@@ -62,6 +67,7 @@ void denseStage(const Scenario& sc, Report& r, const PipelineHooks& hooks, const
     r.theorem1 = theorem1Sum(sc, t1);
     r.theorem1Bound.reset();
     if (r.theorem1.finite) r.theorem1Bound = (1.0 + r.theorem1.sum) * r.quantizationErrorBound;
+    applyTheorem1Premises(sc, r);
 }
 
 } // namespace formation

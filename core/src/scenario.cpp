@@ -3,6 +3,7 @@
 #include "formation/error.h"
 #include "formation/expression.h"
 #include "formation/rules.h"
+#include "formation/robot_model.h"
 
 #include <algorithm>
 #include <cmath>
@@ -68,6 +69,11 @@ std::string edgeEnds(long long from, long long to, long long robots) {
 std::string steps(long long steps) {
     if (steps >= 1 && steps <= Limits::kMaxSteps) return {};
     return "must be an integer in 1.." + std::to_string(Limits::kMaxSteps) + ", got " + std::to_string(steps);
+}
+
+std::string rotationDivisions(long long m) {
+    if (m >= 2 && m <= kMaxRotationDivisions && m % 2 == 0) return {};
+    return "must be an even integer in 2.." + std::to_string(kMaxRotationDivisions) + ", got " + std::to_string(m);
 }
 
 std::string coordinate(double v) {
@@ -139,6 +145,7 @@ std::vector<Diagnostic> validate(const Scenario& sc, ValidationScope scope) {
         }
     }
     for (const ParameterSpec* p : allParameters()) c.check(p->path, rules::positive(p->get(sc)));
+    c.check("controller.rotation_divisions", rules::rotationDivisions(sc.controller.rotationDivisions));
     if (c.check("simulation.steps", rules::steps(sc.steps)) && scope.run)
         if (const Diagnostic d = horizonLimit(sc, sc.steps); !d.message.empty()) c.out.push_back(d);
     if (scope.run && sc.avoidance.enabled && n > 1 && n <= static_cast<std::size_t>(Limits::kMaxRobots)) {

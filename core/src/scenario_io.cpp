@@ -2,6 +2,7 @@
 
 #include "formation/error.h"
 #include "formation/rules.h"
+#include "formation/robot_model.h"
 
 #include <nlohmann/json.hpp>
 
@@ -152,7 +153,7 @@ Scenario readScenario(const json& root, std::vector<std::string>& warnings) {
         throw InputError("version", "version " + std::to_string(version) +
                                         " is newer than this program reads (" + std::to_string(kFormatVersion) +
                                         "); update Formation Designer");
-    if (version < 1) throw InputError("version", "must be 1, got " + std::to_string(version));
+    if (version < 1) throw InputError("version", "must be 1 or 2, got " + std::to_string(version));
 
     Scenario sc;
     if (top.has("name")) sc.name = top.string("name");
@@ -188,6 +189,9 @@ Scenario readScenario(const json& root, std::vector<std::string>& warnings) {
         const long long j = Reader::asInteger(ed[0], item(path, 0));
         const long long i = Reader::asInteger(ed[1], item(path, 1));
         require(path, rules::edgeEnds(j, i, n));
+        if (i == 1)  // kept (the file still loads); the laws (5) and (9) give the leader no neighbours
+            warnings.push_back(path + ": edge " + std::to_string(j) + " -> 1 into the leader has no effect "
+                                      "(the leader follows d_1(t) and observes no robot)");
         sc.edges.push_back({static_cast<int>(j - 1), static_cast<int>(i - 1)});
     }
 
@@ -204,6 +208,15 @@ Scenario readScenario(const json& root, std::vector<std::string>& warnings) {
         if (!found) throw InputError("controller.law", "unknown law \"" + displayKey(law) + "\" (expected " + lawKeys() + ")");
         sc.controller.law = found->id();
         readParameters(c, "controller.", sc);
+        if (c.has("rotation_divisions")) {
+            const long long m = c.integer("rotation_divisions");
+            require("controller.rotation_divisions", rules::rotationDivisions(m));
+            // A version-1 reader ignores the key (with a warning) and would simulate m = 4.
+            if (version < 2 && m != kPaperRotationDivisions)
+                throw InputError("controller.rotation_divisions",
+                                 std::to_string(m) + " needs \"version\": 2 (version 1 files have m = 4)");
+            sc.controller.rotationDivisions = static_cast<int>(m);
+        }
         c.warnUnknown();
     }
     {
@@ -279,7 +292,7 @@ private:
         std::string p;
         for (const Frame& f : frames_) {
             if (f.array) p += "[" + std::to_string(f.index) + "]";
-            else if (!f.key.empty() || !p.empty()) p += (p.empty() ? "" : ".") + f.key;
+            else if (!f.key.empty()) p += (p.empty() ? "" : ".") + f.key;  // no key read yet: the object itself
         }
         return p;
     }
@@ -362,7 +375,8 @@ LoadedScenario loadScenarioFile(const std::string& fileName) {
 std::string toJson(const Scenario& sc) {
     nlohmann::ordered_json j;
     j["format"] = kFormatTag;
-    j["version"] = kFormatVersion;
+    const bool paperRotation = sc.controller.rotationDivisions == kPaperRotationDivisions;
+    j["version"] = paperRotation ? 1 : kFormatVersion;
     j["name"] = sc.name;
     auto robots = nlohmann::ordered_json::array();
     for (const RobotPose& r : sc.robots) robots.push_back({{"x", r.x}, {"y", r.y}, {"theta", r.theta}});
@@ -376,6 +390,7 @@ std::string toJson(const Scenario& sc) {
     j["leader_velocity"] = {{"x", sc.leaderVelocity.x}, {"y", sc.leaderVelocity.y}};
     j["controller"] = {{"law", lawOf(sc.controller).key()}};
     writeParameters(j["controller"], "controller.", sc);
+    if (!paperRotation) j["controller"]["rotation_divisions"] = sc.controller.rotationDivisions;
     j["collision_avoidance"] = {{"enabled", sc.avoidance.enabled}};
     writeParameters(j["collision_avoidance"], "collision_avoidance.", sc);
     j["simulation"] = {{"steps", sc.steps}};

@@ -44,6 +44,10 @@ void run(Stepper& stepper, const Scenario& scenario, const SimulationOptions& op
     inputs.resize(scenario.robotCount());
     twinInputs.resize(options.twin ? scenario.robotCount() : 0);
 
+    // The twin's u_i1 = ||v_i||_2 (a hypot per robot and step) only when an observer reads it.
+    bool twinNorms = false;
+    for (const SimulationObserver* o : observers) twinNorms = twinNorms || o->needsTwinNorms();
+
     Frame frame;
     frame.steps = steps;
     frame.state = &state;
@@ -54,7 +58,12 @@ void run(Stepper& stepper, const Scenario& scenario, const SimulationOptions& op
         const bool last = t == steps;
         if (!last) {
             stepper.computeInputs(state, d1[t], true, inputs);
-            if (options.twin) stepper.computeInputs(twin, d1[t], false, twinInputs);
+            if (options.twin) {
+                if constexpr (std::is_same_v<Stepper, FastStepper>)
+                    stepper.computeInputs(twin, d1[t], false, twinInputs, twinNorms);
+                else
+                    stepper.computeInputs(twin, d1[t], false, twinInputs);
+            }
         }
         frame.inputs = last ? nullptr : &inputs;
         frame.twinInputs = (last || !options.twin) ? nullptr : &twinInputs;
@@ -83,8 +92,15 @@ void simulate(const Scenario& scenario, const SimulationOptions& options,
     requireValid(scenario, false);
     const int steps = options.steps < 0 ? scenario.steps : options.steps;
     requireHorizonWithinLimits(scenario, steps);  // also for an override of scenario.steps
-    const std::vector<Vec2> d1 = sampleLeaderVelocity(scenario.leaderVelocity, steps);
-    if (options.reference || !FastStepper::supports(scenario)) {  // a law without a fast kernel: the reference
+    std::vector<Vec2> sampled;
+    if (options.leaderVelocity && options.leaderVelocity->size() != static_cast<std::size_t>(steps))
+        throw InputError("leader_velocity", "the given samples of d_1(t) do not cover the horizon");
+    if (!options.leaderVelocity) sampled = sampleLeaderVelocity(scenario.leaderVelocity, steps);
+    const std::vector<Vec2>& d1 = options.leaderVelocity ? *options.leaderVelocity : sampled;
+    // The fast stepper has kernels for the paper's rotation step pi/4 and the
+    // laws with a ControlLaw::fastKernel only; anything else runs on the
+    // reference controller (the same results by definition).
+    if (options.reference || !FastStepper::supports(scenario)) {
         const FormationController controller(scenario);
         run(controller, scenario, options, steps, d1, observers);
     } else {

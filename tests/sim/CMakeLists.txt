@@ -16,3 +16,4 @@ fd_sim_test(sim_pipeline_test)
 target_compile_definitions(sim_pipeline_test PRIVATE FD_EXAMPLES="${PROJECT_SOURCE_DIR}/examples"
                                                      FD_CLI="$<TARGET_FILE:formation-cli>")
 add_dependencies(sim_pipeline_test formation-cli)
+fd_sim_test(sim_checks_test)

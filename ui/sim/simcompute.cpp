@@ -44,7 +44,10 @@ void deriveSeries(const Scenario& sc, const History& h, SimSeries& s) {
     s.maxFormationError.assign(count, 0.0);
     const int followers = std::min(n - 1, SimSeries::kMaxFormationSeries);
     s.formationError.assign(static_cast<std::size_t>(std::max(followers, 0)), std::vector<double>(count, 0.0));
-    if (h.hasTwin()) s.twinDeviation.resize(count);
+    if (h.hasTwin()) {
+        s.twinDeviation.resize(count);
+        s.maxTwinFormationError.assign(count, 0.0);
+    }
     for (int t = 0; t <= steps; ++t) {
         s.minDistance[t] = h.minDistance(t);
         if (s.minDistance[t] < kRobotBodyWidth) s.collisionTimes.push_back(t);
@@ -55,6 +58,14 @@ void deriveSeries(const Scenario& sc, const History& h, SimSeries& s) {
             const double e = normInf(h.position(t, i) - x1 - (sc.formation[i] - sc.formation[0]));
             if (i - 1 < followers) s.formationError[i - 1][t] = e;
             s.maxFormationError[t] = std::max(s.maxFormationError[t], e);
+        }
+        if (h.hasTwin()) {
+            // The twin's ||x*_i - x*_1 - r_i1||_inf: what Lemma 1, eq. (13), bounds.
+            const Vec2 tx1 = h.twinPosition(t, 0);
+            double m = 0.0;
+            for (int i = 1; i < n; ++i)
+                m = std::max(m, normInf(h.twinPosition(t, i) - tx1 - (sc.formation[i] - sc.formation[0])));
+            s.maxTwinFormationError[t] = m;
         }
         if (t < steps) {
             for (int i = 0; i < n; ++i) {

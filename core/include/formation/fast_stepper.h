@@ -25,19 +25,22 @@ namespace formation {
 
 class FastStepper {
 public:
-    /// Validates like FormationController (throws InputError). Throws
-    /// std::logic_error when supports(scenario) is false.
+    /// Validates like FormationController (throws InputError); also throws
+    /// InputError for a scenario supports() refuses.
     explicit FastStepper(const Scenario& scenario);
 
-    /// True when the scenario's law has a kernel here (ControlLaw::fastKernel);
+    /// Whether the kernels cover the scenario: its law has one
+    /// (ControlLaw::fastKernel) and the rotation step is the paper's pi/4
+    /// (m = 4; the trig slots and the sign rows of (8) assume it).
     /// simulate() uses FormationController otherwise.
     static bool supports(const Scenario& scenario);
 
     int robotCount() const { return n_; }
 
     /// The same as FormationController::computeInputs (also resizes `out`).
-    /// Not const: it updates per-robot caches and the grid.
-    void computeInputs(const LoopState& s, Vec2 d1, bool quantized, StepInputs& out);
+    /// Not const: it updates per-robot caches and the grid. With quantized =
+    /// false and twinNorms = false, u1 = ||v||_2 is not computed (NaN).
+    void computeInputs(const LoopState& s, Vec2 d1, bool quantized, StepInputs& out, bool twinNorms = true);
 
     /// x(t+1), theta(t+1) by (1); xi_i1(t+1) = g - v (6); xi_i0(t+1) = g (9).
     /// Returns false when some updated position or xi_i1 is not finite.

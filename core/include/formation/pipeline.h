@@ -38,7 +38,8 @@ struct PipelineHooks {
 };
 
 /// Quick stage: requireValid(), report.steps (steps < 0: scenario.steps; else
-/// 1..Limits::kMaxSteps), (C1), (C2), d-bar_1 over the horizon, e-bar of (20).
+/// 1..Limits::kMaxSteps), (C1), (C2), d-bar_1 over the horizon, e-bar of (20)
+/// for the scenario's rotation step.
 /// Throws InputError.
 void quickStage(const Scenario& scenario, int steps, Report& report);
 
@@ -46,7 +47,9 @@ void quickStage(const Scenario& scenario, int steps, Report& report);
 /// report.simulated. Throws like simulate() (InputError, NumericalError, Cancelled).
 void runStage(const Scenario& scenario, Report& report, const PipelineHooks& hooks = {});
 
-/// Dense stage: Lemma 1 and Theorem 1 (report.theorem1Bound when finite).
+/// Dense stage: Lemma 1 with its premises (applyLemma1) and Theorem 1
+/// (report.theorem1Bound when finite, applyTheorem1Premises); after the run
+/// stage when there is one.
 /// `theorem1` gives the series' tolerance and term limit (its cancel and
 /// progress are called besides the hooks'). Throws Cancelled.
 void denseStage(const Scenario& scenario, Report& report, const PipelineHooks& hooks = {},

@@ -21,6 +21,8 @@ std::string edgeCount(std::size_t edges);
 std::string edgeEnds(long long from, long long to, long long robots);
 /// simulation.steps: 1..Limits::kMaxSteps.
 std::string steps(long long steps);
+/// controller.rotation_divisions: m even, 2..kMaxRotationDivisions (the rotation step pi/m).
+std::string rotationDivisions(long long m);
 /// A coordinate: finite, |v| <= Limits::kMaxMagnitude.
 std::string coordinate(double v);
 /// A gain or length: finite, > 0, <= Limits::kMaxMagnitude.

@@ -27,6 +27,10 @@ public:
     virtual ~SimulationObserver() = default;
     /// Called for t = 0..N in order. The pointers are valid during the call only.
     virtual void onFrame(const Frame& frame) = 0;
+    /// Whether this observer reads the twin's u_i1 = ||v_i||_2 (twinInputs->u1).
+    /// When no observer does, simulate() may leave it NaN (the one input of the
+    /// twin that nothing else depends on).
+    virtual bool needsTwinNorms() const { return true; }
 };
 
 struct SimulationOptions {
@@ -37,6 +41,11 @@ struct SimulationOptions {
     /// (same results; for tests and benchmarks). simulate() also uses it for
     /// a law FastStepper has no kernel for (FastStepper::supports).
     bool reference = false;
+    /// d_1(t) for t = 0..N-1 when the caller has sampled it already with
+    /// sampleLeaderVelocity(scenario.leaderVelocity, N) (it must be exactly that;
+    /// many runs of one scenario then skip evaluating the expressions); null:
+    /// sampled here.
+    const std::vector<Vec2>* leaderVelocity = nullptr;
 };
 
 /// Runs the scenario for t = 0..N. Throws InputError for an invalid scenario
