@@ -4,7 +4,7 @@
 #include "panels/checkspanel.h"
 #include "plots/plotpanel.h"
 #include "sim/simcompute.h"
-#include "sim/simulationmodel.h"
+#include "sim/simmodel.h"
 
 #include "formation/generate.h"
 #include "formation/history.h"
@@ -19,8 +19,8 @@ using State = CheckItem::State;
 
 namespace {
 
-bool computeAndWait(SimulationModel& m, const formation::Scenario& sc) {
-    QSignalSpy spy(m.worker(), &SimulationWorker::finished);
+bool computeAndWait(SimModel& m, const formation::Scenario& sc) {
+    QSignalSpy spy(m.worker(), &SimWorker::finished);
     m.setScenario(sc);
     return spy.wait(60000) && m.result() && m.result()->complete;
 }
@@ -64,7 +64,7 @@ private slots:
     }
 
     void paperExampleHolds() {
-        SimulationModel m;
+        SimModel m;
         ChecksPanel panel(&m);
         QVERIFY(computeAndWait(m, formation::paperExample()));
         QCOMPARE(panel.state(CheckId::Lemma1), State::Pass);
@@ -74,7 +74,7 @@ private slots:
     }
 
     void existingLawIsNotApplicable() {  // Fig. 11
-        SimulationModel m;
+        SimModel m;
         ChecksPanel panel(&m);
         QVERIFY(computeAndWait(m, example("fig11-existing.json")));
         QCOMPARE(panel.state(CheckId::C2), State::NotApplicable);
@@ -86,7 +86,7 @@ private slots:
     }
 
     void closedGroupFailsC2AndTheoremIsNotGreen() {
-        SimulationModel m;
+        SimModel m;
         ChecksPanel panel(&m);
         QVERIFY(computeAndWait(m, withEdges({{1, 2}, {4, 3}, {5, 3}, {3, 4}, {5, 4}, {3, 5}, {4, 5}})));
         QCOMPARE(panel.state(CheckId::C2), State::Fail);
@@ -97,7 +97,7 @@ private slots:
     }
 
     void theorem1NotGreenWhileC2FailsOrSatActs() {
-        SimulationModel m;
+        SimModel m;
         ChecksPanel panel(&m);
         formation::Scenario sc = formation::paperExample();
         sc.controller.kappa = 1.5;  // kappa_max = 1
@@ -122,7 +122,7 @@ private slots:
     }
 
     void lemma1IsPlottedAgainstTheTwin() {
-        SimulationModel m;
+        SimModel m;
         PlotPanel panel(&m, {SimPlot::Kind::FormationError});
         const formation::Scenario sc = formation::paperExample();
         QVERIFY(computeAndWait(m, sc));
@@ -180,7 +180,7 @@ private slots:
         g.robots = 2100;
         g.steps = 3;
         g.seed = 3;
-        SimulationModel m;
+        SimModel m;
         ChecksPanel panel(&m);
         QVERIFY(computeAndWait(m, formation::generateScenario(g)));
         QVERIFY2(m.result()->report.theorem1Bound.has_value(), m.result()->report.theorem1.reason.c_str());
