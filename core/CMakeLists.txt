@@ -13,6 +13,9 @@ add_library(formation_core STATIC
   src/scenario_io.cpp
   src/expression.cpp
   src/controller.cpp
+  src/laws.cpp
+  src/law_proposed.cpp
+  src/law_existing.cpp
   src/fast_stepper.cpp
   src/step_kernels.cpp
   src/neighbour_grid.cpp
@@ -21,6 +24,7 @@ add_library(formation_core STATIC
   src/csv_writer.cpp
   src/h5_writer.cpp
   src/analysis.cpp
+  src/pipeline.cpp
   src/analysis_premises.cpp
   src/theorem1.cpp
   src/theorem1_rows.cpp

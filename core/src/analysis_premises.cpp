@@ -104,8 +104,8 @@ LeaderVelocityBound leaderVelocityBoundOver(const LeaderVelocity& v, int steps) 
 void applyLemma1(const Scenario& sc, Report& r) {
     r.lemma1Bound.reset();
     r.lemma1Note.clear();
-    if (sc.controller.law != Law::Proposed) {
-        r.lemma1Note = "not applicable: Lemma 1 is about the proposed law (9)";
+    if (const Applicability a = lawOf(sc.controller).lemma1(); !a.applies) {
+        r.lemma1Note = std::string("not applicable: ") + a.reason;
         return;
     }
     std::string why = graphAndGain(sc, r);

@@ -97,8 +97,9 @@ void simulate(const Scenario& scenario, const SimulationOptions& options,
         throw InputError("leader_velocity", "the given samples of d_1(t) do not cover the horizon");
     if (!options.leaderVelocity) sampled = sampleLeaderVelocity(scenario.leaderVelocity, steps);
     const std::vector<Vec2>& d1 = options.leaderVelocity ? *options.leaderVelocity : sampled;
-    // The fast stepper has kernels for the paper's rotation step pi/4 only;
-    // other m run on the reference controller (the same results by definition).
+    // The fast stepper has kernels for the paper's rotation step pi/4 and the
+    // laws with a ControlLaw::fastKernel only; anything else runs on the
+    // reference controller (the same results by definition).
     if (options.reference || !FastStepper::supports(scenario)) {
         const FormationController controller(scenario);
         run(controller, scenario, options, steps, d1, observers);

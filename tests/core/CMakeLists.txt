@@ -9,6 +9,7 @@ add_executable(core_tests
   premises_test.cpp
   scenario_io_test.cpp
   expression_test.cpp
+  laws_test.cpp
   estimate_test.cpp
   rotation_test.cpp
 )

@@ -153,7 +153,8 @@ void applyLemma1(const Scenario& scenario, Report& report);
 /// Sets theorem1Guaranteed and theorem1Note from c1, c2, run and the scenario.
 void applyTheorem1Premises(const Scenario& scenario, Report& report);
 
-/// Everything above for one scenario. Throws InputError / NumericalError /
+/// Everything above for one scenario: the quick, run and dense stages of
+/// formation/pipeline.h in that order. Throws InputError / NumericalError /
 /// Cancelled like simulate().
 Report analyze(const Scenario& scenario, const AnalysisOptions& options = {});
 

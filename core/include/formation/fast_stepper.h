@@ -29,11 +29,11 @@ public:
     /// InputError for a scenario supports() refuses.
     explicit FastStepper(const Scenario& scenario);
 
-    /// Whether the kernels cover the scenario: the paper's rotation step pi/4
+    /// Whether the kernels cover the scenario: its law has one
+    /// (ControlLaw::fastKernel) and the rotation step is the paper's pi/4
     /// (m = 4; the trig slots and the sign rows of (8) assume it).
-    static bool supports(const Scenario& scenario) {
-        return scenario.controller.rotationDivisions == kPaperRotationDivisions;
-    }
+    /// simulate() uses FormationController otherwise.
+    static bool supports(const Scenario& scenario);
 
     int robotCount() const { return n_; }
 
@@ -53,8 +53,8 @@ private:
     void loadTrig(int i, double theta);
 
     int n_ = 0;
-    Law law_ = Law::Proposed;
-    double kappa_ = 0.0, k_ = 0.0, vbar_ = 0.0, step_ = 0.0, invStep_ = 0.0;
+    FastKernel kernel_;                ///< the law's u-tilde_i: (9) or (5)
+    double vbar_ = 0.0, step_ = 0.0, invStep_ = 0.0;
     bool avoid_ = false;
     double kappaPhi_ = 0.0, radius_ = 0.0;
     std::vector<int> offset_, nbr_;    ///< CSR of N_i (nbr_ padded by two zeros)
