@@ -14,11 +14,14 @@
 
 #include <charconv>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <unistd.h>
 
 namespace {
 
@@ -117,9 +120,13 @@ int runSimulate(const Args& a, const Scenario& sc) {
     std::ofstream file;
     std::optional<CsvWriter> csv;
     const bool csvToStdout = a.csv && *a.csv == "-";
+    // The CSV goes to a temporary file next to OUT, renamed over OUT once complete: a failed run (a full
+    // disk, a numerical fault) leaves the previous OUT as it was and no partial file.
+    std::string tmp;
     if (a.csv) {
         if (!csvToStdout) {
-            file.open(*a.csv, std::ios::binary | std::ios::trunc);
+            tmp = *a.csv + ".tmp" + std::to_string(::getpid());
+            file.open(tmp, std::ios::binary | std::ios::trunc);
             if (!file) {
                 std::cerr << "error: " << printable(*a.csv) << ": cannot open for writing\n";
                 return 1;
@@ -135,14 +142,23 @@ int runSimulate(const Args& a, const Scenario& sc) {
     } catch (...) {
         if (file.is_open()) {  // never leave a truncated CSV behind
             file.close();
-            std::remove(a.csv->c_str());
+            std::remove(tmp.c_str());
         }
         throw;
     }
     if (file.is_open()) {
         file.close();
         if (!file) {
-            std::cerr << "error: " << printable(*a.csv) << ": writing failed (disk full?)\n";
+            std::remove(tmp.c_str());
+            std::cerr << "error: " << printable(*a.csv) << ": writing failed (disk full?); the previous file is "
+                      << "unchanged\n";
+            return 1;
+        }
+        std::error_code ec;
+        std::filesystem::rename(tmp, *a.csv, ec);
+        if (ec) {
+            std::remove(tmp.c_str());
+            std::cerr << "error: " << printable(*a.csv) << ": cannot replace the file: " << ec.message() << "\n";
             return 1;
         }
     }

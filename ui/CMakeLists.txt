@@ -21,17 +21,21 @@ add_library(formation_ui STATIC
   commands/toggleavoidance.h commands/toggleavoidance.cpp
   commands/formationfrompositions.h commands/formationfrompositions.cpp
   commands/renamescenario.h commands/renamescenario.cpp
+  commands/setleader.h commands/setleader.cpp
   canvas/canvas.h
   canvas/robotitem.h canvas/robotitem.cpp
   canvas/targetitem.h canvas/targetitem.cpp
   canvas/edgeitem.h canvas/edgeitem.cpp
   canvas/formationscene.h canvas/formationscene.cpp
   canvas/canvasview.h canvas/canvasview.cpp
+  canvas/canvasmenu.h canvas/canvasmenu.cpp
   canvas/tool.h canvas/selecttool.cpp canvas/addrobottool.cpp canvas/connecttool.cpp
   panels/expressionfield.h panels/expressionfield.cpp
   panels/parameterpanel.h panels/parameterpanel.cpp
   icons.h icons.cpp
   filecontroller.h filecontroller.cpp
+  shortcutfilter.h shortcutfilter.cpp
+  shortcutsdialog.h shortcutsdialog.cpp
   mainwindow.h mainwindow.cpp
 )
 include(${CMAKE_CURRENT_SOURCE_DIR}/sim/sim.cmake OPTIONAL)

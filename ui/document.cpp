@@ -135,6 +135,12 @@ bool Document::connectRobots(int from, int to, QString* why) {
         if (why) *why = tr("Refused: an edge from robot %1 to itself (self-loops are not allowed).").arg(from + 1);
         return false;
     }
+    if (to == 0) {  // the leader follows d_1(t), eq. (9): an edge into it would have no effect
+        if (why)
+            *why = tr("Refused: an edge %1 \u2192 1 into the leader has no effect (the leader observes no robot; "
+                      "it follows d\u2081(t)).").arg(from + 1);
+        return false;
+    }
     for (const auto& e : scenario_.edges)
         if (e.from == from && e.to == to) {
             if (why) *why = tr("Refused: edge %1 \u2192 %2 already exists.").arg(from + 1).arg(to + 1);

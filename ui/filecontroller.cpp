@@ -1,5 +1,6 @@
 #include "filecontroller.h"
 
+#include "canvas/canvas.h"
 #include "canvas/formationscene.h"
 #include "document.h"
 
@@ -13,6 +14,7 @@
 #include <QMessageBox>
 #include <QPainter>
 #include <QPdfWriter>
+#include <QSaveFile>
 #include <QSettings>
 #include <QStyle>
 #include <QSvgGenerator>
@@ -55,9 +57,11 @@ FileController::FileController(Document* doc, canvas::FormationScene* scene, QWi
     connect(recent_, &QMenu::aboutToShow, this, &FileController::rebuildRecent);
     examples_ = new QMenu(tr("&Examples"), window);
     connect(examples_, &QMenu::aboutToShow, this, &FileController::rebuildExamples);
-    export_ = new QMenu(tr("&Export Canvas"), window);
-    QAction* ex = export_->addAction(tr("As PNG, SVG or PDF\u2026"), this, &FileController::exportDialog);
-    ex->setShortcut(QKeySequence(tr("Ctrl+E")));
+    export_ = new QAction(tr("&Export Canvas\u2026"), this);
+    export_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
+    export_->setStatusTip(tr("Write the canvas (design, trails, desired path) as PNG, or as vector SVG or PDF."));
+    export_->setToolTip(export_->statusTip());
+    connect(export_, &QAction::triggered, this, &FileController::exportDialog);
     rebuildRecent();
     rebuildExamples();
 }
@@ -189,44 +193,66 @@ void FileController::exportDialog() {
     if (!path.isEmpty()) exportCanvas(path);
 }
 
+QRectF FileController::exportRect() const {
+    // Everything drawn: the design, and the trails, desired path and poses that other modules overlay.
+    QRectF r = scene_->contentRect();
+    if (r.isEmpty()) r = QRectF(-100, -100, 200, 200);
+    return r.adjusted(-30, -30, 30, 30);
+}
+
 bool FileController::exportCanvas(const QString& path) {
-    QRectF src = scene_->designRect();
-    if (src.isEmpty()) src = QRectF(-100, -100, 200, 200);
-    src.adjust(-30, -30, 30, 30);
+    const QRectF src = exportRect();
     const QList<QGraphicsItem*> selected = scene_->selectedItems();
     scene_->clearSelection();  // export what the design is, not the selection
+    // Items paint from device pixmap caches on screen; an export paints them directly, so that SVG
+    // and PDF get paths and text rather than embedded bitmaps.
+    QList<QPair<QGraphicsItem*, QGraphicsItem::CacheMode>> cached;
+    for (QGraphicsItem* it : scene_->items())
+        if (it->cacheMode() != QGraphicsItem::NoCache) {
+            cached.push_back({it, it->cacheMode()});
+            it->setCacheMode(QGraphicsItem::NoCache);
+        }
     const QString suffix = QFileInfo(path).suffix().toLower();
-    bool ok = true;
+    QSaveFile file(path);  // atomic: a failed export leaves the previous file as it was
+    bool ok = file.open(QIODevice::WriteOnly);
     const double scale = 4.0;  // output pixels per centimetre for PNG
-    const QSize size = (src.size() * scale).toSize();
-    if (suffix == "svg") {
+    QSize size = (src.size() * scale).toSize();
+    if (size.width() > 8000 || size.height() > 8000) size.scale(8000, 8000, Qt::KeepAspectRatio);
+    if (ok && suffix == "svg") {
         QSvgGenerator gen;
-        gen.setFileName(path);
-        gen.setSize(size);
-        gen.setViewBox(QRect(QPoint(0, 0), size));
+        gen.setOutputDevice(&file);
+        gen.setSize(src.size().toSize());
+        gen.setViewBox(QRectF(QPointF(0, 0), src.size()));
         gen.setTitle(QString::fromStdString(doc_->scenario().name));
         QPainter p(&gen);
         ok = p.isActive();
-        if (ok) scene_->render(&p, QRectF(QPointF(0, 0), size), src);
-    } else if (suffix == "pdf") {
-        QPdfWriter pdf(path);
+        if (ok) scene_->render(&p, QRectF(QPointF(0, 0), src.size()), src);
+    } else if (ok && suffix == "pdf") {
+        QPdfWriter pdf(&file);
         pdf.setPageSize(QPageSize(QPageSize::A4));
         pdf.setPageOrientation(src.width() > src.height() ? QPageLayout::Landscape : QPageLayout::Portrait);
         pdf.setTitle(QString::fromStdString(doc_->scenario().name));
         QPainter p(&pdf);
         ok = p.isActive();
         if (ok) scene_->render(&p, QRectF(), src);
-    } else {
+    } else if (ok) {
         QImage img(size, QImage::Format_ARGB32_Premultiplied);
         img.fill(Qt::white);
         QPainter p(&img);
         p.setRenderHint(QPainter::Antialiasing);
         scene_->render(&p, QRectF(QPointF(0, 0), size), src);
         p.end();
-        ok = img.save(path);
+        ok = img.save(&file, "PNG");
     }
+    for (const auto& [item, mode] : cached) item->setCacheMode(mode);
     for (QGraphicsItem* it : selected) it->setSelected(true);
-    if (!ok) error(tr("Export failed"), tr("%1: cannot write the file").arg(path));
+    // QSaveFile remembers a failed write (a full disk): commit() then keeps the old file.
+    if (ok) ok = file.commit();
+    else file.cancelWriting();
+    if (!ok)
+        error(tr("Export failed"),
+              tr("%1: cannot write the file: %2 (the previous file is unchanged)")
+                  .arg(path, file.errorString().isEmpty() ? tr("unknown error") : file.errorString()));
     else emit message(tr("Exported the canvas to %1").arg(path), 5000);
     return ok;
 }

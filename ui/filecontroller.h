@@ -8,6 +8,7 @@
 
 class QAction;
 class QMenu;
+class QRectF;
 class QWidget;
 
 namespace fd {
@@ -26,7 +27,7 @@ public:
     QAction* saveAsAction() const { return saveAs_; }
     QMenu* recentMenu() const { return recent_; }
     QMenu* examplesMenu() const { return examples_; }
-    QMenu* exportMenu() const { return export_; }
+    QAction* exportAction() const { return export_; }
 
     /// No dialogs (screenshots, tests): errors go to lastError() and stderr.
     void setQuiet(bool quiet) { quiet_ = quiet; }
@@ -37,8 +38,11 @@ public:
     bool saveTo(const QString& path);
     /// Asks to save unsaved changes; false means the user cancelled.
     bool maybeSave();
-    /// Writes the canvas to PNG, SVG or PDF (chosen by the suffix).
+    /// Writes the canvas to PNG, SVG or PDF (chosen by the suffix) through QSaveFile: the whole
+    /// scene (exportRect()), SVG and PDF as vectors. On error the previous file is kept.
     bool exportCanvas(const QString& path);
+    /// The scene area an export frames: design items and visible overlays (trails, desired path).
+    QRectF exportRect() const;
 
     /// Directories searched for examples/*.json: the install dir, then the source tree.
     static QStringList exampleDirectories();
@@ -62,7 +66,8 @@ private:
     canvas::FormationScene* scene_;
     QWidget* window_;
     QAction *new_, *open_, *save_, *saveAs_;
-    QMenu *recent_, *examples_, *export_;
+    QMenu *recent_, *examples_;
+    QAction* export_;
     bool quiet_ = false;
     QString lastError_;
 };

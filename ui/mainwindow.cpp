@@ -7,6 +7,8 @@
 #include "filecontroller.h"
 #include "icons.h"
 #include "panels/parameterpanel.h"
+#include "shortcutfilter.h"
+#include "shortcutsdialog.h"
 
 #include <QAction>
 #include <QActionGroup>
@@ -45,7 +47,12 @@ MainWindow::MainWindow(bool useSettings, QWidget* parent)
     connect(doc_, &Document::replaced, view_, &canvas::CanvasView::fitDesign);
     connect(files_, &FileController::message, statusBar(), &QStatusBar::showMessage);
     connect(view_, &canvas::CanvasView::statusMessage, statusBar(), &QStatusBar::showMessage);
+    connect(view_, &canvas::CanvasView::connectFromRequested, this, [this](int robot) {
+        setTool(2);
+        static_cast<canvas::ConnectTool*>(tools_[2])->startFrom(robot);
+    });
     updateTitle();
+    qApp->installEventFilter(new ShortcutFilter(this));  // window shortcuts also while a text field has focus
     resize(1280, 820);
     setTool(0);  // geometry and dock layout are restored when first shown (showEvent)
 }
@@ -58,7 +65,9 @@ void MainWindow::createActions() {
     undo_->setShortcut(QKeySequence::Undo);
     undo_->setIcon(style()->standardIcon(QStyle::SP_ArrowBack));
     redo_ = stack->createRedoAction(this, tr("&Redo"));
-    redo_->setShortcuts({QKeySequence(tr("Ctrl+Shift+Z")), QKeySequence::Redo});
+    // QKeySequence::Redo is Ctrl+Shift+Z on X11 (and Ctrl+Y on Windows): listing it next to an explicit
+    // Ctrl+Shift+Z bound that key twice, an ambiguous shortcut that does nothing.
+    redo_->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)});
     redo_->setIcon(style()->standardIcon(QStyle::SP_ArrowForward));
 
     delete_ = new QAction(makeIcon(IconId::Delete), tr("&Delete"), this);
@@ -127,7 +136,7 @@ void MainWindow::createMenus() {
     file->addSeparator();
     file->addAction(files_->saveAction());
     file->addAction(files_->saveAsAction());
-    file->addMenu(files_->exportMenu());
+    file->addAction(files_->exportAction());
     file->addSeparator();
     file->addAction(quit_);
 
@@ -151,7 +160,14 @@ void MainWindow::createMenus() {
     viewMenu_->addSeparator();
     docksMenu_ = viewMenu_->addMenu(tr("&Docks"));
 
-    menuBar()->addMenu(tr("&Help"))->addAction(about_);
+    QMenu* help = menuBar()->addMenu(tr("&Help"));
+    QAction* keys = help->addAction(tr("&Keyboard Shortcuts"), this, [this] {
+        auto* dialog = new ShortcutsDialog(this);  // built now: it lists the actions other modules added too
+        dialog->setAttribute(Qt::WA_DeleteOnClose);
+        dialog->show();
+    });
+    keys->setStatusTip(tr("List every key and gesture of the designer."));
+    help->addAction(about_);
 }
 
 void MainWindow::createToolBars() {
@@ -181,6 +197,8 @@ void MainWindow::createStatusBar() {
     cursorLabel_ = new QLabel(this);
     countLabel_ = new QLabel(this);
     zoomLabel_ = new QLabel(this);
+    // Room between the temporary hint on the left and the permanent labels.
+    for (QLabel* l : {countLabel_, cursorLabel_, zoomLabel_}) l->setContentsMargins(12, 0, 4, 0);
     cursorLabel_->setMinimumWidth(170);
     zoomLabel_->setMinimumWidth(80);
     cursorLabel_->setToolTip(tr("Cursor position in metres"));
@@ -207,6 +225,9 @@ void MainWindow::createStatusBar() {
 // their docks through addDock() (e.g. simulation and analysis views). ----
 void MainWindow::createDocks() {
     setDockOptions(AnimatedDocks | AllowTabbedDocks | AllowNestedDocks);
+    // The side docks take the full height (the plot docks fit between them), so the parameters need no scrolling.
+    setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
+    setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
     auto* paramDock = new QDockWidget(tr("Parameters"), this);
     paramDock->setObjectName("parametersDock");
     params_ = new ParameterPanel(doc_, paramDock);
@@ -225,7 +246,8 @@ void MainWindow::createDocks() {
     undoView->setToolTip(tr("Every edit of the document; click a row to go back to that state."));
     undoDock->setWidget(undoView);
     addDock(undoDock, Qt::RightDockWidgetArea);
-    resizeDocks({paramDock, undoDock}, {700, 150}, Qt::Vertical);
+    tabifyDockWidget(paramDock, undoDock);  // a tab behind the parameters: they get the whole column
+    paramDock->raise();
     resizeDocks({paramDock}, {340}, Qt::Horizontal);
 }
 

@@ -30,3 +30,6 @@ set_tests_properties(cli.limits PROPERTIES TIMEOUT 1800 LABELS bad-input)
 add_test(NAME cli.generate
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/generate.sh $<TARGET_FILE:formation-cli> ${out_dir}/generate)
 set_tests_properties(cli.generate PROPERTIES TIMEOUT 300)
+add_test(NAME cli.full_disk
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/full_disk.sh $<TARGET_FILE:formation-cli>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/good.json ${out_dir}/full_disk)

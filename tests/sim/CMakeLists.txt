@@ -21,3 +21,4 @@ endfunction()
 
 fd_sim_test(sim_model_test)
 fd_sim_test(sim_views_test)
+fd_sim_test(plots_test)

@@ -1,11 +1,14 @@
 #include "canvas/canvasview.h"
 
 #include "canvas/canvas.h"
+#include "canvas/canvasmenu.h"
 #include "canvas/formationscene.h"
 #include "canvas/robotitem.h"
 #include "canvas/tool.h"
 
+#include <QContextMenuEvent>
 #include <QKeyEvent>
+#include <QMenu>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QScrollBar>
@@ -57,7 +60,7 @@ void CanvasView::zoomBy(double factor) {
 }
 
 void CanvasView::fitDesign() {
-    QRectF r = scene_->designRect();
+    QRectF r = scene_->contentRect();  // the design and the simulated trajectories
     if (r.isEmpty()) r = QRectF(-100, -100, 200, 200);  // 2 m around the origin
     const double margin = std::max(r.width(), r.height()) * 0.12 + 20;
     fitInView(r.adjusted(-margin, -margin, margin, margin), Qt::KeepAspectRatio);
@@ -148,6 +151,13 @@ void CanvasView::keyPressEvent(QKeyEvent* e) {
         return;
     }
     QGraphicsView::keyPressEvent(e);
+}
+
+void CanvasView::contextMenuEvent(QContextMenuEvent* e) {
+    QMenu* menu = createCanvasMenu(this, e->pos());
+    menu->setAttribute(Qt::WA_DeleteOnClose);
+    menu->popup(e->globalPos());
+    e->accept();
 }
 
 double CanvasView::gridStepMetres() const {

@@ -42,6 +42,8 @@ signals:
     void statusMessage(const QString& text, int timeoutMs);
     void cursorMoved(QPointF modelPos);
     void zoomChanged(double pixelsPerMetre);
+    /// The context menu's "Connect from robot i": the next click on a robot adds i -> that robot.
+    void connectFromRequested(int robot);
 
 protected:
     void mousePressEvent(QMouseEvent* e) override;
@@ -49,6 +51,7 @@ protected:
     void mouseReleaseEvent(QMouseEvent* e) override;
     void wheelEvent(QWheelEvent* e) override;
     void keyPressEvent(QKeyEvent* e) override;
+    void contextMenuEvent(QContextMenuEvent* e) override;
     void drawBackground(QPainter* p, const QRectF& rect) override;
     void drawForeground(QPainter* p, const QRectF& rect) override;
 

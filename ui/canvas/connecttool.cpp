@@ -15,8 +15,23 @@ QString ConnectTool::hint() const {
               "Click an edge to select it; Delete removes it.");
 }
 
+void ConnectTool::startFrom(int from) {
+    cancel();
+    RobotItem* r = scene()->robotItem(from);
+    if (!r) return;
+    from_ = from;
+    clickMode_ = true;
+    line_ = new QGraphicsLineItem(QLineF(r->pos(), r->pos()));
+    line_->setPen(QPen(QColor(0x3c, 0xb3, 0x71), 0, Qt::DashLine));
+    line_->setZValue(ZToolFeedback);
+    scene()->addItem(line_);
+    view_->viewport()->setMouseTracking(true);
+    view_->message(tr("Edge from robot %1: click the robot that should observe it (Esc cancels).").arg(from + 1), 0);
+}
+
 bool ConnectTool::mousePress(QMouseEvent* e) {
     if (e->button() != Qt::LeftButton) return false;
+    if (clickMode_ && from_ >= 0) return true;  // the release over a robot ends the edge
     RobotItem* r = view_->robotAt(e->pos());
     if (!r) return false;  // edges stay selectable
     from_ = r->index();
@@ -34,7 +49,7 @@ bool ConnectTool::mouseMove(QMouseEvent* e) {
     const QPointF here = view_->mapToScene(e->pos());
     line_->setLine(QLineF(line_->line().p1(), here));
     RobotItem* r = view_->robotAt(e->pos());
-    setCandidate(r && r->index() != from_ ? r : nullptr);
+    setCandidate(r && r->index() != from_ && r->index() != 0 ? r : nullptr);  // the leader observes no one
     return true;
 }
 
@@ -67,6 +82,7 @@ void ConnectTool::cancel() {
     delete line_;
     line_ = nullptr;
     from_ = -1;
+    clickMode_ = false;
 }
 
 } // namespace fd::canvas

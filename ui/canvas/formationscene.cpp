@@ -136,4 +136,13 @@ QRectF FormationScene::designRect() const {
     return r;
 }
 
+QRectF FormationScene::contentRect() const {
+    QRectF r = designRect();
+    for (QGraphicsItem* it : items())
+        if (it->isVisible() && it->topLevelItem()->zValue() < ZToolFeedback && it->type() != RotateHandleType &&
+            !it->boundingRect().isEmpty())
+            r = r.united(it->sceneBoundingRect());
+    return r;
+}
+
 } // namespace fd::canvas

@@ -33,8 +33,10 @@ public:
     /// Removes the selected robots and edges (one undo step).
     void deleteSelection();
     void selectAllRobots();
-    /// Bounding rect of the design items (for fit-to-view and export).
+    /// Bounding rect of the design items.
     QRectF designRect() const;
+    /// The design and every visible overlay (trails, desired path, poses): for fit-to-view and export.
+    QRectF contentRect() const;
 
 public slots:
     void syncWithModel(fd::Document::Changes what = fd::Document::Everything);

@@ -3,6 +3,8 @@
 #include <QCursor>
 #include <QPainter>
 
+#include <cmath>
+
 namespace fd::canvas {
 
 namespace {
@@ -30,7 +32,10 @@ void TargetItem::setPlacement(QPointF ghostScene, QPointF robotScene, formation:
     setPos(ghostScene);
     robotLocal_ = robotScene - ghostScene;
     offset_ = offset;
+    covered_ = index_ != 0 && std::hypot(robotLocal_.x(), robotLocal_.y()) < kRobotRadius + 6;
+    setZValue(covered_ ? ZRobots + 1 : ZTargets);
     updateToolTip();
+    update();
 }
 
 void TargetItem::updateToolTip() {
@@ -47,12 +52,19 @@ void TargetItem::updateToolTip() {
 }
 
 QRectF TargetItem::boundingRect() const {
-    return QRectF(-14, -14, 28, 28).united(QRectF(robotLocal_, QSizeF(1, 1)).adjusted(-2, -2, 2, 2));
+    const double r = kRingRadius + 4;
+    return QRectF(-r, -r, 2 * r, 2 * r).united(QRectF(robotLocal_, QSizeF(1, 1)).adjusted(-2, -2, 2, 2));
 }
 
 QPainterPath TargetItem::shape() const {
     QPainterPath p;
-    if (index_ != 0) p.addEllipse(QPointF(0, 0), 11, 11);
+    if (index_ == 0) return p;
+    if (covered_) {  // the ring only: a click on the body still takes the robot
+        p.addEllipse(QPointF(0, 0), kRingRadius + 3, kRingRadius + 3);
+        p.addEllipse(QPointF(0, 0), kRingRadius - 3, kRingRadius - 3);
+        return p;
+    }
+    p.addEllipse(QPointF(0, 0), 11, 11);
     return p;
 }
 
@@ -62,6 +74,13 @@ void TargetItem::paint(QPainter* p, const QStyleOptionGraphicsItem*, QWidget*) {
         p->setPen(QPen(kGhost, 0, Qt::DashLine));
         p->drawLine(QPointF(-22, 0), QPointF(22, 0));
         p->drawLine(QPointF(0, -22), QPointF(0, 22));
+        return;
+    }
+    if (covered_) {
+        QPen pen(isSelected() ? QColor(0xff, 0x6a, 0x00) : kGhost, 1.6, Qt::DashLine);
+        p->setPen(pen);
+        p->setBrush(Qt::NoBrush);
+        p->drawEllipse(QPointF(0, 0), kRingRadius, kRingRadius);
         return;
     }
     const double len = std::hypot(robotLocal_.x(), robotLocal_.y());

@@ -90,10 +90,13 @@ public:
     bool mouseMove(QMouseEvent* e) override;
     bool mouseRelease(QMouseEvent* e) override;
     void cancel() override;
+    /// Starts an edge from robot `from` without a drag: the next click on a robot ends it.
+    void startFrom(int from);
 
 private:
     void setCandidate(RobotItem* r);
     int from_ = -1;
+    bool clickMode_ = false;  ///< started by startFrom(): the press is the end, not a new start
     QGraphicsLineItem* line_ = nullptr;
     RobotItem* candidate_ = nullptr;
 };

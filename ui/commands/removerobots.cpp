@@ -2,10 +2,26 @@
 
 #include "document.h"
 
+#include <QStringList>
+#include <algorithm>
+
 namespace fd {
 
+namespace {
+/// "Delete robot 3", "Delete robots 2, 4, 5", "Delete robots 1, 2, 3 … (12 robots)" (1-based, sorted).
+QString deleteText(QList<int> robots, int edges) {
+    if (robots.isEmpty()) return QObject::tr("Delete %n edge(s)", nullptr, edges);
+    std::sort(robots.begin(), robots.end());
+    QStringList names;
+    for (int k = 0; k < std::min<qsizetype>(robots.size(), 6); ++k) names << QString::number(robots[k] + 1);
+    QString list = names.join(", ");
+    if (robots.size() > 6) list += QObject::tr(" \u2026 (%1 robots)").arg(robots.size());
+    return robots.size() == 1 ? QObject::tr("Delete robot %1").arg(list) : QObject::tr("Delete robots %1").arg(list);
+}
+} // namespace
+
 RemoveRobots::RemoveRobots(Document* doc, const QList<int>& robots, const QList<int>& edges)
-    : Command(doc, robots.isEmpty() ? QObject::tr("Delete edges") : QObject::tr("Delete robots")) {
+    : Command(doc, deleteText(robots, static_cast<int>(edges.size()))) {
     const auto& s = doc->scenario();
     oldRobots_ = s.robots;
     oldFormation_ = s.formation;

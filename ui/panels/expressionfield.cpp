@@ -46,12 +46,12 @@ void ExpressionField::validate() {
     if (error_.isEmpty()) {
         edit_->setStyleSheet(QString());
         errorLabel_->hide();
-        emit previewChanged(text());
     } else {
         edit_->setStyleSheet("QLineEdit { border: 1px solid #d93025; background: #fdecea; }");
         errorLabel_->setText(tr("%1 \u2014 the scenario keeps \u201c%2\u201d.").arg(error_, documentValue_));
         errorLabel_->show();
     }
+    emit previewChanged(text());  // also when invalid: the preview drops the text it showed before
 }
 
 } // namespace fd

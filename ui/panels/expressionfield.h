@@ -26,7 +26,7 @@ public:
 signals:
     /// The user finished editing (Enter / focus out) with a valid, new text.
     void committed(const QString& text);
-    /// The text currently typed is valid (for a live preview).
+    /// The typed text was validated (valid or not, see isValid()): for a live preview.
     void previewChanged(const QString& text);
 
 private:

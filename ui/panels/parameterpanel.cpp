@@ -42,13 +42,22 @@ ParameterPanel::ParameterPanel(Document* doc, QWidget* parent) : QWidget(parent)
     vf->addRow(tr("d\u2081\u2082(t) ="), exprY_);
     plot_ = new QCustomPlot(vel);
     plot_->setMinimumHeight(130);
-    plot_->setToolTip(tr("Preview of d\u2081(t) for t = 0 \u2026 N\u22121 (blue: d\u2081\u2081, red: d\u2081\u2082)."));
+    plot_->setToolTip(tr("Preview of d\u2081(t) for t = 0 \u2026 N\u22121 (blue: d\u2081\u2081, red: d\u2081\u2082) as the "
+                         "scenario holds it; dashed: a valid text typed but not applied yet (Enter applies it)."));
     plot_->addGraph();
     plot_->addGraph();
     plot_->graph(0)->setPen(QPen(QColor(0x2f, 0x6f, 0xb5), 1.6));
     plot_->graph(0)->setName("d\u2081\u2081");
     plot_->graph(1)->setPen(QPen(QColor(0xd9, 0x48, 0x3b), 1.6));
     plot_->graph(1)->setName("d\u2081\u2082");
+    // Graphs 2, 3: a valid text typed but not applied yet (dashed); the solid curves are always the scenario's.
+    for (int k : {0, 1}) {
+        QPen pen = plot_->graph(k)->pen();
+        pen.setStyle(Qt::DashLine);
+        pen.setWidthF(1.2);
+        plot_->addGraph()->setPen(pen);
+        plot_->graph(2 + k)->setName(plot_->graph(k)->name() + tr(" (typed, not applied)"));
+    }
     plot_->xAxis->setLabel("t");
     QFont small = font();
     small.setPointSizeF(small.pointSizeF() * 0.85);
@@ -166,25 +175,38 @@ void ParameterPanel::syncWithModel(Document::Changes what) {
 }
 
 void ParameterPanel::updatePreview() {
-    // Shows what is typed when valid, else the document's (last valid) value.
+    // Solid: the expressions the scenario holds. Dashed: a valid text typed into a field but not applied
+    // (Enter applies it); an invalid text shows nothing but the scenario's curve.
     const auto& s = doc_->scenario();
-    formation::LeaderVelocity v = s.leaderVelocity;
-    if (exprX_->isValid()) v.x = exprX_->text().toStdString();
-    if (exprY_->isValid()) v.y = exprY_->text().toStdString();
     const int n = std::clamp(s.steps, 1, 20000);
-    QVector<double> t, a, b;
-    try {
-        const std::vector<formation::Vec2> d = formation::sampleLeaderVelocity(v, n);
-        for (int i = 0; i < n; ++i) {
-            t.push_back(i);
-            a.push_back(d[i].x);
-            b.push_back(d[i].y);
+    auto sample = [n](const formation::LeaderVelocity& v, QVector<double>* t, QVector<double>* a,
+                      QVector<double>* b) {
+        try {
+            const std::vector<formation::Vec2> d = formation::sampleLeaderVelocity(v, n);
+            for (int i = 0; i < n; ++i) {
+                t->push_back(i);
+                a->push_back(d[i].x);
+                b->push_back(d[i].y);
+            }
+        } catch (const std::exception&) {
+            t->clear(); a->clear(); b->clear();
         }
-    } catch (const std::exception&) {
-        t.clear(); a.clear(); b.clear();
-    }
+    };
+    QVector<double> t, a, b;
+    sample(s.leaderVelocity, &t, &a, &b);
     plot_->graph(0)->setData(t, a, true);
     plot_->graph(1)->setData(t, b, true);
+    for (int axis : {0, 1}) {
+        ExpressionField* f = expressionField(axis);
+        const std::string held = axis == 0 ? s.leaderVelocity.x : s.leaderVelocity.y;
+        QVector<double> tt, ta, tb;
+        if (f->isValid() && f->text().toStdString() != held) {
+            formation::LeaderVelocity typed = s.leaderVelocity;
+            (axis == 0 ? typed.x : typed.y) = f->text().toStdString();
+            sample(typed, &tt, &ta, &tb);
+        }
+        plot_->graph(2 + axis)->setData(tt, axis == 0 ? ta : tb, true);
+    }
     plot_->rescaleAxes();
     QCPRange r = plot_->yAxis->range();
     if (r.size() < 1e-6) r = QCPRange(r.center() - 0.01, r.center() + 0.01);

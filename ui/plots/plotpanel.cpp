@@ -20,31 +20,43 @@ PlotPanel::PlotPanel(SimulationModel* model, const QList<SimPlot::Kind>& kinds, 
     // One plot fills the panel; several share it as tabs.
     tabs_ = kinds.size() > 1 ? new QTabWidget(this) : nullptr;
     if (tabs_) layout->addWidget(tabs_, 1);
-    const QStringList tabNames = {tr("Inputs"), tr("Formation error"), tr("‖x − x*‖ and Theorem 1"),
-                                  tr("Min distance")};
     for (SimPlot::Kind k : kinds) {
         auto* p = new SimPlot(k, this);
-        p->setToolTip(tr("Wheel: zoom, drag: pan, click: go to t, double-click: full range"));
-        if (tabs_) tabs_->addTab(p, tabNames.value(static_cast<int>(k)));
+        p->setToolTip(tr("Wheel: zoom, drag: pan, click: go to t, double-click: full range, right click: "
+                         "log scale, export, copy data"));
+        if (tabs_) tabs_->addTab(p, plotDef(k).tab);
         else layout->addWidget(p, 1);
         plots_ << p;
         connect(p, &SimPlot::timeClicked, model_, &SimulationModel::setTime);
         connect(model_, &SimulationModel::timeChanged, p, &SimPlot::setTime);
-        if (k == SimPlot::Kind::Inputs) {
+        connect(p, &SimPlot::logScaleChanged, this, [this] { syncLogButton(); });
+        if (plotDef(k).perRobot && !robot_) {
             robot_ = new QSpinBox(this);
             robot_->setPrefix(tr("robot "));
             robot_->setRange(1, 1);
             robot_->setToolTip(tr("Robot i whose inputs u_i1, u_i2, u_i3 of eq. (8) are plotted"));
             bar->addWidget(new QLabel(tr("Inputs of"), this));
             bar->addWidget(robot_);
-            connect(robot_, &QSpinBox::valueChanged, p, [p](int v) { p->setRobot(v - 1); });
+            connect(robot_, &QSpinBox::valueChanged, this, [this](int v) {
+                for (SimPlot* q : plots_)
+                    if (plotDef(q->kind()).perRobot) q->setRobot(v - 1);
+            });
         }
     }
-    if (plot(SimPlot::Kind::Inputs)) setRobot(1);  // robot 2, as in Fig. 8
+    if (robot_) setRobot(1);  // robot 2, as in Fig. 8
     bar->addStretch(1);
+    log_ = new QToolButton(this);
+    log_->setText(tr("Log"));
+    log_->setCheckable(true);
+    log_->setToolTip(tr("Logarithmic y axis for the plot shown (also in its context menu)"));
+    bar->addWidget(log_);
+    connect(log_, &QToolButton::toggled, this, [this](bool on) {
+        if (SimPlot* p = currentPlot()) p->setLogScale(on);
+    });
+    if (tabs_) connect(tabs_, &QTabWidget::currentChanged, this, [this] { syncLogButton(); });
     auto* exportButton = new QToolButton(this);
     exportButton->setText(tr("Export…"));
-    exportButton->setToolTip(tr("Save the plot as PNG or PDF"));
+    exportButton->setToolTip(tr("Save the plot as PNG, SVG or PDF"));
     bar->addWidget(exportButton);
     connect(exportButton, &QToolButton::clicked, this, &PlotPanel::exportPlot);
     connect(model_, &SimulationModel::resultChanged, this, &PlotPanel::onResult);
@@ -62,7 +74,18 @@ void PlotPanel::setRobot(int robot) {
         robot_->setMaximum(std::max(robot_->maximum(), robot + 1));
         robot_->setValue(robot + 1);
     }
-    if (SimPlot* p = plot(SimPlot::Kind::Inputs)) p->setRobot(robot);
+    for (SimPlot* p : plots_)
+        if (plotDef(p->kind()).perRobot) p->setRobot(robot);
+}
+
+SimPlot* PlotPanel::currentPlot() const {
+    return tabs_ ? qobject_cast<SimPlot*>(tabs_->currentWidget()) : plots_.value(0);
+}
+
+void PlotPanel::syncLogButton() {
+    const SimPlot* p = currentPlot();
+    const QSignalBlocker block(log_);
+    log_->setChecked(p && p->logScale());
 }
 
 void PlotPanel::onResult(const SimResultPtr& result) {
@@ -70,10 +93,11 @@ void PlotPanel::onResult(const SimResultPtr& result) {
         const int n = result ? std::max(1, result->scenario.robotCount()) : 1;
         QSignalBlocker block(robot_);
         robot_->setMaximum(n);
-        if (SimPlot* p = plot(SimPlot::Kind::Inputs)) {
-            robot_->setValue(std::min(p->robot() + 1, n));
-            p->setRobot(robot_->value() - 1);
-        }
+        for (SimPlot* p : plots_)
+            if (plotDef(p->kind()).perRobot) {
+                robot_->setValue(std::min(p->robot() + 1, n));
+                p->setRobot(robot_->value() - 1);
+            }
     }
     for (SimPlot* p : plots_) {
         p->setResult(result);
@@ -82,12 +106,13 @@ void PlotPanel::onResult(const SimResultPtr& result) {
 }
 
 void PlotPanel::exportPlot() {
-    SimPlot* p = tabs_ ? qobject_cast<SimPlot*>(tabs_->currentWidget()) : plots_.value(0);
+    SimPlot* p = currentPlot();
     if (!p) return;
     const QString file = QFileDialog::getSaveFileName(this, tr("Export plot"), QStringLiteral("plot.png"),
-                                                      tr("PNG image (*.png);;PDF document (*.pdf)"));
+                                                      tr("PNG image (*.png);;SVG drawing (*.svg);;PDF (*.pdf)"));
     if (file.isEmpty()) return;
-    if (!p->exportTo(file)) QMessageBox::warning(this, tr("Export plot"), tr("Could not write %1").arg(file));
+    QString error;
+    if (!p->exportTo(file, &error)) QMessageBox::warning(this, tr("Export plot"), error);
 }
 
 } // namespace fd

@@ -1,6 +1,6 @@
 #pragma once
-// A dock body with one SimPlot or several as tabs, a robot
-// selector for the inputs plot and PNG/PDF export. Mirrors a SimulationModel:
+// A dock body with one SimPlot or several as tabs, a robot selector for the
+// plots of one robot, a log-scale toggle and PNG/SVG/PDF export of the plot shown. Mirrors a SimulationModel:
 // result -> data, time -> cursor; a click in a plot sets the model's t.
 
 #include "plots/simplot.h"
@@ -10,6 +10,7 @@
 
 class QTabWidget;
 class QSpinBox;
+class QToolButton;
 
 namespace fd {
 
@@ -22,6 +23,9 @@ public:
     const QList<SimPlot*>& plots() const { return plots_; }
     /// Robot (0-based) of the inputs plot.
     void setRobot(int robot);
+    /// The plot shown (the current tab).
+    SimPlot* currentPlot() const;
+    QToolButton* logButton() const { return log_; }
 
 public slots:
     /// Asks for a file and exports the chosen plot (PNG or PDF).
@@ -29,11 +33,13 @@ public slots:
 
 private:
     void onResult(const SimResultPtr& result);
+    void syncLogButton();
 
     SimulationModel* model_;
     QList<SimPlot*> plots_;
     QSpinBox* robot_ = nullptr;
     QTabWidget* tabs_ = nullptr;
+    QToolButton* log_ = nullptr;
 };
 
 } // namespace fd

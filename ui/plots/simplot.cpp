@@ -1,70 +1,56 @@
 #include "plots/simplot.h"
 
 #include "plots/historyseries.h"
-#include "sim/checks.h"
 
+#include <QClipboard>
+#include <QContextMenuEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QGuiApplication>
+#include <QMenu>
+#include <QMessageBox>
+#include <QPdfWriter>
+#include <QSaveFile>
+#include <QSvgGenerator>
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 namespace fd {
 
-namespace {
-
-QString sub(int n) {
-    static const QString digits = QStringLiteral("₀₁₂₃₄₅₆₇₈₉");
-    QString s;
-    for (QChar c : QString::number(n)) s += digits[c.digitValue()];
-    return s;
-}
-
-QColor paletteColor(int k) {
-    static const QColor c[] = {QColor(31, 119, 180), QColor(255, 127, 14), QColor(44, 160, 44), QColor(148, 103, 189),
-                               QColor(140, 86, 75),  QColor(227, 119, 194), QColor(127, 127, 127), QColor(188, 189, 34),
-                               QColor(23, 190, 207)};
-    return c[k % 9];
-}
-
-double maxOf(const QVector<double>& v) { return v.isEmpty() ? 0.0 : *std::max_element(v.begin(), v.end()); }
-double minOf(const QVector<double>& v) { return v.isEmpty() ? 0.0 : *std::min_element(v.begin(), v.end()); }
-
-} // namespace
-
-QString SimPlot::title(Kind kind) {
-    switch (kind) {
-    case Kind::Inputs: return tr("Inputs u_i(t) of robot i (Fig. 8)");
-    case Kind::FormationError: return tr("Formation error with the Lemma 1 bound");
-    case Kind::TwinDeviation: return tr("Quantization effect ‖x(t) − x*(t)‖∞ with the Theorem 1 bound");
-    case Kind::MinDistance: return tr("Minimum inter-robot distance");
-    }
-    return {};
-}
+QString SimPlot::title(Kind kind) { return plotDef(kind).title; }
 
 SimPlot::SimPlot(Kind kind, QWidget* parent) : QCustomPlot(parent), kind_(kind) {
+    const PlotDef& def = plotDef(kind);
     setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
     setNoAntialiasingOnDrag(true);
     setAutoAddPlottableToLegend(false);
     plotLayout()->clear();
-    heading_ = new QCPTextElement(this, title(kind), QFont(font().family(), font().pointSize(), QFont::Bold));
+    heading_ = new QCPTextElement(this, def.title, QFont(font().family(), font().pointSize(), QFont::Bold));
     plotLayout()->addElement(0, 0, heading_);
     auto* group = new QCPMarginGroup(this);
-    const int rows = kind == Kind::Inputs ? 3 : 1;
-    for (int r = 0; r < rows; ++r) {
+    for (int r = 0; r < def.rows; ++r) {
         auto* rect = new QCPAxisRect(this);
         plotLayout()->addElement(r + 1, 0, rect);
         rect->setMarginGroup(QCP::msLeft | QCP::msRight, group);
         rect->setRangeDrag(Qt::Horizontal | Qt::Vertical);
         rect->setRangeZoom(Qt::Horizontal | Qt::Vertical);
-        auto* legend = new QCPLegend;
-        rect->insetLayout()->addElement(legend, Qt::AlignTop | Qt::AlignRight);
-        legend->setLayer(QStringLiteral("legend"));
+        if (def.rows > 1) rect->axis(QCPAxis::atLeft)->ticker()->setTickCount(3);
+        rect->axis(QCPAxis::atBottom)->setLabel(r == def.rows - 1 ? tr("t (steps)") : QString());
+        rects_ << rect;
+    }
+    if (def.legend) {  // below the axes, wrapped in columns: never over the data
+        legend_ = new QCPLegend;
+        plotLayout()->addElement(def.rows + 1, 0, legend_);
+        plotLayout()->setRowStretchFactor(def.rows + 1, 0.001);
+        legend_->setLayer(QStringLiteral("legend"));
+        legend_->setFillOrder(QCPLayoutGrid::foColumnsFirst);
+        legend_->setWrap(3);
+        legend_->setBorderPen(Qt::NoPen);
+        legend_->setMargins(QMargins(4, 0, 4, 2));
         QFont f = font();
         f.setPointSizeF(f.pointSizeF() * 0.85);
-        legend->setFont(f);
-        legend->setBrush(QColor(255, 255, 255, 210));
-        legend->setVisible(kind != Kind::Inputs);  // the axis labels name the three inputs
-        if (kind == Kind::Inputs) rect->axis(QCPAxis::atLeft)->ticker()->setTickCount(3);
-        rect->axis(QCPAxis::atBottom)->setLabel(r == rows - 1 ? tr("t (steps)") : QString());
-        rects_ << rect;
+        legend_->setFont(f);
     }
     // One time axis for the stacked plots.
     for (QCPAxisRect* a : rects_)
@@ -72,7 +58,7 @@ SimPlot::SimPlot(Kind kind, QWidget* parent) : QCustomPlot(parent), kind_(kind) 
             if (a != b)
                 connect(a->axis(QCPAxis::atBottom), qOverload<const QCPRange&>(&QCPAxis::rangeChanged),
                         b->axis(QCPAxis::atBottom), qOverload<const QCPRange&>(&QCPAxis::setRange));
-    setMinimumHeight(kind == Kind::Inputs ? 260 : 150);
+    setMinimumHeight(def.rows > 1 ? 260 : 150);
     // The time cursors have a layer of their own with its own paint buffer:
     // a new t redraws that layer only, not the (possibly long) graphs.
     addLayer(QStringLiteral("cursor"), layer(QStringLiteral("main")), limAbove);
@@ -85,11 +71,6 @@ QCPGraph* SimPlot::graphNamed(const QString& name) const {
     for (int k = 0; k < graphCount(); ++k)
         if (graph(k)->objectName() == name) return graph(k);
     return nullptr;
-}
-
-bool SimPlot::exportTo(const QString& fileName) {
-    if (fileName.endsWith(QStringLiteral(".pdf"), Qt::CaseInsensitive)) return savePdf(fileName);
-    return savePng(fileName, 0, 0, 2.0);
 }
 
 void SimPlot::setResult(const SimResultPtr& result) {
@@ -118,20 +99,19 @@ void SimPlot::showEvent(QShowEvent* e) {
     if (fullReplotDue_) replot(rpQueuedReplot);
 }
 
-QCPGraph* SimPlot::addLine(QCPAxisRect* rect, const QString& name, const QVector<double>& t,
-                           const QVector<double>& v, const QPen& pen) {
+void SimPlot::addCurve(const Curve& c) {
+    QCPAxisRect* rect = rects_.value(std::clamp(c.row, 0, static_cast<int>(rects_.size()) - 1));
     QCPGraph* g = addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
-    g->setObjectName(name);
-    g->setName(name);
-    g->setData(t.mid(0, v.size()), v, true);
-    g->setPen(pen);
-    g->addToLegend(qobject_cast<QCPLegend*>(rect->insetLayout()->elementAt(0)));
-    return g;
-}
-
-QCPGraph* SimPlot::addLevel(QCPAxisRect* rect, const QString& name, double level, const QPen& pen) {
-    const double n = result_ ? std::max(1, result_->steps()) : 1;
-    return addLine(rect, name, {0.0, n}, {level, level}, pen);
+    g->setObjectName(c.id);
+    g->setName(c.name);
+    g->setData(c.t, c.v, true);
+    g->setPen(c.pen);
+    if (c.style == Curve::Style::Step) g->setLineStyle(QCPGraph::lsStepLeft);
+    if (c.style == Curve::Style::Points) {
+        g->setLineStyle(QCPGraph::lsNone);
+        g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCross, c.pen.color(), 7));
+    }
+    if (legend_ && !c.name.isEmpty()) g->addToLegend(legend_);
 }
 
 void SimPlot::addCursor(QCPAxisRect* rect) {
@@ -147,133 +127,186 @@ void SimPlot::addCursor(QCPAxisRect* rect) {
 }
 
 void SimPlot::rebuild() {
-    // The legends are ours (not QCustomPlot::legend): clearGraphs() would
-    // leave their items pointing at the deleted graphs.
-    for (QCPAxisRect* rect : rects_)
-        if (auto* legend = qobject_cast<QCPLegend*>(rect->insetLayout()->elementAt(0))) legend->clearItems();
+    // The legend is ours (not QCustomPlot::legend): clearGraphs() would leave
+    // its items pointing at the deleted graphs.
+    if (legend_) legend_->clearItems();
     clearGraphs();
     clearItems();
     cursors_.clear();
     static const SimResult kNone;
     const SimResult& src = result_ ? *result_ : kNone;
     const HistorySeries hs(src);
-    const QVector<double> t = result_ ? hs.times() : QVector<double>{};
-    const double n = std::max(1, hs.steps());
-    const formation::Report* rep = result_ && result_->hasReport ? &result_->report : nullptr;
-    auto rect0 = rects_.front();
-    auto yAxis0 = rect0->axis(QCPAxis::atLeft);
+    content_ = plotDef(kind_).build(src, hs, robot_);
     // Long runs: lines as segments without join geometry (a third of the
     // replot time at N = 1000, where the step plots are dense anyway).
     setPlottingHint(QCP::phFastPolylines, hs.steps() > 300);
-
-    switch (kind_) {
-    case Kind::Inputs: {
-        const int i = robot_ + 1;
-        heading_->setText(tr("Inputs of robot %1: u_i1, u_i2, u_i3 of eq. (8) (Fig. 8)").arg(i));
-        const QString units[3] = {tr("(m)"), tr("(rad)"), tr("")};
-        const double lo[3] = {0, -0.1, -0.15}, hi[3] = {0, 0.9, 1.15};
-        for (int c = 0; c < 3; ++c) {
-            const QVector<double> u = result_ ? hs.input(robot_, c) : QVector<double>{};
-            const QString name = QStringLiteral("u%1%2").arg(sub(i), sub(c + 1));
-            QCPGraph* g = addLine(rects_[c], name, t, u, QPen(paletteColor(c), 1.6));
-            g->setObjectName(QStringLiteral("u_%1%2").arg(i).arg(c + 1));
-            g->setLineStyle(QCPGraph::lsStepLeft);
-            rects_[c]->axis(QCPAxis::atLeft)->setLabel(name + QStringLiteral(" ") + units[c]);
-            if (c == 0) {
-                const double a = std::min(0.0, minOf(u)), b = std::max(0.01, maxOf(u));
-                rects_[c]->axis(QCPAxis::atLeft)->setRange(a - 0.1 * (b - a), b + 0.1 * (b - a));
-            } else {
-                rects_[c]->axis(QCPAxis::atLeft)->setRange(lo[c], hi[c]);
-            }
-        }
-        break;
+    heading_->setText(content_.heading);
+    for (const Curve& c : content_.curves) addCurve(c);
+    for (int r = 0; r < rects_.size(); ++r) rects_[r]->axis(QCPAxis::atLeft)->setLabel(content_.yLabels.value(r));
+    if (!content_.note.isEmpty()) {
+        auto* note = new QCPItemText(this);
+        note->setClipAxisRect(rects_.front());
+        note->position->setType(QCPItemPosition::ptAxisRectRatio);
+        note->position->setAxisRect(rects_.front());
+        note->position->setCoords(0.02, 0.05);
+        note->setPositionAlignment(Qt::AlignLeft | Qt::AlignTop);
+        note->setText(content_.note);
+        note->setColor(QColor(200, 0, 0));
     }
-    case Kind::FormationError: {
-        const int followers = result_ ? static_cast<int>(result_->series.formationError.size()) : 0;
-        double top = 0.01;
-        for (int k = 0; k < followers; ++k) {
-            const QVector<double> e = hs.formationError(k + 2);
-            addLine(rect0, QStringLiteral("robot %1").arg(k + 2), t, e, QPen(paletteColor(k), 1.3))
-                ->setObjectName(QStringLiteral("e_%1").arg(k + 2));
-            top = std::max(top, maxOf(e));
-        }
-        if (result_ && hs.robotCount() - 1 > followers) {
-            const QVector<double> e = hs.formationError(0);
-            addLine(rect0, tr("max over all followers"), t, e, QPen(Qt::black, 1.3))->setObjectName("e_max");
-            top = std::max(top, maxOf(e));
-        }
-        if (rep && rep->lemma1Bound && result_->complete) {
-            addLevel(rect0, tr("Lemma 1 bound (13) = %1").arg(formatNumber(*rep->lemma1Bound)), *rep->lemma1Bound,
-                     QPen(QColor(200, 0, 0), 1.5, Qt::DashLine))->setObjectName("lemma1");
-            top = std::max(top, *rep->lemma1Bound);
-        }
-        yAxis0->setLabel(tr("‖x_i − x_1 − r_i1‖∞ (m)"));
-        yAxis0->setRange(0, top * 1.1);
-        break;
-    }
-    case Kind::TwinDeviation: {
-        const QVector<double> d = hs.twinDeviation();
-        addLine(rect0, tr("‖x − x*‖∞"), t, d, QPen(QColor(31, 119, 180), 1.6))->setObjectName("deviation");
-        double top = std::max(0.01, maxOf(d));
-        if (rep) {
-            addLevel(rect0, tr("ē (Lemma 2) = %1").arg(formatNumber(rep->quantizationErrorBound)),
-                     rep->quantizationErrorBound, QPen(QColor(255, 127, 14), 1.4, Qt::DotLine))->setObjectName("ebar");
-            top = std::max(top, rep->quantizationErrorBound);
-            if (rep->theorem1Bound) {
-                addLevel(rect0, tr("Theorem 1 bound (21) = %1").arg(formatNumber(*rep->theorem1Bound)),
-                         *rep->theorem1Bound, QPen(QColor(200, 0, 0), 1.8, Qt::DashLine))->setObjectName("theorem1");
-                top = std::max(top, *rep->theorem1Bound);
-            } else {
-                auto* note = new QCPItemText(this);
-                note->setClipAxisRect(rect0);
-                note->position->setType(QCPItemPosition::ptAxisRectRatio);
-                note->position->setAxisRect(rect0);
-                note->position->setCoords(0.02, 0.05);
-                note->setPositionAlignment(Qt::AlignLeft | Qt::AlignTop);
-                note->setText(result_->complete ? tr("Theorem 1 bound not finite (see Checks)")
-                                                : tr("Theorem 1 bound: being computed…"));
-                note->setColor(QColor(200, 0, 0));
-            }
-        }
-        yAxis0->setLabel(tr("‖x(t) − x*(t)‖∞ (m)"));
-        yAxis0->setRange(0, top * 1.1);
-        break;
-    }
-    case Kind::MinDistance: {
-        const QVector<double> d = hs.minDistance();
-        addLine(rect0, tr("min ‖x_i − x_j‖₂"), t, d, QPen(QColor(31, 119, 180), 1.6))->setObjectName("mindist");
-        double top = std::max(0.01, maxOf(d));
-        if (result_) {
-            const double r = result_->scenario.avoidance.radius;
-            addLevel(rect0, tr("radius r = %1 m").arg(formatNumber(r)), r,
-                     QPen(QColor(44, 160, 44), 1.4, Qt::DashLine))->setObjectName("radius");
-            addLevel(rect0, tr("body width %1 m").arg(formatNumber(kRobotBodyWidth)), kRobotBodyWidth,
-                     QPen(QColor(200, 0, 0), 1.4, Qt::DotLine))->setObjectName("width");
-            top = std::max(top, r);
-            QVector<double> ct, cd;
-            for (int k : result_->series.collisionTimes) { ct << k; cd << d.value(k); }
-            if (!ct.isEmpty()) {
-                QCPGraph* g = addLine(rect0, tr("collision"), ct, cd, QPen(Qt::red));
-                g->setLineStyle(QCPGraph::lsNone);
-                g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCross, Qt::red, 7));
-                g->setObjectName("collisions");
-            }
-        }
-        yAxis0->setLabel(tr("distance (m)"));
-        yAxis0->setRange(0, top * 1.1);
-        break;
-    }
-    }
+    const double n = std::max(1, hs.steps());
     for (QCPAxisRect* rect : rects_) {
         rect->axis(QCPAxis::atBottom)->setRange(0, n);
         addCursor(rect);
     }
+    applyYRanges();
     // Hidden plots (other tabs) replot when shown, not for every result.
     fullReplotDue_ = true;
     if (isVisible()) replot(rpQueuedReplot);
 }
 
-void SimPlot::resetRange() { rebuild(); }
+void SimPlot::applyYRanges() {
+    for (int r = 0; r < rects_.size(); ++r) {
+        QCPAxis* y = rects_[r]->axis(QCPAxis::atLeft);
+        if (!log_) {
+            y->setScaleType(QCPAxis::stLinear);
+            y->setTicker(QSharedPointer<QCPAxisTicker>(new QCPAxisTicker));
+            if (rects_.size() > 1) y->ticker()->setTickCount(3);
+            const auto range = content_.yRanges.value(r, qMakePair(0.0, 1.0));
+            y->setRange(range.first, range.second);
+            continue;
+        }
+        // Log scale: from the smallest positive value to the largest (bounds included), in decades.
+        double lo = INFINITY, hi = 0;
+        for (const Curve& c : content_.curves)
+            if (c.row == r)
+                for (double v : c.v)
+                    if (v > 0 && std::isfinite(v)) {
+                        lo = std::min(lo, v);
+                        hi = std::max(hi, v);
+                    }
+        if (!(hi > 0)) lo = 1e-3, hi = 1;
+        y->setScaleType(QCPAxis::stLogarithmic);
+        y->setTicker(QSharedPointer<QCPAxisTickerLog>(new QCPAxisTickerLog));
+        y->setRange(std::pow(10.0, std::floor(std::log10(lo))), std::pow(10.0, std::ceil(std::log10(hi * 1.01))));
+    }
+}
+
+void SimPlot::setLogScale(bool on) {
+    if (on == log_) return;
+    log_ = on;
+    applyYRanges();
+    replot(rpQueuedReplot);
+    emit logScaleChanged(on);
+}
+
+void SimPlot::resetRange() {
+    const double n = std::max(1, result_ ? result_->steps() : 1);
+    for (QCPAxisRect* rect : rects_) rect->axis(QCPAxis::atBottom)->setRange(0, n);
+    applyYRanges();
+    replot(rpQueuedReplot);
+}
+
+QString SimPlot::csvText() const {
+    // Curves on the time grid 0..N become columns; a bound is a constant column; markers are left out.
+    QVector<const Curve*> cols;
+    int rows = 0;
+    for (const Curve& c : content_.curves) {
+        if (c.style == Curve::Style::Points || c.v.isEmpty()) continue;
+        cols << &c;
+        if (c.style != Curve::Style::Level) rows = std::max(rows, static_cast<int>(c.v.size()));
+    }
+    auto quote = [](QString s) {
+        if (!s.contains(QLatin1Char(',')) && !s.contains(QLatin1Char('"'))) return s;
+        return QStringLiteral("\"") + s.replace(QStringLiteral("\""), QStringLiteral("\"\"")) + QStringLiteral("\"");
+    };
+    QStringList header{QStringLiteral("t")};
+    for (const Curve* c : cols) header << quote(c->name.isEmpty() ? c->id : c->name);
+    QString out = header.join(',') + '\n';
+    for (int k = 0; k < rows; ++k) {
+        QStringList line{QString::number(k)};
+        for (const Curve* c : cols) {
+            const bool constant = c->style == Curve::Style::Level;
+            line << (constant || k < c->v.size() ? QString::number(c->v[constant ? 0 : k], 'g', 17) : QString());
+        }
+        out += line.join(',') + '\n';
+    }
+    return out;
+}
+
+bool SimPlot::exportTo(const QString& fileName, QString* error) {
+    const QString suffix = QFileInfo(fileName).suffix().toLower();
+    const int w = width() > 50 ? width() : 800, h = height() > 50 ? height() : 500;
+    QSaveFile file(fileName);  // atomic: a failed export keeps the previous file
+    bool ok = file.open(QIODevice::WriteOnly);
+    if (ok && (suffix == "svg" || suffix == "pdf")) {
+        std::unique_ptr<QPaintDevice> device;
+        if (suffix == "svg") {
+            auto* gen = new QSvgGenerator;
+            gen->setOutputDevice(&file);
+            gen->setSize(QSize(w, h));
+            gen->setViewBox(QRect(0, 0, w, h));
+            gen->setTitle(content_.heading);
+            device.reset(gen);
+        } else {
+            auto* pdf = new QPdfWriter(&file);
+            pdf->setResolution(72);  // one device pixel = one point: the page is the plot's size
+            pdf->setPageSize(QPageSize(QSizeF(w, h), QPageSize::Point));
+            pdf->setPageMargins(QMarginsF());
+            pdf->setTitle(content_.heading);
+            device.reset(pdf);
+        }
+        QCPPainter painter(device.get());
+        ok = painter.isActive();
+        if (ok) {
+            painter.setMode(QCPPainter::pmVectorized);
+            painter.setMode(QCPPainter::pmNoCaching);
+            toPainter(&painter, w, h);
+            painter.end();
+        }
+    } else if (ok) {
+        ok = toPixmap(w, h, 2.0).toImage().save(&file, "PNG");
+    }
+    if (ok) ok = file.commit();
+    else file.cancelWriting();
+    if (!ok && error)
+        *error = tr("%1: cannot write the plot: %2 (the previous file is unchanged)")
+                     .arg(fileName, file.errorString().isEmpty() ? tr("unknown error") : file.errorString());
+    return ok;
+}
+
+void SimPlot::exportDialog(const QString& suffix) {
+    const QString filter = suffix == "svg" ? tr("SVG drawing (*.svg)") : suffix == "pdf" ? tr("PDF (*.pdf)")
+                                                                                          : tr("PNG image (*.png)");
+    QString file = QFileDialog::getSaveFileName(this, tr("Export plot"), QStringLiteral("plot.") + suffix, filter);
+    if (file.isEmpty()) return;
+    if (QFileInfo(file).suffix().isEmpty()) file += '.' + suffix;
+    QString error;
+    if (!exportTo(file, &error)) QMessageBox::warning(this, tr("Export plot"), error);
+}
+
+QMenu* SimPlot::createContextMenu() {
+    auto* menu = new QMenu(this);
+    QAction* log = menu->addAction(tr("&Log scale"));
+    log->setCheckable(true);
+    log->setChecked(log_);
+    log->setToolTip(tr("Logarithmic y axis: small measured values next to large bounds"));
+    connect(log, &QAction::toggled, this, &SimPlot::setLogScale);
+    menu->addAction(tr("&Reset view"), this, &SimPlot::resetRange);
+    menu->addSeparator();
+    menu->addAction(tr("Export as &PNG\u2026"), this, [this] { exportDialog("png"); });
+    menu->addAction(tr("Export as &SVG\u2026"), this, [this] { exportDialog("svg"); });
+    menu->addAction(tr("Export as P&DF\u2026"), this, [this] { exportDialog("pdf"); });
+    menu->addSeparator();
+    menu->addAction(tr("&Copy data as CSV"), this, [this] { QGuiApplication::clipboard()->setText(csvText()); });
+    return menu;
+}
+
+void SimPlot::contextMenuEvent(QContextMenuEvent* e) {
+    QMenu* menu = createContextMenu();
+    menu->setAttribute(Qt::WA_DeleteOnClose);
+    menu->popup(e->globalPos());
+    e->accept();
+}
 
 void SimPlot::mousePressEvent(QMouseEvent* e) {
     pressPos_ = e->pos();

@@ -1,62 +1,82 @@
 #pragma once
-// One QCustomPlot view of a simulation result: the inputs of a robot (Fig. 8
-// style, three stacked step plots), the formation errors with the Lemma 1
-// bound, ||x - x*|| with the Theorem 1 bound and e-bar, or the minimum
-// inter-robot distance with the radius r. A vertical cursor marks the current
-// t; a click (without dragging) asks for a new t; wheel/drag zoom and pan,
-// double-click restores the full range.
+// One QCustomPlot view of a simulation result, described by a PlotDef
+// (plots/plotcontent.h): the inputs of a robot (Fig. 8 style, three stacked
+// step plots), the formation errors with the Lemma 1 bound, ||x - x*|| with
+// the Theorem 1 bound and e-bar, or the minimum inter-robot distance. The
+// curves are added generically. A vertical cursor marks the current t; a click
+// (without dragging) asks for a new t; wheel/drag zoom and pan, double-click
+// restores the full range. The legend sits below the axes (it never covers
+// data). The context menu offers a log scale, reset view, export (PNG, SVG,
+// PDF, written atomically) and the data as CSV on the clipboard.
 
+#include "plots/plotcontent.h"
 #include "sim/simresult.h"
 
 #include <qcustomplot.h>
+
+class QMenu;
 
 namespace fd {
 
 class SimPlot : public QCustomPlot {
     Q_OBJECT
 public:
-    enum class Kind { Inputs, FormationError, TwinDeviation, MinDistance };
+    using Kind = PlotKind;
     explicit SimPlot(Kind kind, QWidget* parent = nullptr);
 
     Kind kind() const { return kind_; }
     static QString title(Kind kind);
     /// Robot (0-based) whose inputs the Inputs plot shows.
     int robot() const { return robot_; }
-    /// The graph with this name (e.g. "u_21", "||x − x*||∞"), or null.
+    /// The graph with this name (e.g. "u_21", "theorem1"), or null.
     QCPGraph* graphNamed(const QString& name) const;
-    /// Saves PNG or PDF by the file name's suffix.
-    bool exportTo(const QString& fileName);
+    /// The legend below the axes (null for the Inputs plot).
+    QCPLegend* plotLegend() const { return legend_; }
+    QCPAxisRect* axisRectAt(int row) const { return rects_.value(row); }
+    /// Saves PNG, SVG (vector) or PDF (vector) by the suffix, through QSaveFile.
+    bool exportTo(const QString& fileName, QString* error = nullptr);
+    bool logScale() const { return log_; }
+    /// The plotted series as CSV: t, then one column per curve on the time grid.
+    QString csvText() const;
+    /// The context menu (the caller owns it).
+    QMenu* createContextMenu();
 
 public slots:
     void setResult(const fd::SimResultPtr& result);
     void setTime(int t);
     void setRobot(int robot);
     void resetRange();
+    void setLogScale(bool on);
 
 signals:
     void timeClicked(int t);
+    void logScaleChanged(bool on);
 
 protected:
     void mousePressEvent(QMouseEvent* e) override;
     void mouseReleaseEvent(QMouseEvent* e) override;
     void mouseDoubleClickEvent(QMouseEvent* e) override;
+    void contextMenuEvent(QContextMenuEvent* e) override;
     void showEvent(QShowEvent* e) override;
 
 private:
     void rebuild();
-    QCPGraph* addLine(QCPAxisRect* rect, const QString& name, const QVector<double>& t,
-                      const QVector<double>& v, const QPen& pen);
-    QCPGraph* addLevel(QCPAxisRect* rect, const QString& name, double level, const QPen& pen);
+    void applyYRanges();
+    void addCurve(const Curve& c);
     void addCursor(QCPAxisRect* rect);
+    void exportDialog(const QString& suffix);
 
     Kind kind_;
     SimResultPtr result_;
+    PlotContent content_;
     int robot_ = 1;
     int t_ = 0;
+    bool log_ = false;
     QPoint pressPos_;
     bool fullReplotDue_ = false;  ///< graphs changed: one full replot is queued or waits for show
     QList<QCPItemStraightLine*> cursors_;
     QList<QCPAxisRect*> rects_;
+    QCPLegend* legend_ = nullptr;
     QCPTextElement* heading_ = nullptr;
 };
 

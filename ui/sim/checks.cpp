@@ -191,8 +191,11 @@ CheckItem collisionItem(const SimResult& res) {
                       .arg(formatNumber(d), where, formatNumber(kRobotBodyWidth), formatNumber(radius));
     } else {
         it.state = State::Fail;
-        it.text = QStringLiteral("collision from t = %1: min distance %2 m (%3) < w = %4 m")
-                      .arg(res.series.collisionTimes.front()).arg(formatNumber(d), where, formatNumber(kRobotBodyWidth));
+        // One statement: the closest approach; the first contact (maybe another pair) is named as such.
+        const int first = res.series.collisionTimes.front();
+        it.text = QStringLiteral("collision: min distance %1 m < w = %2 m (%3)")
+                      .arg(formatNumber(d), formatNumber(kRobotBodyWidth), where);
+        if (first != r.run.minDistanceTime) it.text += QStringLiteral("; first contact at t = %1").arg(first);
         it.robots = {a - 1, b - 1};
     }
     return it;

@@ -3,7 +3,7 @@
 if(NOT DEFINED FD_SIM_TARGET)
   set(FD_SIM_TARGET formation_ui)
 endif()
-find_package(Qt6 REQUIRED COMPONENTS Widgets Concurrent PrintSupport)
+find_package(Qt6 REQUIRED COMPONENTS Widgets Concurrent PrintSupport Svg)
 find_package(QCustomPlotQt6 REQUIRED)
 
 set(_fd_ui "${CMAKE_CURRENT_LIST_DIR}/..")
@@ -19,6 +19,7 @@ set(FD_SIM_SOURCES
   ${_fd_ui}/sim/simexport.h ${_fd_ui}/sim/simexport.cpp
   ${_fd_ui}/panels/checkspanel.h ${_fd_ui}/panels/checkspanel.cpp
   ${_fd_ui}/plots/historyseries.h ${_fd_ui}/plots/historyseries.cpp
+  ${_fd_ui}/plots/plotcontent.h ${_fd_ui}/plots/plotcontent.cpp
   ${_fd_ui}/plots/simplot.h ${_fd_ui}/plots/simplot.cpp
   ${_fd_ui}/plots/plotpanel.h ${_fd_ui}/plots/plotpanel.cpp
 )
@@ -28,6 +29,6 @@ if(FD_SIM_TARGET STREQUAL "formation_ui")
 endif()
 target_sources(${FD_SIM_TARGET} PRIVATE ${FD_SIM_SOURCES})
 target_include_directories(${FD_SIM_TARGET} PUBLIC ${_fd_ui})
-target_link_libraries(${FD_SIM_TARGET} PUBLIC formation_core Qt6::Widgets Qt6::Concurrent Qt6::PrintSupport
+target_link_libraries(${FD_SIM_TARGET} PUBLIC formation_core Qt6::Widgets Qt6::Concurrent Qt6::PrintSupport Qt6::Svg
   QCustomPlotQt6::QCustomPlotQt6)
 set_target_properties(${FD_SIM_TARGET} PROPERTIES AUTOMOC ON)

@@ -48,8 +48,10 @@ QImage renderScene(QGraphicsScene* scene, QRectF area, double scale) {
 }
 
 bool exportFramePng(QGraphicsScene* scene, const QString& path, QString* error, QRectF area) {
-    if (renderScene(scene, area).save(path, "PNG")) return true;
-    if (error) *error = QStringLiteral("%1: could not write the PNG").arg(path);
+    QSaveFile file(path);  // atomic: a full disk keeps the previous file
+    if (file.open(QIODevice::WriteOnly) && renderScene(scene, area).save(&file, "PNG") && file.commit()) return true;
+    file.cancelWriting();
+    if (error) *error = QStringLiteral("%1: could not write the PNG: %2").arg(path, file.errorString());
     return false;
 }
 

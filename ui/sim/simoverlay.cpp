@@ -14,6 +14,7 @@ SimOverlay::SimOverlay(SimulationModel* model, QGraphicsScene* scene, QObject* p
     snapshotItem_ = new SimRobotsItem(SimRobotsItem::Mode::Snapshots, root_);
     twinItem_ = new SimRobotsItem(SimRobotsItem::Mode::Twin, root_);
     robotsItem_ = new SimRobotsItem(SimRobotsItem::Mode::Robots, root_);
+    desiredItem_ = new SimRobotsItem(SimRobotsItem::Mode::Desired, root_);
     marks_ = new SimMarksItem(root_);
     twinItem_->setVisible(twin_);
     scene->addItem(root_);
@@ -46,6 +47,7 @@ void SimOverlay::onResult(const SimResultPtr& r) {
     snapshotItem_->setResult(r, bounds);
     twinItem_->setResult(r, bounds);
     robotsItem_->setResult(r, bounds);
+    desiredItem_->setResult(r, bounds);
     marks_->setResult(r);
     setHighlightedRobots(highlighted_);
     onTime(model_->time());
@@ -62,6 +64,7 @@ void SimOverlay::onTime(int t) {
     }
     robotsItem_->setTimes({t});
     robotsItem_->update();
+    if (desiredPositions_) desiredItem_->setTimes({t});
     if (twin_) {
         twinItem_->setTimes({t});
         twinItem_->update();
@@ -86,6 +89,12 @@ void SimOverlay::setShowTwin(bool on) {
 void SimOverlay::setShowDesiredPath(bool on) {
     desired_ = on;
     desiredPath_->setVisible(on);
+}
+
+void SimOverlay::setShowDesiredPositions(bool on) {
+    desiredPositions_ = on;
+    desiredItem_->setVisible(on);
+    if (on) desiredItem_->setTimes({model_->time()});
 }
 
 void SimOverlay::setVisible(bool on) { root_->setVisible(on); }

@@ -2,8 +2,9 @@
 // Canvas overlay of a simulation at time t, added to the designer's scene
 // above its own items (z band 50..99 of canvas/canvas.h): the robots at t with
 // their headings, trails (one QPainterPath per robot, extended incrementally),
-// the desired leader trajectory as a red thick line, optional ghosts of the
-// unquantized twin, optional snapshots at chosen times (Fig. 7 style),
+// the desired leader trajectory as a red thick line, the followers' desired
+// positions x_1(t) + r_i1 moving with the leader, optional ghosts of the
+// unquantized twin (above the robots), optional snapshots at chosen times (Fig. 7 style),
 // collision markers and rings around robots the checks point at.
 // A handful of items, built once per result; a new t only updates them.
 
@@ -32,6 +33,7 @@ public:
     bool showTrails() const { return trails_; }
     bool showTwin() const { return twin_; }
     bool showDesiredPath() const { return desired_; }
+    bool showDesiredPositions() const { return desiredPositions_; }
     const QVector<int>& snapshotTimes() const { return snapshots_; }
     /// The top-level overlay item (for tests and z order).
     QGraphicsItem* root() const;
@@ -42,6 +44,8 @@ public slots:
     void setShowTrails(bool on);
     void setShowTwin(bool on);
     void setShowDesiredPath(bool on);
+    /// Dashed rings at x_1(t) + r_i1 (i >= 2): where the followers should be at t.
+    void setShowDesiredPositions(bool on);
     void setVisible(bool on);
     /// Snapshots of the formation at these times (Fig. 7).
     void setSnapshotTimes(const QVector<int>& times);
@@ -62,10 +66,11 @@ private:
     SimRobotsItem* twinItem_;
     SimRobotsItem* snapshotItem_;
     SimRobotsItem* robotsItem_;
+    SimRobotsItem* desiredItem_;
     SimMarksItem* marks_;
     QVector<int> snapshots_;
     QVector<int> highlighted_;
-    bool trails_ = true, twin_ = false, desired_ = true;
+    bool trails_ = true, twin_ = false, desired_ = true, desiredPositions_ = true;
 };
 
 } // namespace fd

@@ -170,13 +170,25 @@ void SimTrailsItem::paint(QPainter* p, const QStyleOptionGraphicsItem*, QWidget*
 }
 
 SimRobotsItem::SimRobotsItem(Mode mode, QGraphicsItem* parent) : QGraphicsItem(parent), mode_(mode) {
-    setUp(this, mode == Mode::Robots ? 10 : mode == Mode::Twin ? 6 : 4);
+    // The twin and the desired positions are outlines above the robots, so neither hides under them.
+    setUp(this, mode == Mode::Robots ? 10 : mode == Mode::Twin ? 12 : mode == Mode::Desired ? 11 : 4);
 }
 
 void SimRobotsItem::setResult(const SimResultPtr& r, const QRectF* trajectory) {
     prepareGeometryChange();
     r_ = r;
     bounds_ = r && trajectory ? trajectory->adjusted(-30, -30, 30, 30) : QRectF();  // trajectoryBounds(*r, 30)
+    if (mode_ == Mode::Desired && r && trajectory && !r->scenario.formation.empty()) {
+        // r_i1 in scene units: x_1(t) + r_i1 lies in the leader's bounds moved by these offsets.
+        double left = 0, top = 0, right = 0, bottom = 0;
+        const formation::Vec2 p1 = r->scenario.formation.front();
+        for (const formation::Vec2& q : r->scenario.formation) {
+            const QPointF o = toScene(q - p1);
+            left = std::min(left, o.x()), right = std::max(right, o.x());
+            top = std::min(top, o.y()), bottom = std::max(bottom, o.y());
+        }
+        bounds_.adjust(left, top, right, bottom);
+    }
     update();
 }
 
@@ -198,6 +210,17 @@ void SimRobotsItem::paint(QPainter* p, const QStyleOptionGraphicsItem* o, QWidge
     p->setFont(font);
     for (int t : times_) {
         if (t < 0 || t > h.steps()) continue;
+        if (mode_ == Mode::Desired) {  // x_1(t) + r_i1 with r_i1 = p_i - p_1: where follower i should be
+            const auto& f = r_->scenario.formation;
+            if (static_cast<int>(f.size()) != n) return;
+            QPen pen(QColor(0x2e, 0x8b, 0x57, 220), 1.3, Qt::DashLine);
+            pen.setCosmetic(true);
+            p->setPen(pen);
+            p->setBrush(Qt::NoBrush);
+            const formation::Vec2 x1 = h.position(t, 0);
+            for (int i = 1; i < n; ++i) p->drawEllipse(toScene(x1 + (f[i] - f[0])), 16.0, 16.0);
+            continue;
+        }
         if (mode_ == Mode::Twin) {
             if (!h.hasTwin()) return;
             QPen pen(QColor(120, 60, 160, 200), 1.2, Qt::DashLine);

@@ -54,11 +54,12 @@ private:
     int cachedT_ = -1;
 };
 
-/// Robots at one or more times: bodies with headings (Robots, Snapshots) or
-/// small dashed discs at the unquantized twin's positions (Twin).
+/// Robots at one or more times: bodies with headings (Robots, Snapshots),
+/// small dashed discs at the unquantized twin's positions (Twin), or dashed
+/// rings at the desired positions x_1(t) + r_i1 of the followers (Desired).
 class SimRobotsItem : public QGraphicsItem {
 public:
-    enum class Mode { Robots, Snapshots, Twin };
+    enum class Mode { Robots, Snapshots, Twin, Desired };
     SimRobotsItem(Mode mode, QGraphicsItem* parent);
     void setResult(const SimResultPtr& r, const QRectF* trajectory);  ///< as SimTrailsItem
     void setTimes(const QVector<int>& times);

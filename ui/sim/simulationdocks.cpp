@@ -55,6 +55,12 @@ SimulationDocks::SimulationDocks(MainWindow* window) : QObject(window), window_(
     window->resizeDocks({checksDock}, {330}, Qt::Horizontal);
     window->resizeDocks({inputsDock, analysisDock}, {560, 560}, Qt::Horizontal);
     window->resizeDocks({inputsDock}, {340}, Qt::Vertical);
+    follow_ = new QAction(tr("F&ollow the Robots"), this);
+    follow_->setCheckable(true);
+    follow_->setChecked(true);
+    follow_->setToolTip(tr("While playing, the view moves with the robots so that none leaves it"));
+    controls_->addAction(follow_);
+    connect(model_, &SimulationModel::timeChanged, this, &SimulationDocks::follow);
     createMenu();
 
     connect(checks_, &ChecksPanel::highlightRobots, overlay_, &SimOverlay::setHighlightedRobots);
@@ -98,11 +104,13 @@ void SimulationDocks::createMenu() {
     };
     toggle(tr("Show &trails"), true, &SimOverlay::setShowTrails);
     toggle(tr("Show &desired leader trajectory"), true, &SimOverlay::setShowDesiredPath);
+    toggle(tr("Show desired &positions x\u2081(t) + r\u1d62\u2081"), true, &SimOverlay::setShowDesiredPositions);
     toggle(tr("Show unquantized &twin (ghosts)"), false, &SimOverlay::setShowTwin);
     toggle(tr("Show simulation &overlay"), true, &SimOverlay::setVisible);
     menu->addAction(tr("Add &snapshot at current t"), overlay_, &SimOverlay::addSnapshotAtCurrentTime);
     menu->addAction(tr("&Clear snapshots"), overlay_, &SimOverlay::clearSnapshots);
     menu->addAction(tr("&Fit trajectories in view"), this, &SimulationDocks::fitAll);
+    menu->addAction(follow_);
     menu->addSeparator();
     menu->addAction(tr("Export trajectories as CSV…"), this, [this] { exportCsv(false); });
     menu->addAction(tr("Export unquantized twin as CSV…"), this, [this] { exportCsv(true); });
@@ -117,6 +125,19 @@ void SimulationDocks::fitAll() {
     if (r.isEmpty()) return window_->view()->fitDesign();
     const double margin = std::max(r.width(), r.height()) * 0.06 + 20;
     window_->view()->fitInView(r.adjusted(-margin, -margin, margin, margin), Qt::KeepAspectRatio);
+}
+
+void SimulationDocks::follow() {
+    const SimResultPtr r = model_->result();
+    if (!follow_->isChecked() || !model_->isPlaying() || !r || !r->history) return;
+    QRectF robots;
+    for (int i = 0; i < r->history->robotCount(); ++i)
+        robots |= QRectF(overlay_->robotScenePos(i), QSizeF(0, 0)).adjusted(-30, -30, 30, 30);
+    canvas::CanvasView* view = window_->view();
+    const QRectF visible = view->mapToScene(view->viewport()->rect()).boundingRect();
+    if (visible.contains(robots)) return;
+    if (robots.width() < visible.width() && robots.height() < visible.height()) view->centerOn(robots.center());
+    else view->fitInView(robots, Qt::KeepAspectRatio);
 }
 
 bool SimulationDocks::showTime(int t, int timeoutMs) {

@@ -6,6 +6,8 @@
 
 #include <QObject>
 
+class QAction;
+
 namespace fd {
 
 class MainWindow;
@@ -31,6 +33,8 @@ public:
     bool showTime(int t, int timeoutMs = 60000);
     /// Fits the view to the design and the simulated trajectories.
     void fitAll();
+    /// "Follow the robots" (on by default): while playing the view keeps every robot in sight.
+    QAction* followAction() const { return follow_; }
 
 private:
     void recompute();
@@ -38,6 +42,7 @@ private:
     void exportCsv(bool twin);
     void exportFrame();
     void exportFrames();
+    void follow();
 
     MainWindow* window_;
     SimulationModel* model_;
@@ -46,6 +51,7 @@ private:
     ChecksPanel* checks_;
     PlotPanel* inputs_;
     PlotPanel* analysis_;
+    QAction* follow_ = nullptr;
     bool pending_ = false;
 };
 

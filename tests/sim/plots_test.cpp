@@ -1,0 +1,179 @@
+// The analysis plots as a user meets them: a log scale from the context menu
+// and the panel's toggle, a legend below the axes (never over the data), a
+// bounded legend for 500 robots, the data as CSV, and vector SVG/PDF exports.
+#include "plots/plotpanel.h"
+
+#include "formation/generate.h"
+#include "formation/scenario.h"
+
+#include <QApplication>
+#include <QClipboard>
+#include <QContextMenuEvent>
+#include <QFile>
+#include <QMenu>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QToolButton>
+
+using namespace fd;
+
+namespace {
+
+bool computeAndWait(SimulationModel& m, const formation::Scenario& sc) {
+    QSignalSpy spy(m.worker(), &SimulationWorker::finished);
+    m.setScenario(sc);
+    return spy.wait(120000) && m.result() && m.result()->complete;
+}
+
+/// Opens the plot's context menu with a real context-menu event and triggers the entry `text`.
+bool triggerMenu(SimPlot* p, const QString& text) {
+    const QPoint at = p->axisRectAt(0)->rect().center();
+    QContextMenuEvent ev(QContextMenuEvent::Mouse, at, p->mapToGlobal(at));
+    QApplication::sendEvent(p, &ev);
+    auto* menu = qobject_cast<QMenu*>(QApplication::activePopupWidget());
+    if (!menu) return false;
+    bool found = false;
+    for (QAction* a : menu->actions())
+        if (a->text().remove('&').startsWith(text)) {
+            a->trigger();
+            found = true;
+        }
+    menu->close();
+    return found;
+}
+
+QStringList legendNames(SimPlot* p) {
+    QStringList names;
+    QCPLegend* l = p->plotLegend();
+    for (int k = 0; l && k < l->itemCount(); ++k)
+        if (auto* item = qobject_cast<QCPPlottableLegendItem*>(l->item(k))) names << item->plottable()->name();
+    return names;
+}
+
+} // namespace
+
+class PlotsTest : public QObject {
+    Q_OBJECT
+private slots:
+    void logScaleFromTheContextMenuAndTheToggle() {
+        SimulationModel m;
+        PlotPanel panel(&m, {SimPlot::Kind::TwinDeviation, SimPlot::Kind::FormationError});
+        panel.resize(700, 400);
+        panel.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&panel));
+        formation::Scenario sc = formation::paperExample();
+        sc.controller.kappa = 1.5;  // bound far above the measured curve
+        QVERIFY(computeAndWait(m, sc));
+        SimPlot* dev = panel.plot(SimPlot::Kind::TwinDeviation);
+        QCPAxis* y = dev->axisRectAt(0)->axis(QCPAxis::atLeft);
+        QCOMPARE(y->scaleType(), QCPAxis::stLinear);
+        QVERIFY(triggerMenu(dev, "Log scale"));
+        QCOMPARE(y->scaleType(), QCPAxis::stLogarithmic);
+        QVERIFY(panel.logButton()->isChecked());
+        // The range spans the smallest positive measured value and the largest bound, in decades.
+        double lo = INFINITY;
+        for (auto it = dev->graphNamed("deviation")->data()->constBegin();
+             it != dev->graphNamed("deviation")->data()->constEnd(); ++it)
+            if (it->value > 0) lo = std::min(lo, it->value);
+        QVERIFY(y->range().lower > 0 && y->range().lower <= lo);
+        if (QCPGraph* t1 = dev->graphNamed("theorem1")) QVERIFY(y->range().upper >= t1->data()->constBegin()->value);
+        QVERIFY(triggerMenu(dev, "Reset view"));
+        QCOMPARE(y->scaleType(), QCPAxis::stLogarithmic);  // reset keeps the scale
+        QTest::mouseClick(panel.logButton(), Qt::LeftButton);
+        QCOMPARE(y->scaleType(), QCPAxis::stLinear);
+        QVERIFY(y->range().lower == 0);
+    }
+
+    void legendIsBelowTheAxes() {
+        SimulationModel m;
+        PlotPanel panel(&m, {SimPlot::Kind::FormationError, SimPlot::Kind::TwinDeviation, SimPlot::Kind::MinDistance});
+        panel.resize(600, 380);
+        panel.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&panel));
+        QVERIFY(computeAndWait(m, formation::paperExample()));
+        for (SimPlot* p : panel.plots()) {
+            p->replot();
+            QVERIFY(p->plotLegend());
+            QVERIFY(p->plotLegend()->itemCount() > 0);
+            const QRect legend = p->plotLegend()->outerRect();
+            QVERIFY2(!legend.intersects(p->axisRectAt(0)->rect()), qPrintable(plotDef(p->kind()).tab));
+        }
+    }
+
+    void boundedLegendAt500Robots() {
+        SimulationModel m;
+        PlotPanel panel(&m, {SimPlot::Kind::FormationError});
+        panel.resize(700, 420);
+        panel.show();
+        formation::GenerateOptions o;
+        o.robots = 500;
+        o.seed = 3;
+        o.steps = 200;
+        QVERIFY(computeAndWait(m, formation::generateScenario(o)));
+        SimPlot* p = panel.plot(SimPlot::Kind::FormationError);
+        const QStringList names = legendNames(p);
+        QVERIFY2(names.size() <= kMaxLegendRobots + 3, qPrintable(names.join(" | ")));
+        QVERIFY2(names.contains("max over all 499 followers"), qPrintable(names.join(" | ")));
+        // The robots named are the worst ones (largest peak) of those plotted.
+        double worstNamed = INFINITY, bestUnnamed = 0;
+        for (int k = 0; k < p->graphCount(); ++k) {
+            QCPGraph* g = p->graph(k);
+            if (!g->objectName().startsWith("e_") || g->objectName() == "e_max" || g->dataCount() == 0) continue;
+            double peak = 0;
+            for (auto it = g->data()->constBegin(); it != g->data()->constEnd(); ++it) peak = std::max(peak, it->value);
+            if (g->name().startsWith("robot ")) worstNamed = std::min(worstNamed, peak);
+            else bestUnnamed = std::max(bestUnnamed, peak);
+        }
+        QVERIFY(worstNamed >= bestUnnamed);
+        p->replot();
+        QVERIFY(!p->plotLegend()->outerRect().intersects(p->axisRectAt(0)->rect()));
+    }
+
+    void inputsTitleHasNoClippedSubscripts() {
+        SimulationModel m;
+        PlotPanel panel(&m, {SimPlot::Kind::Inputs});
+        QVERIFY(computeAndWait(m, formation::paperExample()));
+        auto* heading = qobject_cast<QCPTextElement*>(panel.plots().front()->plotLayout()->element(0, 0));
+        QVERIFY(heading);
+        QVERIFY2(!heading->text().contains('_'), qPrintable(heading->text()));  // an underscore is clipped
+        QVERIFY2(heading->text().contains("u\u2082\u2081"), qPrintable(heading->text()));
+    }
+
+    void csvAndVectorExports() {
+        SimulationModel m;
+        PlotPanel panel(&m, {SimPlot::Kind::TwinDeviation});
+        panel.resize(600, 360);
+        panel.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&panel));
+        formation::Scenario sc = formation::paperExample();
+        QVERIFY(computeAndWait(m, sc));
+        SimPlot* p = panel.plot(SimPlot::Kind::TwinDeviation);
+        QApplication::clipboard()->clear();
+        QVERIFY(triggerMenu(p, "Copy data as CSV"));
+        const QStringList lines = QApplication::clipboard()->text().split('\n', Qt::SkipEmptyParts);
+        QCOMPARE(lines.size(), sc.steps + 2);  // header and t = 0..N
+        QVERIFY2(lines[0].startsWith("t,‖x − x*‖∞,"), qPrintable(lines[0]));
+        const double d10 = p->graphNamed("deviation")->data()->at(10)->value;
+        QCOMPARE(lines[11].split(',').value(1).toDouble(), d10);
+        QTemporaryDir dir;
+        for (const char* name : {"plot.png", "plot.svg", "plot.pdf"}) {
+            QString error;
+            QVERIFY2(p->exportTo(dir.filePath(name), &error), qPrintable(error));
+        }
+        QFile svg(dir.filePath("plot.svg"));
+        QVERIFY(svg.open(QIODevice::ReadOnly));
+        const QByteArray s = svg.readAll();
+        QVERIFY(s.contains("<path") || s.contains("<polyline"));
+        QVERIFY2(!s.contains("<image"), "the SVG embeds bitmaps");
+        QFile pdf(dir.filePath("plot.pdf"));
+        QVERIFY(pdf.open(QIODevice::ReadOnly));
+        QVERIFY2(!pdf.readAll().contains("/Subtype /Image"), "the PDF embeds bitmaps");
+        QString error;
+        QVERIFY(!p->exportTo("/nonexistent-dir/plot.svg", &error));
+        QVERIFY2(error.contains("/nonexistent-dir/plot.svg"), qPrintable(error));
+    }
+};
+
+QTEST_MAIN(PlotsTest)
+#include "plots_test.moc"

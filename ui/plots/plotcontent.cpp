@@ -1,0 +1,197 @@
+#include "plots/plotcontent.h"
+
+#include "sim/checks.h"
+
+#include <QCoreApplication>
+#include <algorithm>
+#include <numeric>
+
+namespace fd {
+
+namespace {
+
+QString tr(const char* s) { return QCoreApplication::translate("fd::SimPlot", s); }
+
+QString sub(int n) {
+    static const QString digits = QStringLiteral("₀₁₂₃₄₅₆₇₈₉");
+    QString s;
+    for (QChar c : QString::number(n)) s += digits[c.digitValue()];
+    return s;
+}
+
+QColor paletteColor(int k) {
+    static const QColor c[] = {QColor(31, 119, 180), QColor(255, 127, 14), QColor(44, 160, 44), QColor(148, 103, 189),
+                               QColor(140, 86, 75),  QColor(227, 119, 194), QColor(127, 127, 127), QColor(188, 189, 34),
+                               QColor(23, 190, 207)};
+    return c[k % 9];
+}
+
+double maxOf(const QVector<double>& v) { return v.isEmpty() ? 0.0 : *std::max_element(v.begin(), v.end()); }
+double minOf(const QVector<double>& v) { return v.isEmpty() ? 0.0 : *std::min_element(v.begin(), v.end()); }
+
+Curve line(QString id, QString name, const QVector<double>& t, const QVector<double>& v, QPen pen) {
+    return {std::move(id), std::move(name), t.mid(0, v.size()), v, std::move(pen), Curve::Style::Line, 0};
+}
+
+Curve level(QString id, QString name, double value, int steps, QPen pen) {
+    const double n = std::max(1, steps);
+    return {std::move(id), std::move(name), {0.0, n}, {value, value}, std::move(pen), Curve::Style::Level, 0};
+}
+
+PlotContent inputs(const SimResult& r, const HistorySeries& hs, int robot) {
+    PlotContent c;
+    const int i = robot + 1;
+    // Unicode subscripts: an underscore at the text's baseline is clipped in the heading.
+    c.heading = tr("Inputs of robot %1: u%2\u2081, u%2\u2082, u%2\u2083 of eq. (8) (Fig. 8)").arg(i).arg(sub(i));
+    const QString units[3] = {tr("(m)"), tr("(rad)"), QString()};
+    const double lo[3] = {0, -0.1, -0.15}, hi[3] = {0, 0.9, 1.15};
+    const QVector<double> t = hs.valid() ? hs.times() : QVector<double>{};
+    for (int k = 0; k < 3; ++k) {
+        const QVector<double> u = hs.valid() ? hs.input(robot, k) : QVector<double>{};
+        const QString name = QStringLiteral("u%1%2").arg(sub(i), sub(k + 1));
+        Curve g = line(QStringLiteral("u_%1%2").arg(i).arg(k + 1), name, t, u, QPen(paletteColor(k), 1.6));
+        g.style = Curve::Style::Step;
+        g.row = k;
+        c.curves << g;
+        c.yLabels << name + QStringLiteral(" ") + units[k];
+        if (k == 0) {
+            const double a = std::min(0.0, minOf(u)), b = std::max(0.01, maxOf(u));
+            c.yRanges << qMakePair(a - 0.1 * (b - a), b + 0.1 * (b - a));
+        } else {
+            c.yRanges << qMakePair(lo[k], hi[k]);
+        }
+    }
+    (void)r;
+    return c;
+}
+
+PlotContent formationError(const SimResult& r, const HistorySeries& hs, int) {
+    PlotContent c;
+    c.heading = plotDef(PlotKind::FormationError).title;
+    const QVector<double> t = hs.valid() ? hs.times() : QVector<double>{};
+    const int followers = hs.valid() ? static_cast<int>(r.series.formationError.size()) : 0;
+    const int all = hs.robotCount() - 1;
+    // A bounded legend: the worst kMaxLegendRobots followers by their peak error are named; the others are
+    // drawn in grey under one entry, and the max over all followers is the summary curve.
+    QVector<QVector<double>> e(followers);
+    QVector<double> peak(followers);
+    for (int k = 0; k < followers; ++k) {
+        e[k] = hs.formationError(k + 2);
+        peak[k] = maxOf(e[k]);
+    }
+    QVector<int> order(followers);
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return peak[a] > peak[b]; });
+    const bool bounded = all > kMaxLegendRobots;
+    QVector<bool> named(followers, !bounded);
+    for (int k = 0; bounded && k < std::min(followers, kMaxLegendRobots); ++k) named[order[k]] = true;
+    double top = 0.01;
+    bool greyNamed = false;
+    for (int k = 0; k < followers; ++k) {  // the grey ones first, under the named ones
+        if (named[k]) continue;
+        QString name;
+        if (!greyNamed) name = tr("%1 other robots").arg(all - std::min(followers, kMaxLegendRobots));
+        greyNamed = true;
+        c.curves << line(QStringLiteral("e_%1").arg(k + 2), name, t, e[k], QPen(QColor(170, 170, 170), 1.0));
+        top = std::max(top, peak[k]);
+    }
+    for (int j = 0; j < followers; ++j) {
+        const int k = bounded ? order[j] : j;
+        if (!named[k]) continue;
+        c.curves << line(QStringLiteral("e_%1").arg(k + 2), tr("robot %1").arg(k + 2), t, e[k],
+                         QPen(paletteColor(j), 1.3));
+        top = std::max(top, peak[k]);
+    }
+    if (hs.valid() && (bounded || all > followers)) {
+        const QVector<double> m = hs.formationError(0);
+        c.curves << line("e_max", tr("max over all %1 followers").arg(all), t, m, QPen(Qt::black, 1.6));
+        top = std::max(top, maxOf(m));
+        if (!greyNamed && all > followers)
+            c.curves << line("e_others", tr("%1 other robots (in the max)").arg(all - followers), {}, {},
+                             QPen(QColor(170, 170, 170), 1.0));
+    }
+    const formation::Report* rep = hs.valid() && r.hasReport ? &r.report : nullptr;
+    if (rep && rep->lemma1Bound && r.complete) {
+        c.curves << level("lemma1", tr("Lemma 1 bound (13) = %1").arg(formatNumber(*rep->lemma1Bound)),
+                          *rep->lemma1Bound, hs.steps(), QPen(QColor(200, 0, 0), 1.5, Qt::DashLine));
+        top = std::max(top, *rep->lemma1Bound);
+    }
+    c.yLabels << tr("‖x\u1d62 − x\u2081 − r\u1d62\u2081‖∞ (m)");
+    c.yRanges << qMakePair(0.0, top * 1.1);
+    return c;
+}
+
+PlotContent twinDeviation(const SimResult& r, const HistorySeries& hs, int) {
+    PlotContent c;
+    c.heading = plotDef(PlotKind::TwinDeviation).title;
+    const QVector<double> t = hs.valid() ? hs.times() : QVector<double>{};
+    const QVector<double> d = hs.twinDeviation();
+    c.curves << line("deviation", tr("‖x − x*‖∞"), t, d, QPen(QColor(31, 119, 180), 1.6));
+    double top = std::max(0.01, maxOf(d));
+    const formation::Report* rep = hs.valid() && r.hasReport ? &r.report : nullptr;
+    if (rep) {
+        c.curves << level("ebar", tr("ē (Lemma 2) = %1").arg(formatNumber(rep->quantizationErrorBound)),
+                          rep->quantizationErrorBound, hs.steps(), QPen(QColor(255, 127, 14), 1.4, Qt::DotLine));
+        top = std::max(top, rep->quantizationErrorBound);
+        if (rep->theorem1Bound) {
+            c.curves << level("theorem1", tr("Theorem 1 bound (21) = %1").arg(formatNumber(*rep->theorem1Bound)),
+                              *rep->theorem1Bound, hs.steps(), QPen(QColor(200, 0, 0), 1.8, Qt::DashLine));
+            top = std::max(top, *rep->theorem1Bound);
+        } else {
+            c.note = r.complete ? tr("Theorem 1 bound not finite (see Checks)") : tr("Theorem 1 bound: being computed…");
+        }
+    }
+    c.yLabels << tr("‖x(t) − x*(t)‖∞ (m)");
+    c.yRanges << qMakePair(0.0, top * 1.1);
+    return c;
+}
+
+PlotContent minDistance(const SimResult& r, const HistorySeries& hs, int) {
+    PlotContent c;
+    c.heading = plotDef(PlotKind::MinDistance).title;
+    const QVector<double> t = hs.valid() ? hs.times() : QVector<double>{};
+    const QVector<double> d = hs.minDistance();
+    c.curves << line("mindist", tr("min ‖x_i − x_j‖₂"), t, d, QPen(QColor(31, 119, 180), 1.6));
+    double top = std::max(0.01, maxOf(d));
+    if (hs.valid()) {
+        const double radius = r.scenario.avoidance.radius;
+        c.curves << level("radius", tr("radius r = %1 m").arg(formatNumber(radius)), radius, hs.steps(),
+                          QPen(QColor(44, 160, 44), 1.4, Qt::DashLine));
+        c.curves << level("width", tr("body width %1 m").arg(formatNumber(kRobotBodyWidth)), kRobotBodyWidth,
+                          hs.steps(), QPen(QColor(200, 0, 0), 1.4, Qt::DotLine));
+        top = std::max(top, radius);
+        QVector<double> ct, cd;
+        for (int k : r.series.collisionTimes) {
+            ct << k;
+            cd << d.value(k);
+        }
+        if (!ct.isEmpty()) {
+            Curve g = line("collisions", tr("collision"), ct, cd, QPen(Qt::red));
+            g.style = Curve::Style::Points;
+            c.curves << g;
+        }
+    }
+    c.yLabels << tr("distance (m)");
+    c.yRanges << qMakePair(0.0, top * 1.1);
+    return c;
+}
+
+} // namespace
+
+const PlotDef& plotDef(PlotKind kind) {
+    static const PlotDef defs[] = {
+        {PlotKind::Inputs, tr("Inputs"), tr("Inputs u\u1d62(t) of robot i (Fig. 8)"), 3, false, true, &inputs},
+        {PlotKind::FormationError, tr("Formation error"), tr("Formation error with the Lemma 1 bound"), 1, true,
+         false, &formationError},
+        {PlotKind::TwinDeviation, tr("‖x − x*‖ and Theorem 1"),
+         tr("Quantization effect ‖x(t) − x*(t)‖∞ with the Theorem 1 bound"), 1, true, false,
+         &twinDeviation},
+        {PlotKind::MinDistance, tr("Min distance"), tr("Minimum inter-robot distance"), 1, true, false,
+         &minDistance},
+    };
+    for (const PlotDef& d : defs)
+        if (d.kind == kind) return d;
+    return defs[0];
+}
+
+} // namespace fd
