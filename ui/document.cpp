@@ -79,9 +79,16 @@ bool Document::save(const QString& path, QString* error) {
         return false;
     }
     const std::string json = formation::toJson(scenario_);
-    file.write(json.data(), static_cast<qint64>(json.size()));
-    if (!file.commit()) {
+    // A short write (a full disk) is an error too: commit() alone does not see every one.
+    if (file.write(json.data(), static_cast<qint64>(json.size())) != static_cast<qint64>(json.size())) {
         if (error) *error = tr("%1: cannot write: %2").arg(path, file.errorString());
+        file.cancelWriting();
+        return false;
+    }
+    // flush() first: Qt 6.4's commit() renames the file even when the buffered write fails (EFBIG).
+    if (!file.flush() || !file.commit()) {
+        if (error) *error = tr("%1: cannot write: %2").arg(path, file.errorString());
+        file.cancelWriting();
         return false;
     }
     fileName_ = QFileInfo(path).absoluteFilePath();

@@ -247,12 +247,15 @@ bool FileController::exportCanvas(const QString& path) {
     for (const auto& [item, mode] : cached) item->setCacheMode(mode);
     for (QGraphicsItem* it : selected) it->setSelected(true);
     // QSaveFile remembers a failed write (a full disk): commit() then keeps the old file.
-    if (ok) ok = file.commit();
-    else file.cancelWriting();
+    // flush() first: Qt 6.4's commit() renames the file even when the buffered write fails (EFBIG).
+    // A write error seen by the painter's device is remembered in error(), not always in flush().
+    if (ok) ok = file.flush() && file.error() == QFileDevice::NoError && file.commit();
+    const QString why = file.errorString();
+    if (!ok) file.cancelWriting();
     if (!ok)
         error(tr("Export failed"),
               tr("%1: cannot write the file: %2 (the previous file is unchanged)")
-                  .arg(path, file.errorString().isEmpty() ? tr("unknown error") : file.errorString()));
+                  .arg(path, why.isEmpty() ? tr("unknown error") : why));
     else emit message(tr("Exported the canvas to %1").arg(path), 5000);
     return ok;
 }

@@ -78,6 +78,8 @@ private slots:
             if (it->value > 0) lo = std::min(lo, it->value);
         QVERIFY(y->range().lower > 0 && y->range().lower <= lo);
         if (QCPGraph* t1 = dev->graphNamed("theorem1")) QVERIFY(y->range().upper >= t1->data()->constBegin()->value);
+        if (const QString shots = qEnvironmentVariable("FD_SHOTS_DIR"); !shots.isEmpty())
+            dev->exportTo(shots + "/theorem1-log-kappa1.5.png");  // to look at
         QVERIFY(triggerMenu(dev, "Reset view"));
         QCOMPARE(y->scaleType(), QCPAxis::stLogarithmic);  // reset keeps the scale
         QTest::mouseClick(panel.logButton(), Qt::LeftButton);
@@ -128,6 +130,8 @@ private slots:
         QVERIFY(worstNamed >= bestUnnamed);
         p->replot();
         QVERIFY(!p->plotLegend()->outerRect().intersects(p->axisRectAt(0)->rect()));
+        if (const QString shots = qEnvironmentVariable("FD_SHOTS_DIR"); !shots.isEmpty())
+            p->exportTo(shots + "/formation-error-500.png");
     }
 
     void inputsTitleHasNoClippedSubscripts() {

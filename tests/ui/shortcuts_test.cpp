@@ -1,6 +1,7 @@
 // Keyboard shortcuts of the whole designer window (with the simulation docks),
 // sent as real key events: redo by Ctrl+Shift+Z and Ctrl+Y, no key bound
 // twice, and window shortcuts that still work while a parameter field has focus.
+#include "canvas/canvasview.h"
 #include "document.h"
 #include "filecontroller.h"
 #include "mainwindow.h"
@@ -90,10 +91,12 @@ private slots:
         });
         QTest::keyClick(expr, Qt::Key_E, Qt::ControlModifier);
         QTRY_VERIFY_WITH_TIMEOUT(dialogSeen, 3000);
+        QApplication::setActiveWindow(&t.w);  // back from the closed dialog
+        QVERIFY(QTest::qWaitForWindowActive(&t.w));
         // Ctrl+Shift+F from inside a spin box: formation from current positions.
         QDoubleSpinBox* kappa = panel->spinBox(fd::Param::Kappa);
-        QTest::mouseClick(kappa->findChild<QLineEdit*>(), Qt::LeftButton);
-        QVERIFY(kappa->hasFocus());
+        kappa->setFocus(Qt::TabFocusReason);
+        QTRY_VERIFY(QApplication::focusWidget() == kappa || QApplication::focusWidget() == kappa->findChild<QLineEdit*>());
         QTest::keyClick(QApplication::focusWidget(), Qt::Key_F, Qt::ControlModifier | Qt::ShiftModifier);
         QCOMPARE(t.doc()->scenario().formation[1].x, 0.5);
         // Ctrl+Z undoes the document when the field has nothing of its own to undo.

@@ -42,7 +42,9 @@ PlotContent inputs(const SimResult& r, const HistorySeries& hs, int robot) {
     PlotContent c;
     const int i = robot + 1;
     // Unicode subscripts: an underscore at the text's baseline is clipped in the heading.
-    c.heading = tr("Inputs of robot %1: u%2\u2081, u%2\u2082, u%2\u2083 of eq. (8) (Fig. 8)").arg(i).arg(sub(i));
+    const QString u = QStringLiteral("u") + sub(i);  // no placeholder next to a subscript digit (QString::arg)
+    c.heading = tr("Inputs of robot %1: %2, %3, %4 of eq. (8) (Fig. 8)")
+                    .arg(QString::number(i), u + sub(1), u + sub(2), u + sub(3));
     const QString units[3] = {tr("(m)"), tr("(rad)"), QString()};
     const double lo[3] = {0, -0.1, -0.15}, hi[3] = {0, 0.9, 1.15};
     const QVector<double> t = hs.valid() ? hs.times() : QVector<double>{};

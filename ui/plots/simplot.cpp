@@ -266,11 +266,14 @@ bool SimPlot::exportTo(const QString& fileName, QString* error) {
     } else if (ok) {
         ok = toPixmap(w, h, 2.0).toImage().save(&file, "PNG");
     }
-    if (ok) ok = file.commit();
-    else file.cancelWriting();
+    // flush() first: Qt 6.4's commit() renames the file even when the buffered write fails (EFBIG).
+    // A write error seen by the painter's device is remembered in error(), not always in flush().
+    if (ok) ok = file.flush() && file.error() == QFileDevice::NoError && file.commit();
+    const QString why = file.errorString();
+    if (!ok) file.cancelWriting();
     if (!ok && error)
         *error = tr("%1: cannot write the plot: %2 (the previous file is unchanged)")
-                     .arg(fileName, file.errorString().isEmpty() ? tr("unknown error") : file.errorString());
+                     .arg(fileName, why.isEmpty() ? tr("unknown error") : why);
     return ok;
 }
 

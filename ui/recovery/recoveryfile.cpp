@@ -29,7 +29,8 @@ bool writeEnvelope(const QString& path, const Envelope& env, QString* error) {
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly)) return fail(QStringLiteral("cannot write: %1").arg(file.errorString()));
     const QByteArray bytes = QJsonDocument(root).toJson(QJsonDocument::Indented);
-    if (file.write(bytes) != bytes.size() || !file.commit())
+    // flush() before commit(): Qt 6.4's commit() renames the file even when the buffered write fails.
+    if (file.write(bytes) != bytes.size() || !file.flush() || !file.commit())
         return fail(QStringLiteral("cannot write: %1").arg(file.errorString()));
     return true;
 }

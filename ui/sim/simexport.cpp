@@ -26,8 +26,11 @@ bool writeTrajectoryCsv(const formation::Scenario& scenario, const QString& path
     }
     QSaveFile file(path);
     const std::string text = out.str();
-    if (!file.open(QIODevice::WriteOnly) || file.write(text.data(), static_cast<qint64>(text.size())) < 0 ||
-        !file.commit()) {
+    // flush() before commit(): Qt 6.4's commit() renames the file even when the buffered write fails.
+    if (!file.open(QIODevice::WriteOnly) ||
+        file.write(text.data(), static_cast<qint64>(text.size())) != static_cast<qint64>(text.size()) ||
+        !file.flush() || !file.commit()) {
+        file.cancelWriting();
         if (error) *error = QStringLiteral("%1: %2").arg(path, file.errorString());
         return false;
     }
@@ -49,7 +52,9 @@ QImage renderScene(QGraphicsScene* scene, QRectF area, double scale) {
 
 bool exportFramePng(QGraphicsScene* scene, const QString& path, QString* error, QRectF area) {
     QSaveFile file(path);  // atomic: a full disk keeps the previous file
-    if (file.open(QIODevice::WriteOnly) && renderScene(scene, area).save(&file, "PNG") && file.commit()) return true;
+    if (file.open(QIODevice::WriteOnly) && renderScene(scene, area).save(&file, "PNG") && file.flush() &&
+        file.commit())
+        return true;
     file.cancelWriting();
     if (error) *error = QStringLiteral("%1: could not write the PNG: %2").arg(path, file.errorString());
     return false;
