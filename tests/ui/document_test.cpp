@@ -100,7 +100,10 @@ private slots:
         QVERIFY(why.contains("already exists"));
         QVERIFY(!doc.connectRobots(0, 7, &why));
         QCOMPARE(doc.undoStack()->count(), 0);
-        QVERIFY(doc.connectRobots(1, 0, &why));  // the reverse direction is a different edge
+        QVERIFY(!doc.connectRobots(1, 0, &why));  // into the leader: it follows d_1(t)
+        QVERIFY2(why.contains("leader"), qPrintable(why));
+        QCOMPARE(doc.undoStack()->count(), 0);
+        QVERIFY(doc.connectRobots(4, 2, &why));  // the reverse of 3 -> 5 is a different edge
         QCOMPARE(doc.undoStack()->count(), 1);
     }
 
