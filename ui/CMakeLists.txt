@@ -34,6 +34,7 @@ add_library(formation_ui STATIC
   panels/parameterpanel.h panels/parameterpanel.cpp
   icons.h icons.cpp
   filecontroller.h filecontroller.cpp
+  atomicwrite.h
   shortcutfilter.h shortcutfilter.cpp
   shortcutsdialog.h shortcutsdialog.cpp
   mainwindow.h mainwindow.cpp

@@ -2,6 +2,7 @@
 
 #include "canvas/canvas.h"
 #include "canvas/formationscene.h"
+#include "atomicwrite.h"
 #include "document.h"
 
 #include <QAction>
@@ -14,7 +15,7 @@
 #include <QMessageBox>
 #include <QPainter>
 #include <QPdfWriter>
-#include <QSaveFile>
+#include <QBuffer>
 #include <QSettings>
 #include <QStyle>
 #include <QSvgGenerator>
@@ -213,14 +214,15 @@ bool FileController::exportCanvas(const QString& path) {
             it->setCacheMode(QGraphicsItem::NoCache);
         }
     const QString suffix = QFileInfo(path).suffix().toLower();
-    QSaveFile file(path);  // atomic: a failed export leaves the previous file as it was
-    bool ok = file.open(QIODevice::WriteOnly);
+    QByteArray bytes;  // rendered in memory, then written atomically (a full disk keeps the previous file)
+    QBuffer buffer(&bytes);
+    bool ok = buffer.open(QIODevice::WriteOnly);
     const double scale = 4.0;  // output pixels per centimetre for PNG
     QSize size = (src.size() * scale).toSize();
     if (size.width() > 8000 || size.height() > 8000) size.scale(8000, 8000, Qt::KeepAspectRatio);
     if (ok && suffix == "svg") {
         QSvgGenerator gen;
-        gen.setOutputDevice(&file);
+        gen.setOutputDevice(&buffer);
         gen.setSize(src.size().toSize());
         gen.setViewBox(QRectF(QPointF(0, 0), src.size()));
         gen.setTitle(QString::fromStdString(doc_->scenario().name));
@@ -228,7 +230,7 @@ bool FileController::exportCanvas(const QString& path) {
         ok = p.isActive();
         if (ok) scene_->render(&p, QRectF(QPointF(0, 0), src.size()), src);
     } else if (ok && suffix == "pdf") {
-        QPdfWriter pdf(&file);
+        QPdfWriter pdf(&buffer);
         pdf.setPageSize(QPageSize(QPageSize::A4));
         pdf.setPageOrientation(src.width() > src.height() ? QPageLayout::Landscape : QPageLayout::Portrait);
         pdf.setTitle(QString::fromStdString(doc_->scenario().name));
@@ -242,16 +244,13 @@ bool FileController::exportCanvas(const QString& path) {
         p.setRenderHint(QPainter::Antialiasing);
         scene_->render(&p, QRectF(QPointF(0, 0), size), src);
         p.end();
-        ok = img.save(&file, "PNG");
+        ok = img.save(&buffer, "PNG");
     }
     for (const auto& [item, mode] : cached) item->setCacheMode(mode);
     for (QGraphicsItem* it : selected) it->setSelected(true);
-    // QSaveFile remembers a failed write (a full disk): commit() then keeps the old file.
-    // flush() first: Qt 6.4's commit() renames the file even when the buffered write fails (EFBIG).
-    // A write error seen by the painter's device is remembered in error(), not always in flush().
-    if (ok) ok = file.flush() && file.error() == QFileDevice::NoError && file.commit();
-    const QString why = file.errorString();
-    if (!ok) file.cancelWriting();
+    buffer.close();
+    QString why = tr("cannot render");
+    if (ok) ok = writeFileAtomically(path, bytes, &why);
     if (!ok)
         error(tr("Export failed"),
               tr("%1: cannot write the file: %2 (the previous file is unchanged)")

@@ -1,5 +1,6 @@
 #include "plots/simplot.h"
 
+#include "atomicwrite.h"
 #include "plots/historyseries.h"
 
 #include <QClipboard>
@@ -10,7 +11,7 @@
 #include <QMenu>
 #include <QMessageBox>
 #include <QPdfWriter>
-#include <QSaveFile>
+#include <QBuffer>
 #include <QSvgGenerator>
 #include <algorithm>
 #include <cmath>
@@ -236,19 +237,20 @@ QString SimPlot::csvText() const {
 bool SimPlot::exportTo(const QString& fileName, QString* error) {
     const QString suffix = QFileInfo(fileName).suffix().toLower();
     const int w = width() > 50 ? width() : 800, h = height() > 50 ? height() : 500;
-    QSaveFile file(fileName);  // atomic: a failed export keeps the previous file
-    bool ok = file.open(QIODevice::WriteOnly);
+    QByteArray bytes;  // rendered in memory, then written atomically (a full disk keeps the previous file)
+    QBuffer buffer(&bytes);
+    bool ok = buffer.open(QIODevice::WriteOnly);
     if (ok && (suffix == "svg" || suffix == "pdf")) {
         std::unique_ptr<QPaintDevice> device;
         if (suffix == "svg") {
             auto* gen = new QSvgGenerator;
-            gen->setOutputDevice(&file);
+            gen->setOutputDevice(&buffer);
             gen->setSize(QSize(w, h));
             gen->setViewBox(QRect(0, 0, w, h));
             gen->setTitle(content_.heading);
             device.reset(gen);
         } else {
-            auto* pdf = new QPdfWriter(&file);
+            auto* pdf = new QPdfWriter(&buffer);
             pdf->setResolution(72);  // one device pixel = one point: the page is the plot's size
             pdf->setPageSize(QPageSize(QSizeF(w, h), QPageSize::Point));
             pdf->setPageMargins(QMarginsF());
@@ -264,16 +266,14 @@ bool SimPlot::exportTo(const QString& fileName, QString* error) {
             painter.end();
         }
     } else if (ok) {
-        ok = toPixmap(w, h, 2.0).toImage().save(&file, "PNG");
+        ok = toPixmap(w, h, 2.0).toImage().save(&buffer, "PNG");
     }
-    // flush() first: Qt 6.4's commit() renames the file even when the buffered write fails (EFBIG).
-    // A write error seen by the painter's device is remembered in error(), not always in flush().
-    if (ok) ok = file.flush() && file.error() == QFileDevice::NoError && file.commit();
-    const QString why = file.errorString();
-    if (!ok) file.cancelWriting();
+    buffer.close();
+    QString why = tr("cannot render");
+    if (ok) ok = writeFileAtomically(fileName, bytes, &why);
     if (!ok && error)
         *error = tr("%1: cannot write the plot: %2 (the previous file is unchanged)")
-                     .arg(fileName, why.isEmpty() ? tr("unknown error") : why);
+                     .arg(fileName, why);
     return ok;
 }
 

@@ -1,8 +1,11 @@
 #include "sim/simexport.h"
 
+#include "atomicwrite.h"
+
 #include "formation/history.h"
 #include "formation/simulator.h"
 
+#include <QBuffer>
 #include <QDir>
 #include <QGraphicsScene>
 #include <QPainter>
@@ -51,12 +54,13 @@ QImage renderScene(QGraphicsScene* scene, QRectF area, double scale) {
 }
 
 bool exportFramePng(QGraphicsScene* scene, const QString& path, QString* error, QRectF area) {
-    QSaveFile file(path);  // atomic: a full disk keeps the previous file
-    if (file.open(QIODevice::WriteOnly) && renderScene(scene, area).save(&file, "PNG") && file.flush() &&
-        file.commit())
+    QByteArray bytes;  // in memory first: a short write of the PNG writer is not reported
+    QBuffer buffer(&bytes);
+    QString why = QStringLiteral("cannot render");
+    if (buffer.open(QIODevice::WriteOnly) && renderScene(scene, area).save(&buffer, "PNG") &&
+        writeFileAtomically(path, bytes, &why))
         return true;
-    file.cancelWriting();
-    if (error) *error = QStringLiteral("%1: could not write the PNG: %2").arg(path, file.errorString());
+    if (error) *error = QStringLiteral("%1: could not write the PNG: %2").arg(path, why);
     return false;
 }
 
