@@ -11,6 +11,7 @@
 #include <QContextMenuEvent>
 #include <QFile>
 #include <QMenu>
+#include <QRegularExpression>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
@@ -115,8 +116,10 @@ private slots:
         QVERIFY(computeAndWait(m, formation::generateScenario(o)));
         SimPlot* p = panel.plot(SimPlot::Kind::FormationError);
         const QStringList names = legendNames(p);
-        QVERIFY2(names.size() <= kMaxLegendRobots + 3, qPrintable(names.join(" | ")));
-        QVERIFY2(names.contains("max over all 499 followers"), qPrintable(names.join(" | ")));
+        // The worst robots, "other robots", the max, the twin's max and the Lemma 1 bound.
+        QVERIFY2(names.size() <= kMaxLegendRobots + 4, qPrintable(names.join(" | ")));
+        QVERIFY2(names.filter(QRegularExpression("^max over all 499 followers")).size() == 1,
+                 qPrintable(names.join(" | ")));
         // The robots named are the worst ones (largest peak) of those plotted.
         double worstNamed = INFINITY, bestUnnamed = 0;
         for (int k = 0; k < p->graphCount(); ++k) {

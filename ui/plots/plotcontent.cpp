@@ -100,21 +100,29 @@ PlotContent formationError(const SimResult& r, const HistorySeries& hs, int) {
     for (int j = 0; j < followers; ++j) {
         const int k = bounded ? order[j] : j;
         if (!named[k]) continue;
-        c.curves << line(QStringLiteral("e_%1").arg(k + 2), tr("robot %1").arg(k + 2), t, e[k],
+        c.curves << line(QStringLiteral("e_%1").arg(k + 2), tr("robot %1 (quantized)").arg(k + 2), t, e[k],
                          QPen(paletteColor(j), 1.3));
         top = std::max(top, peak[k]);
     }
     if (hs.valid() && (bounded || all > followers)) {
         const QVector<double> m = hs.formationError(0);
-        c.curves << line("e_max", tr("max over all %1 followers").arg(all), t, m, QPen(Qt::black, 1.6));
+        c.curves << line("e_max", tr("max over all %1 followers (quantized)").arg(all), t, m, QPen(Qt::black, 1.6));
         top = std::max(top, maxOf(m));
         if (!greyNamed && all > followers)
             c.curves << line("e_others", tr("%1 other robots (in the max)").arg(all - followers), {}, {},
                              QPen(QColor(170, 170, 170), 1.0));
     }
+    // Lemma 1 bounds the unquantized system: the twin's error is drawn against it.
+    const QVector<double> twin = hs.valid() ? hs.twinFormationError() : QVector<double>{};
+    if (!twin.isEmpty()) {
+        c.curves << line("twin_max", tr("twin x*: max_i ‖x*_i − x*_1 − r_i1‖ (Lemma 1)"), t, twin,
+                         QPen(QColor(200, 0, 0), 1.8, Qt::DotLine));
+        top = std::max(top, maxOf(twin));
+    }
     const formation::Report* rep = hs.valid() && r.hasReport ? &r.report : nullptr;
     if (rep && rep->lemma1Bound && r.complete) {
-        c.curves << level("lemma1", tr("Lemma 1 bound (13) = %1").arg(formatNumber(*rep->lemma1Bound)),
+        c.curves << level("lemma1", tr("Lemma 1 bound (13) on the twin = %1 (d̄_1 over t = 0..%2)")
+                                        .arg(formatNumber(*rep->lemma1Bound)).arg(rep->d1Horizon - 1),
                           *rep->lemma1Bound, hs.steps(), QPen(QColor(200, 0, 0), 1.5, Qt::DashLine));
         top = std::max(top, *rep->lemma1Bound);
     }
@@ -136,11 +144,21 @@ PlotContent twinDeviation(const SimResult& r, const HistorySeries& hs, int) {
                           rep->quantizationErrorBound, hs.steps(), QPen(QColor(255, 127, 14), 1.4, Qt::DotLine));
         top = std::max(top, rep->quantizationErrorBound);
         if (rep->theorem1Bound) {
-            c.curves << level("theorem1", tr("Theorem 1 bound (21) = %1").arg(formatNumber(*rep->theorem1Bound)),
-                              *rep->theorem1Bound, hs.steps(), QPen(QColor(200, 0, 0), 1.8, Qt::DashLine));
+            // Without its premises the figure is a number, not a bound (the checks say which fail).
+            const QString label = rep->theorem1Guaranteed
+                                      ? tr("Theorem 1 bound (21) = %1").arg(formatNumber(*rep->theorem1Bound))
+                                      : tr("Theorem 1 figure (21) = %1, not guaranteed (see Checks)")
+                                            .arg(formatNumber(*rep->theorem1Bound));
+            const QColor colour = rep->theorem1Guaranteed ? QColor(200, 0, 0) : QColor(150, 150, 150);
+            c.curves << level("theorem1", label, *rep->theorem1Bound, hs.steps(), QPen(colour, 1.8, Qt::DashLine));
             top = std::max(top, *rep->theorem1Bound);
         } else {
-            c.note = r.complete ? tr("Theorem 1 bound not finite (see Checks)") : tr("Theorem 1 bound: being computed…");
+            const bool notComputed = rep->theorem1.reason.rfind("not computed", 0) == 0;
+            c.note = !r.complete ? tr("Theorem 1 bound: being computed…")
+                     : notComputed ? tr("Theorem 1 bound %1").arg(QString::fromStdString(rep->theorem1.reason))
+                                   : tr("Theorem 1 bound not finite (see Checks)");
+            c.noteColor = notComputed || !r.complete ? QColor(120, 120, 120) : QColor(200, 0, 0);
+            c.noteId = "theorem1_note";
         }
     }
     c.yLabels << tr("‖x(t) − x*(t)‖∞ (m)");

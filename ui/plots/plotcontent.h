@@ -31,6 +31,8 @@ struct PlotContent {
     QStringList yLabels;               ///< one per row
     QVector<Curve> curves;
     QString note;                      ///< shown in the top-left corner when not empty
+    QString noteId;                    ///< object name of the note item
+    QColor noteColor = QColor(200, 0, 0);
     QVector<QPair<double, double>> yRanges;  ///< linear-scale y range per row (lower, upper)
 };
 

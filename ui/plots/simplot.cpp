@@ -152,7 +152,8 @@ void SimPlot::rebuild() {
         note->position->setCoords(0.02, 0.05);
         note->setPositionAlignment(Qt::AlignLeft | Qt::AlignTop);
         note->setText(content_.note);
-        note->setColor(QColor(200, 0, 0));
+        note->setColor(content_.noteColor);
+        note->setObjectName(content_.noteId);
     }
     const double n = std::max(1, hs.steps());
     for (QCPAxisRect* rect : rects_) {
