@@ -160,9 +160,9 @@ int runSimulate(const Args& a, const Scenario& sc) {
         simulate(sc, so, observers);
         if (h5) h5->commit(runFiguresToJson(figures.figures()));
     } catch (const OutputError& e) {
-        if (file.is_open()) {
+        if (file.is_open()) {  // the previous OUT is untouched: drop the temporary file only
             file.close();
-            std::remove(a.csv->c_str());
+            std::remove(tmp.c_str());
         }
         std::cerr << "error: " << printable(e.what()) << "\n";
         return 1;
