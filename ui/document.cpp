@@ -82,9 +82,16 @@ bool Document::save(const QString& path, QString* error) {
         return false;
     }
     const std::string json = formation::toJson(scenario_);
-    file.write(json.data(), static_cast<qint64>(json.size()));
-    if (!file.commit()) {
+    // A short write (a full disk) is an error too: commit() alone does not see every one.
+    if (file.write(json.data(), static_cast<qint64>(json.size())) != static_cast<qint64>(json.size())) {
         if (error) *error = tr("%1: cannot write: %2").arg(path, file.errorString());
+        file.cancelWriting();
+        return false;
+    }
+    // flush() first: Qt 6.4's commit() renames the file even when the buffered write fails (EFBIG).
+    if (!file.flush() || !file.commit()) {
+        if (error) *error = tr("%1: cannot write: %2").arg(path, file.errorString());
+        file.cancelWriting();
         return false;
     }
     fileName_ = QFileInfo(path).absoluteFilePath();
@@ -136,6 +143,12 @@ bool Document::connectRobots(int from, int to, QString* why) {
     }
     if (from == to) {
         if (why) *why = tr("Refused: an edge from robot %1 to itself (self-loops are not allowed).").arg(from + 1);
+        return false;
+    }
+    if (to == 0) {  // the leader follows d_1(t), eq. (9): an edge into it would have no effect
+        if (why)
+            *why = tr("Refused: an edge %1 \u2192 1 into the leader has no effect (the leader observes no robot; "
+                      "it follows d\u2081(t)).").arg(from + 1);
         return false;
     }
     for (const auto& e : scenario_.edges)

@@ -12,8 +12,5 @@ endfunction()
 
 fd_sim_test(sim_model_test)
 fd_sim_test(sim_views_test)
-fd_sim_test(sim_pipeline_test)
-target_compile_definitions(sim_pipeline_test PRIVATE FD_EXAMPLES="${PROJECT_SOURCE_DIR}/examples"
-                                                     FD_CLI="$<TARGET_FILE:formation-cli>")
-add_dependencies(sim_pipeline_test formation-cli)
+fd_sim_test(plots_test)
 fd_sim_test(sim_checks_test)

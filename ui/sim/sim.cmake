@@ -16,6 +16,7 @@ set(FD_SIM_SOURCES
   ${_fd_ui}/sim/simexport.h ${_fd_ui}/sim/simexport.cpp
   ${_fd_ui}/panels/checkspanel.h ${_fd_ui}/panels/checkspanel.cpp
   ${_fd_ui}/plots/historyseries.h ${_fd_ui}/plots/historyseries.cpp
+  ${_fd_ui}/plots/plotcontent.h ${_fd_ui}/plots/plotcontent.cpp
   ${_fd_ui}/plots/simplot.h ${_fd_ui}/plots/simplot.cpp
   ${_fd_ui}/plots/plotpanel.h ${_fd_ui}/plots/plotpanel.cpp
   ${_fd_ui}/sim/simdocks.h ${_fd_ui}/sim/simdocks.cpp

@@ -1,8 +1,11 @@
 #include "sim/simexport.h"
 
+#include "atomicwrite.h"
+
 #include "formation/history.h"
 #include "formation/simulator.h"
 
+#include <QBuffer>
 #include <QDir>
 #include <QGraphicsScene>
 #include <QPainter>
@@ -26,8 +29,11 @@ bool writeTrajectoryCsv(const formation::Scenario& scenario, const QString& path
     }
     QSaveFile file(path);
     const std::string text = out.str();
-    if (!file.open(QIODevice::WriteOnly) || file.write(text.data(), static_cast<qint64>(text.size())) < 0 ||
-        !file.commit()) {
+    // flush() before commit(): Qt 6.4's commit() renames the file even when the buffered write fails.
+    if (!file.open(QIODevice::WriteOnly) ||
+        file.write(text.data(), static_cast<qint64>(text.size())) != static_cast<qint64>(text.size()) ||
+        !file.flush() || !file.commit()) {
+        file.cancelWriting();
         if (error) *error = QStringLiteral("%1: %2").arg(path, file.errorString());
         return false;
     }
@@ -48,8 +54,13 @@ QImage renderScene(QGraphicsScene* scene, QRectF area, double scale) {
 }
 
 bool exportFramePng(QGraphicsScene* scene, const QString& path, QString* error, QRectF area) {
-    if (renderScene(scene, area).save(path, "PNG")) return true;
-    if (error) *error = QStringLiteral("%1: could not write the PNG").arg(path);
+    QByteArray bytes;  // in memory first: a short write of the PNG writer is not reported
+    QBuffer buffer(&bytes);
+    QString why = QStringLiteral("cannot render");
+    if (buffer.open(QIODevice::WriteOnly) && renderScene(scene, area).save(&buffer, "PNG") &&
+        writeFileAtomically(path, bytes, &why))
+        return true;
+    if (error) *error = QStringLiteral("%1: could not write the PNG: %2").arg(path, why);
     return false;
 }
 
