@@ -4,7 +4,7 @@
 #include "filecontroller.h"
 #include "mainwindow.h"
 #include "recovery/recoverysetup.h"
-#include "sim/simdocks.h"
+#include "simdocks.h"
 
 #include <QApplication>
 #include <QCommandLineParser>

@@ -34,7 +34,7 @@
 #include "document.h"
 #include "formation/generate.h"
 #include "mainwindow.h"
-#include "sim/simdocks.h"
+#include "simdocks.h"
 #include "sim/simmodel.h"
 
 #include <QApplication>

@@ -11,7 +11,7 @@ packages=(
   libeigen3-dev libboost-graph-dev libmuparser-dev nlohmann-json3-dev
   googletest libgtest-dev libbenchmark-dev
   libtbb-dev
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev clang-format
   libhdf5-dev python3-h5py python3-numpy python3-scipy
 )
 missing=()

@@ -1,5 +1,7 @@
-# Designer library (formation_ui): document, undo commands, canvas, panels,
-# main window. See docs in the headers; app/designer_main.cpp is the thin exe.
+# Designer library (formation_ui): everything the designer shows. This file
+# lists the top-level pieces (document, file controller, main window and the
+# assembly of its docks); each folder's CMakeLists.txt lists its own sources.
+# app/designer_main.cpp is the thin executable.
 find_package(Qt6 6.2 REQUIRED COMPONENTS Widgets Svg PrintSupport Concurrent)
 find_package(QCustomPlotQt6 REQUIRED)
 
@@ -7,47 +9,29 @@ set(CMAKE_AUTOMOC ON)
 
 add_library(formation_ui STATIC
   document.h document.cpp
-  commands/command.h
-  commands/addrobot.h commands/addrobot.cpp
-  commands/removerobots.h commands/removerobots.cpp
-  commands/moverobots.h commands/moverobots.cpp
-  commands/rotaterobot.h commands/rotaterobot.cpp
-  commands/movetargets.h commands/movetargets.cpp
-  commands/connectrobots.h commands/connectrobots.cpp
-  commands/disconnectrobots.h commands/disconnectrobots.cpp
-  commands/changeparameter.h commands/changeparameter.cpp
-  commands/changeexpression.h commands/changeexpression.cpp
-  commands/setlaw.h commands/setlaw.cpp
-  commands/setavoidance.h commands/setavoidance.cpp
-  commands/formationfrompositions.h commands/formationfrompositions.cpp
-  commands/renamescenario.h commands/renamescenario.cpp
-  commands/setleader.h commands/setleader.cpp
-  canvas/canvas.h
-  canvas/robotitem.h canvas/robotitem.cpp
-  canvas/targetitem.h canvas/targetitem.cpp
-  canvas/edgeitem.h canvas/edgeitem.cpp
-  canvas/formationscene.h canvas/formationscene.cpp
-  canvas/canvasview.h canvas/canvasview.cpp
-  canvas/canvasmenu.h canvas/canvasmenu.cpp
-  canvas/tool.h canvas/selecttool.cpp canvas/addrobottool.cpp canvas/connecttool.cpp
-  panels/expressionfield.h panels/expressionfield.cpp
-  panels/parameterpanel.h panels/parameterpanel.cpp
   icons.h icons.cpp
   filecontroller.h filecontroller.cpp
   atomicwrite.h
   shortcutfilter.h shortcutfilter.cpp
   shortcutsdialog.h shortcutsdialog.cpp
   mainwindow.h mainwindow.cpp
-  estimate/estimatedialog.h estimate/estimatedialog.cpp
+  simdocks.h simdocks.cpp
 )
-include(${CMAKE_CURRENT_SOURCE_DIR}/sim/sim.cmake)
-include(${CMAKE_CURRENT_SOURCE_DIR}/recovery/recovery.cmake)
+add_subdirectory(commands)  # one QUndoCommand per file pair
+add_subdirectory(canvas)    # the design canvas: scene, items, tools
+add_subdirectory(panels)    # parameter panel, expression field, checks panel
+add_subdirectory(sim)       # the simulation model: worker, pipeline call, result, checks
+add_subdirectory(playback)  # views of a run: canvas overlay, play controls, run export
+add_subdirectory(plots)     # the plots dock
+add_subdirectory(estimate)  # the estimate-of-E dialog
+add_subdirectory(recovery)  # autosave and the recovery prompt
 
 target_include_directories(formation_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(formation_ui
   PUBLIC formation_core Qt6::Widgets Qt6::Svg Qt6::PrintSupport Qt6::Concurrent QCustomPlotQt6::QCustomPlotQt6)
 # Examples are found next to the installed binary (../share/formation-designer/examples)
-# and, for a build tree, in the source tree.
-target_compile_definitions(formation_ui PRIVATE FD_SOURCE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+# and, for a build tree, in the source tree (only the file controller needs the path).
+set_source_files_properties(filecontroller.cpp PROPERTIES
+  COMPILE_DEFINITIONS FD_SOURCE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/examples/ DESTINATION share/formation-designer/examples
         FILES_MATCHING PATTERN "*.json")

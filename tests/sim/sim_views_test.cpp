@@ -1,9 +1,9 @@
 // Plots, overlay, controls and exports of the simulation.
 #include "panels/checkspanel.h"
 #include "plots/plotpanel.h"
-#include "sim/simcontrols.h"
-#include "sim/simexport.h"
-#include "sim/simoverlay.h"
+#include "playback/simcontrols.h"
+#include "playback/simexport.h"
+#include "playback/simoverlay.h"
 
 #include "canvas/canvas.h"
 #include "formation/history.h"

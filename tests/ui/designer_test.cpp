@@ -14,9 +14,9 @@
 #include "panels/expressionfield.h"
 #include "panels/parameterpanel.h"
 #include "shortcutsdialog.h"
-#include "sim/simoverlay.h"
-#include "sim/simoverlayitems.h"
-#include "sim/simdocks.h"
+#include "playback/simoverlay.h"
+#include "playback/simoverlayitems.h"
+#include "simdocks.h"
 #include "sim/simmodel.h"
 
 #include "formation/scenario_io.h"

@@ -9,8 +9,8 @@
 #include "mainwindow.h"
 #include "plots/plotpanel.h"
 #include "recovery/autosaver.h"
-#include "sim/simexport.h"
-#include "sim/simdocks.h"
+#include "playback/simexport.h"
+#include "simdocks.h"
 #include "sim/simmodel.h"
 
 #include "formation/scenario.h"

@@ -7,7 +7,7 @@
 #include "mainwindow.h"
 #include "panels/expressionfield.h"
 #include "panels/parameterpanel.h"
-#include "sim/simdocks.h"
+#include "simdocks.h"
 
 #include <QAction>
 #include <QApplication>

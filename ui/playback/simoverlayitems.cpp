@@ -1,4 +1,4 @@
-#include "sim/simoverlayitems.h"
+#include "playback/simoverlayitems.h"
 
 #include "canvas/canvas.h"
 

@@ -1,4 +1,4 @@
-#include "sim/simdocks.h"
+#include "simdocks.h"
 
 #include "canvas/canvasview.h"
 #include "canvas/formationscene.h"
@@ -6,10 +6,10 @@
 #include "mainwindow.h"
 #include "panels/checkspanel.h"
 #include "plots/plotpanel.h"
-#include "sim/simcontrols.h"
-#include "sim/simexport.h"
-#include "sim/simoverlay.h"
-#include "sim/simoverlayitems.h"
+#include "playback/simcontrols.h"
+#include "playback/simexport.h"
+#include "playback/simoverlay.h"
+#include "playback/simoverlayitems.h"
 
 #include <QAction>
 #include <QDockWidget>

@@ -1,4 +1,4 @@
-#include "sim/simexport.h"
+#include "playback/simexport.h"
 
 #include "atomicwrite.h"
 

@@ -1,4 +1,4 @@
-#include "sim/simcontrols.h"
+#include "playback/simcontrols.h"
 
 #include <QAction>
 #include <QDoubleSpinBox>

@@ -1,7 +1,7 @@
-#include "sim/simoverlay.h"
+#include "playback/simoverlay.h"
 
 #include "canvas/canvas.h"
-#include "sim/simoverlayitems.h"
+#include "playback/simoverlayitems.h"
 
 #include <QGraphicsScene>
 

@@ -1,0 +1,6 @@
+# Dock bodies: parameters (read from the laws), d_1(t) fields, the checks.
+target_sources(formation_ui PRIVATE
+  expressionfield.h expressionfield.cpp
+  parameterpanel.h parameterpanel.cpp
+  checkspanel.h checkspanel.cpp
+)

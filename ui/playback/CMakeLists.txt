@@ -1,0 +1,8 @@
+# Views of a run: the overlay on the canvas (trails, ghosts, desired
+# positions), the play/step/scrub controls, the export of frames and CSV.
+target_sources(formation_ui PRIVATE
+  simoverlayitems.h simoverlayitems.cpp
+  simoverlay.h simoverlay.cpp
+  simcontrols.h simcontrols.cpp
+  simexport.h simexport.cpp
+)
