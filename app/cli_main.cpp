@@ -76,16 +76,26 @@ Args parseArgs(int argc, char** argv) {
             if (i + 1 >= argc) throw UsageError(arg + " needs a value");
             return argv[++i];
         };
-        if (arg == "--steps" && a.command != "generate") a.steps = parseInt(arg, value(), 1, Limits::kMaxSteps);
-        else if (arg == "--unquantized" && a.command == "simulate") a.unquantized = true;
-        else if (arg == "--csv" && a.command == "simulate") a.csv = value();
-        else if (arg == "--h5" && a.command == "simulate") a.h5 = value();
-        else if (arg == "--robots" && a.command == "generate") a.robots = parseInt(arg, value(), 1, Limits::kMaxRobots);
-        else if (arg == "--seed" && a.command == "generate") a.seed = parseInt(arg, value(), 0, 1LL << 62);
-        else if (arg == "--degree" && a.command == "generate") a.degree = parseInt(arg, value(), 1, 1000);
-        else if (!arg.empty() && arg[0] == '-' && arg != "-") throw UsageError("unknown option '" + arg + "'");
-        else if (a.file.empty() && a.command != "generate") a.file = arg;
-        else throw UsageError("unexpected argument '" + arg + "'");
+        if (arg == "--steps" && a.command != "generate")
+            a.steps = parseInt(arg, value(), 1, Limits::kMaxSteps);
+        else if (arg == "--unquantized" && a.command == "simulate")
+            a.unquantized = true;
+        else if (arg == "--csv" && a.command == "simulate")
+            a.csv = value();
+        else if (arg == "--h5" && a.command == "simulate")
+            a.h5 = value();
+        else if (arg == "--robots" && a.command == "generate")
+            a.robots = parseInt(arg, value(), 1, Limits::kMaxRobots);
+        else if (arg == "--seed" && a.command == "generate")
+            a.seed = parseInt(arg, value(), 0, 1LL << 62);
+        else if (arg == "--degree" && a.command == "generate")
+            a.degree = parseInt(arg, value(), 1, 1000);
+        else if (!arg.empty() && arg[0] == '-' && arg != "-")
+            throw UsageError("unknown option '" + arg + "'");
+        else if (a.file.empty() && a.command != "generate")
+            a.file = arg;
+        else
+            throw UsageError("unexpected argument '" + arg + "'");
     }
     if (a.command != "generate" && a.file.empty()) throw UsageError("missing scenario FILE");
     if (a.command == "generate" && !a.robots) throw UsageError("generate needs --robots N");
@@ -104,12 +114,27 @@ std::string printable(const std::string& s) {
     };
     for (std::size_t i = 0; i < s.size();) {
         const auto c = static_cast<unsigned char>(s[i]);
-        if (c < 0x20 || c == 0x7f) { escape(c); ++i; continue; }
-        if (c < 0x80) { out += static_cast<char>(c); ++i; continue; }
-        const std::size_t len = (c >= 0xc2 && c <= 0xdf) ? 2 : (c >= 0xe0 && c <= 0xef) ? 3 : (c >= 0xf0 && c <= 0xf4) ? 4 : 0;
+        if (c < 0x20 || c == 0x7f) {
+            escape(c);
+            ++i;
+            continue;
+        }
+        if (c < 0x80) {
+            out += static_cast<char>(c);
+            ++i;
+            continue;
+        }
+        const std::size_t len = (c >= 0xc2 && c <= 0xdf)   ? 2
+                                : (c >= 0xe0 && c <= 0xef) ? 3
+                                : (c >= 0xf0 && c <= 0xf4) ? 4
+                                                           : 0;
         bool ok = len > 0 && i + len <= s.size();
         for (std::size_t k = 1; ok && k < len; ++k) ok = (static_cast<unsigned char>(s[i + k]) & 0xc0) == 0x80;
-        if (!ok) { escape(c); ++i; continue; }
+        if (!ok) {
+            escape(c);
+            ++i;
+            continue;
+        }
         out.append(s, i, len);
         i += len;
     }
@@ -192,18 +217,16 @@ int runSimulate(const Args& a, const Scenario& sc) {
     const RunFigures& f = figures.figures();
     std::ostream& out = csvToStdout ? std::cerr : std::cout;
     out << (sc.name.empty() ? a.file : sc.name) << "\n"
-        << "  robots " << sc.robotCount() << ", steps " << steps << ", law "
-        << lawOf(sc.controller).key() << " " << lawOf(sc.controller).equation()
-        << (sc.avoidance.enabled ? ", collision avoidance (11) on" : "") << "\n"
+        << "  robots " << sc.robotCount() << ", steps " << steps << ", law " << lawOf(sc.controller).key() << " "
+        << lawOf(sc.controller).equation() << (sc.avoidance.enabled ? ", collision avoidance (11) on" : "") << "\n"
         << "  performance index max ||x - x*|| = " << fmt(f.performanceIndex) << " at t = " << f.performanceIndexTime
         << "\n"
         << "  min distance " << fmt(f.minDistance) << " (robots " << f.minDistancePair[0] + 1 << " and "
         << f.minDistancePair[1] + 1 << " at t = " << f.minDistanceTime << ")\n"
         << "  final formation error " << fmt(f.finalFormationError) << "\n"
-        << "  saturation " << (f.saturated ? "active from t = " + std::to_string(f.firstSaturationTime) : "never active")
-        << "\n";
-    if (a.csv && !csvToStdout)
-        out << "  wrote " << *a.csv << (a.unquantized ? " (unquantized twin)" : "") << "\n";
+        << "  saturation "
+        << (f.saturated ? "active from t = " + std::to_string(f.firstSaturationTime) : "never active") << "\n";
+    if (a.csv && !csvToStdout) out << "  wrote " << *a.csv << (a.unquantized ? " (unquantized twin)" : "") << "\n";
     if (a.h5) out << "  wrote " << *a.h5 << " (HDF5, with the twin)\n";
     return 0;
 }
@@ -263,7 +286,7 @@ int run(int argc, char** argv) {
     return 2;
 }
 
-} // namespace
+}  // namespace
 
 int main(int argc, char** argv) {
     try {

@@ -14,7 +14,6 @@
 
 #include <benchmark/benchmark.h>
 
-
 using namespace formation;
 
 namespace {
@@ -53,8 +52,8 @@ void BM_CheckC1C2(benchmark::State& st) {
         benchmark::DoNotOptimize(c1.holds);
         benchmark::DoNotOptimize(c2.holds);
     }
-    st.counters["robots/s"] = benchmark::Counter(static_cast<double>(st.iterations()) * st.range(0),
-                                                 benchmark::Counter::kIsRate);
+    st.counters["robots/s"] =
+        benchmark::Counter(static_cast<double>(st.iterations()) * st.range(0), benchmark::Counter::kIsRate);
 }
 
 Scenario generated(int n, int degree) {
@@ -102,7 +101,7 @@ void BM_Theorem1NearKappaMax(benchmark::State& st) {
     st.counters["terms"] = r.terms;
 }
 
-} // namespace
+}  // namespace
 
 BENCHMARK(BM_Theorem1Reference)->ArgName("n")->Arg(5)->Arg(50)->Arg(200)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Theorem1Reference)->ArgName("n")->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(1);
@@ -112,11 +111,42 @@ BENCHMARK(BM_CheckC1C2)->ArgName("n")->Arg(1000)->Unit(benchmark::kMillisecond);
 
 // Scale: (robots, degree); degree 1 is a tree (every follower one in-neighbour).
 // CPU time of the whole process (the row version runs on threads); Time is wall time.
-BENCHMARK(BM_Theorem1ColumnsScale)->ArgNames({"n", "deg"})->Args({200, 2})->Args({1000, 2})->Unit(benchmark::kMillisecond)->Iterations(1)->MeasureProcessCPUTime();
-BENCHMARK(BM_Theorem1RowsScale)->ArgNames({"n", "deg"})->Args({200, 2})->Args({1000, 2})->Unit(benchmark::kMillisecond)->Iterations(1)->MeasureProcessCPUTime();
-BENCHMARK(BM_Theorem1ColumnsScale)->ArgNames({"n", "deg"})->Args({2000, 2})->Unit(benchmark::kMillisecond)->Iterations(1)->MeasureProcessCPUTime();
-BENCHMARK(BM_Theorem1RowsScale)->ArgNames({"n", "deg"})->Args({2000, 2})->Args({10000, 2})->Args({10000, 1})->Unit(benchmark::kMillisecond)->Iterations(1)->MeasureProcessCPUTime();
-BENCHMARK(BM_Lemma1Scale)->ArgNames({"n", "deg"})->Args({2000, 2})->Args({10000, 2})->Args({10000, 1})->Unit(benchmark::kMillisecond)->Iterations(1)->MeasureProcessCPUTime();
+BENCHMARK(BM_Theorem1ColumnsScale)
+    ->ArgNames({"n", "deg"})
+    ->Args({200, 2})
+    ->Args({1000, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->MeasureProcessCPUTime();
+BENCHMARK(BM_Theorem1RowsScale)
+    ->ArgNames({"n", "deg"})
+    ->Args({200, 2})
+    ->Args({1000, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->MeasureProcessCPUTime();
+BENCHMARK(BM_Theorem1ColumnsScale)
+    ->ArgNames({"n", "deg"})
+    ->Args({2000, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->MeasureProcessCPUTime();
+BENCHMARK(BM_Theorem1RowsScale)
+    ->ArgNames({"n", "deg"})
+    ->Args({2000, 2})
+    ->Args({10000, 2})
+    ->Args({10000, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->MeasureProcessCPUTime();
+BENCHMARK(BM_Lemma1Scale)
+    ->ArgNames({"n", "deg"})
+    ->Args({2000, 2})
+    ->Args({10000, 2})
+    ->Args({10000, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->MeasureProcessCPUTime();
 BENCHMARK(BM_Theorem1NearKappaMax)->ArgName("permille")->Arg(990)->Arg(999)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

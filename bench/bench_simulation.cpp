@@ -47,8 +47,10 @@ void oneStep(benchmark::State& st) {
     auto step = [&] {
         const Vec2 d1{0.02, 0.01 * std::sin(0.02 * t++)};
         stepper.computeInputs(s, d1, true, in);
-        if constexpr (std::is_same_v<Stepper, FastStepper>) FastStepper::advance(s, in);
-        else FormationController::advance(s, in);
+        if constexpr (std::is_same_v<Stepper, FastStepper>)
+            FastStepper::advance(s, in);
+        else
+            FormationController::advance(s, in);
     };
     for (int k = 0, warm = n >= 10000 ? 20 : 200; k < warm; ++k) step();
     for (auto _ : st) {
@@ -85,26 +87,48 @@ void wholeRun(benchmark::State& st, bool reference) {
 void BM_RunReference(benchmark::State& st) { wholeRun(st, true); }
 void BM_RunFast(benchmark::State& st) { wholeRun(st, false); }
 
-} // namespace
+}  // namespace
 
-BENCHMARK(BM_StepReference)->ArgNames({"n", "avoid"})->ArgsProduct({{5, 100, 1000, 10000}, {0, 1}})->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_StepFast)->ArgNames({"n", "avoid"})->ArgsProduct({{5, 100, 1000, 10000}, {0, 1}})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_StepReference)
+    ->ArgNames({"n", "avoid"})
+    ->ArgsProduct({{5, 100, 1000, 10000}, {0, 1}})
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_StepFast)
+    ->ArgNames({"n", "avoid"})
+    ->ArgsProduct({{5, 100, 1000, 10000}, {0, 1}})
+    ->Unit(benchmark::kMicrosecond);
 // Whole runs: the reference with avoidance at n = 10 000 (O(n^2) per step,
 // ~minutes) is left out; its one-step figure above gives the ratio.
-BENCHMARK(BM_RunReference)->ArgNames({"n", "avoid", "twin+figures"})
-    ->Args({5, 0, 0})->Args({100, 0, 0})->Args({1000, 0, 0})->Args({10000, 0, 0})
-    ->Args({5, 1, 0})->Args({100, 1, 0})->Args({1000, 1, 0})
+BENCHMARK(BM_RunReference)
+    ->ArgNames({"n", "avoid", "twin+figures"})
+    ->Args({5, 0, 0})
+    ->Args({100, 0, 0})
+    ->Args({1000, 0, 0})
+    ->Args({10000, 0, 0})
+    ->Args({5, 1, 0})
+    ->Args({100, 1, 0})
+    ->Args({1000, 1, 0})
     ->Args({10000, 0, 1})
-    ->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK(BM_RunFast)->ArgNames({"n", "avoid", "twin+figures"})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK(BM_RunFast)
+    ->ArgNames({"n", "avoid", "twin+figures"})
     ->ArgsProduct({{5, 100, 1000, 10000}, {0, 1}, {0}})
-    ->Args({5, 0, 1})->Args({10000, 0, 1})->Args({10000, 1, 1})
+    ->Args({5, 0, 1})
+    ->Args({10000, 0, 1})
+    ->Args({10000, 1, 1})
     ->Unit(benchmark::kMillisecond);
 // What `formation-cli simulate` runs (twin + figures) beside the stepper alone,
 // interleaved so that both see the same moment of the shared machine.
-BENCHMARK(BM_RunFast)->Name("BM_CliVsStepper")->ArgNames({"n", "avoid", "twin+figures"})
-    ->Args({10000, 0, 0})->Args({10000, 0, 1})->Args({5, 0, 0})->Args({5, 0, 1})
-    ->Unit(benchmark::kMillisecond)->Repetitions(3);
+BENCHMARK(BM_RunFast)
+    ->Name("BM_CliVsStepper")
+    ->ArgNames({"n", "avoid", "twin+figures"})
+    ->Args({10000, 0, 0})
+    ->Args({10000, 0, 1})
+    ->Args({5, 0, 0})
+    ->Args({5, 0, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(3);
 
 void appendNumber(std::string& b, double v) {
     char buf[32];
@@ -117,20 +141,30 @@ void appendInt(std::string& b, long long v) {
 /// The rows of one frame as the CSV writer formatted them before (the same bytes).
 void oldCsvRows(std::ostream& out, std::string& b, int t, const LoopState& s, const StepInputs* in) {
     for (int i = 0; i < s.size(); ++i) {
-        appendInt(b, t); b += ',';
-        appendInt(b, i + 1); b += ',';
-        appendNumber(b, s.x[i]); b += ',';
-        appendNumber(b, s.y[i]); b += ',';
-        appendNumber(b, s.theta[i]); b += ',';
+        appendInt(b, t);
+        b += ',';
+        appendInt(b, i + 1);
+        b += ',';
+        appendNumber(b, s.x[i]);
+        b += ',';
+        appendNumber(b, s.y[i]);
+        b += ',';
+        appendNumber(b, s.theta[i]);
+        b += ',';
         if (in) {
-            appendNumber(b, in->u1[i]); b += ',';
-            appendNumber(b, in->u2[i]); b += ',';
+            appendNumber(b, in->u1[i]);
+            b += ',';
+            appendNumber(b, in->u2[i]);
+            b += ',';
             appendInt(b, in->u3[i]);
         } else {
             b += ",,";
         }
         b += '\n';
-        if (b.size() > (1u << 16)) { out.write(b.data(), static_cast<std::streamsize>(b.size())); b.clear(); }
+        if (b.size() > (1u << 16)) {
+            out.write(b.data(), static_cast<std::streamsize>(b.size()));
+            b.clear();
+        }
     }
 }
 
@@ -145,8 +179,14 @@ void BM_CsvFormat(benchmark::State& st) {
     simulate(sc, {}, {&h});
     struct Count : std::streambuf {
         std::size_t bytes = 0;
-        std::streamsize xsputn(const char*, std::streamsize k) override { bytes += static_cast<std::size_t>(k); return k; }
-        int overflow(int c) override { ++bytes; return c; }
+        std::streamsize xsputn(const char*, std::streamsize k) override {
+            bytes += static_cast<std::size_t>(k);
+            return k;
+        }
+        int overflow(int c) override {
+            ++bytes;
+            return c;
+        }
     } sink;
     std::ostream out(&sink);
     LoopState s(sc.robots);
@@ -172,8 +212,9 @@ void BM_CsvFormat(benchmark::State& st) {
     for (auto _ : st) {
         if (old) {  // the formatting before: every field through to_chars into a std::string
             out << "t,robot,x,y,theta,u1,u2,u3\n";
-            for (int t = 0; t <= sc.steps; ++t) oldCsvRows(out, buffer, t, frames[static_cast<std::size_t>(t)].first,
-                                                           t < sc.steps ? &frames[static_cast<std::size_t>(t)].second : nullptr);
+            for (int t = 0; t <= sc.steps; ++t)
+                oldCsvRows(out, buffer, t, frames[static_cast<std::size_t>(t)].first,
+                           t < sc.steps ? &frames[static_cast<std::size_t>(t)].second : nullptr);
             out.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
             buffer.clear();
             continue;
@@ -191,7 +232,13 @@ void BM_CsvFormat(benchmark::State& st) {
     st.counters["bytes_per_second"] = benchmark::Counter(static_cast<double>(sink.bytes), benchmark::Counter::kIsRate);
 }
 // Rates per CPU second of the whole process (both threads of the new writer).
-BENCHMARK(BM_CsvFormat)->ArgNames({"n", "old"})->Args({10000, 1})->Args({10000, 0})->Args({10000, 1})->Args({10000, 0})
-    ->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
+BENCHMARK(BM_CsvFormat)
+    ->ArgNames({"n", "old"})
+    ->Args({10000, 1})
+    ->Args({10000, 0})
+    ->Args({10000, 1})
+    ->Args({10000, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime();
 
 BENCHMARK_MAIN();

@@ -34,15 +34,15 @@
 #include "document.h"
 #include "formation/generate.h"
 #include "mainwindow.h"
-#include "simdocks.h"
 #include "sim/simmodel.h"
+#include "simdocks.h"
 
 #include <QApplication>
-#include <qcustomplot.h>
 #include <QElapsedTimer>
 #include <QMouseEvent>
 #include <QStyleFactory>
 #include <QUndoStack>
+#include <qcustomplot.h>
 
 #include <benchmark/benchmark.h>
 
@@ -178,11 +178,16 @@ void BM_ShowResult(benchmark::State& st) {
         benchmark::Counter(double(st.iterations()) * 1e-3, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
-} // namespace
+}  // namespace
 
 BENCHMARK(BM_PlayFrame)
-    ->Args({5, 0})->Args({200, 0})->Args({500, 0})->Args({200, 900})->Args({500, 900})
-    ->Unit(benchmark::kMillisecond)->UseRealTime();
+    ->Args({5, 0})
+    ->Args({200, 0})
+    ->Args({500, 0})
+    ->Args({200, 900})
+    ->Args({500, 900})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK(BM_DragRobot)->Arg(200)->Arg(500)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_ShowResult)->Arg(200)->Arg(500)->Unit(benchmark::kMillisecond)->UseRealTime();
 

@@ -11,8 +11,8 @@
 
 #include <cmath>
 #include <cstdint>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 namespace {
@@ -48,11 +48,10 @@ void exercise(const Scenario& sc) {
         ao.theorem1.maxTerms = 300;
         (void)reportToJson(analyze(sc, ao));
     } catch (const InputError&) {
-    } catch (const NumericalError&) {
-    }
+    } catch (const NumericalError&) {}
 }
 
-} // namespace
+}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string text(reinterpret_cast<const char*>(data), size);
@@ -61,8 +60,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         loaded = parseScenario(text);
     } catch (const InputError& e) {
         // Every error says what is wrong, in text that survives what() (no NUL).
-        if (e.message().empty() || std::string(e.what()).size() != e.path().size() + (e.path().empty() ? 0 : 2) +
-                                                                       e.message().size())
+        if (e.message().empty() ||
+            std::string(e.what()).size() != e.path().size() + (e.path().empty() ? 0 : 2) + e.message().size())
             std::abort();
         return 0;
     }

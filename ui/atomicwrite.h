@@ -23,4 +23,4 @@ inline bool writeFileAtomically(const QString& path, const QByteArray& bytes, QS
     return ok;
 }
 
-} // namespace fd
+}  // namespace fd

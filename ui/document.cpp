@@ -11,8 +11,8 @@
 #include "commands/removerobots.h"
 #include "commands/renamescenario.h"
 #include "commands/rotaterobot.h"
-#include "commands/setlaw.h"
 #include "commands/setavoidance.h"
+#include "commands/setlaw.h"
 
 #include "formation/rules.h"
 #include "formation/scenario_io.h"
@@ -38,8 +38,7 @@ Scenario emptyScenario() {
     return s;
 }
 
-Document::Document(QObject* parent)
-    : QObject(parent), scenario_(emptyScenario()), undoStack_(new QUndoStack(this)) {
+Document::Document(QObject* parent) : QObject(parent), scenario_(emptyScenario()), undoStack_(new QUndoStack(this)) {
     connect(undoStack_, &QUndoStack::cleanChanged, this, [this](bool clean) { emit modifiedChanged(!clean); });
 }
 
@@ -112,8 +111,10 @@ int Document::addRobot(QPointF pos, double theta) {
 
 void Document::removeItems(const QList<int>& robots, const QList<int>& edges) {
     if (robots.isEmpty() && edges.isEmpty()) return;
-    if (robots.isEmpty()) undoStack_->push(new DisconnectRobots(this, edges));
-    else undoStack_->push(new RemoveRobots(this, robots, edges));
+    if (robots.isEmpty())
+        undoStack_->push(new DisconnectRobots(this, edges));
+    else
+        undoStack_->push(new RemoveRobots(this, robots, edges));
 }
 
 void Document::moveRobots(const QList<int>& robots, const QList<QPointF>& positions, int dragId) {
@@ -148,7 +149,8 @@ bool Document::connectRobots(int from, int to, QString* why) {
     if (to == 0) {  // the leader follows d_1(t), eq. (9): an edge into it would have no effect
         if (why)
             *why = tr("Refused: an edge %1 \u2192 1 into the leader has no effect (the leader observes no robot; "
-                      "it follows d\u2081(t)).").arg(from + 1);
+                      "it follows d\u2081(t)).")
+                       .arg(from + 1);
         return false;
     }
     for (const auto& e : scenario_.edges)
@@ -202,7 +204,7 @@ int Document::newDragId() {
 
 namespace {
 constexpr const char* kParamKeys[] = {"kappa", "k", "vbar", "step", "kappa_phi", "radius"};  // Param order
-} // namespace
+}  // namespace
 
 const formation::ParameterSpec* Document::spec(Param p) {
     const auto i = static_cast<std::size_t>(p);
@@ -221,8 +223,10 @@ double Document::parameter(const Scenario& s, Param p) {
 }
 
 void Document::setParameter(Scenario& s, Param p, double value) {
-    if (p == Param::Steps) s.steps = static_cast<int>(value);
-    else spec(p)->set(s, value);
+    if (p == Param::Steps)
+        s.steps = static_cast<int>(value);
+    else
+        spec(p)->set(s, value);
 }
 
-} // namespace fd
+}  // namespace fd

@@ -27,12 +27,12 @@ class Document : public QObject {
 public:
     /// What a change touched; listeners redraw only what they need.
     enum What : unsigned {
-        RobotPoses = 0x01,     ///< positions / headings (count unchanged)
-        RobotSet = 0x02,       ///< robots added or removed (indices shifted)
-        Formation = 0x04,      ///< desired positions p_i
-        Edges = 0x08,          ///< communication graph
-        Parameters = 0x10,     ///< controller, avoidance, horizon, law
-        LeaderVelocity = 0x20, ///< d_1(t) expressions
+        RobotPoses = 0x01,  ///< positions / headings (count unchanged)
+        RobotSet = 0x02,  ///< robots added or removed (indices shifted)
+        Formation = 0x04,  ///< desired positions p_i
+        Edges = 0x08,  ///< communication graph
+        Parameters = 0x10,  ///< controller, avoidance, horizon, law
+        LeaderVelocity = 0x20,  ///< d_1(t) expressions
         Name = 0x40,
         Everything = 0xff
     };
@@ -112,6 +112,6 @@ private:
 /// An empty scenario (no robots) with the paper's default parameters.
 formation::Scenario emptyScenario();
 
-} // namespace fd
+}  // namespace fd
 
 Q_DECLARE_OPERATORS_FOR_FLAGS(fd::Document::Changes)

@@ -1,11 +1,12 @@
 #include "filecontroller.h"
 
+#include "atomicwrite.h"
 #include "canvas/canvas.h"
 #include "canvas/formationscene.h"
-#include "atomicwrite.h"
 #include "document.h"
 
 #include <QAction>
+#include <QBuffer>
 #include <QCoreApplication>
 #include <QDir>
 #include <QFileDialog>
@@ -15,7 +16,6 @@
 #include <QMessageBox>
 #include <QPainter>
 #include <QPdfWriter>
-#include <QBuffer>
 #include <QSettings>
 #include <QStyle>
 #include <QSvgGenerator>
@@ -32,7 +32,7 @@ namespace {
 const char* kRecentKey = "recentFiles";
 constexpr int kMaxRecent = 8;
 const QString kFilter = QObject::tr("Formation scenarios (*.json);;All files (*)");
-}
+}  // namespace
 
 FileController::FileController(Document* doc, canvas::FormationScene* scene, QWidget* window)
     : QObject(window), doc_(doc), scene_(scene), window_(window) {
@@ -70,8 +70,10 @@ FileController::FileController(Document* doc, canvas::FormationScene* scene, QWi
 void FileController::error(const QString& title, const QString& text) {
     lastError_ = text;
     emit message(text, 10000);
-    if (quiet_) std::fprintf(stderr, "%s\n", qPrintable(text));
-    else QMessageBox::warning(window_, title, text);
+    if (quiet_)
+        std::fprintf(stderr, "%s\n", qPrintable(text));
+    else
+        QMessageBox::warning(window_, title, text);
 }
 
 bool FileController::maybeSave() {
@@ -105,10 +107,11 @@ bool FileController::openPath(const QString& path) {
         return false;
     }
     addRecent(doc_->fileName());
-    emit message(warnings.isEmpty() ? tr("Opened %1").arg(doc_->fileName())
-                                    : tr("Opened %1 (%2 warnings: %3)")
-                                          .arg(doc_->fileName()).arg(warnings.size()).arg(warnings.join("; ")),
-                 8000);
+    emit message(
+        warnings.isEmpty()
+            ? tr("Opened %1").arg(doc_->fileName())
+            : tr("Opened %1 (%2 warnings: %3)").arg(doc_->fileName()).arg(warnings.size()).arg(warnings.join("; ")),
+        8000);
     return true;
 }
 
@@ -129,10 +132,9 @@ bool FileController::save() {
 }
 
 bool FileController::saveAs() {
-    QString path = QFileDialog::getSaveFileName(window_, tr("Save scenario as"),
-                                                doc_->fileName().isEmpty() ? QDir::homePath() + "/untitled.json"
-                                                                           : doc_->fileName(),
-                                                kFilter);
+    QString path = QFileDialog::getSaveFileName(
+        window_, tr("Save scenario as"),
+        doc_->fileName().isEmpty() ? QDir::homePath() + "/untitled.json" : doc_->fileName(), kFilter);
     if (path.isEmpty()) return false;
     if (QFileInfo(path).suffix().isEmpty()) path += ".json";
     return saveTo(path);
@@ -155,7 +157,8 @@ void FileController::rebuildRecent() {
         a->setToolTip(path);
         a->setStatusTip(path);
     }
-    if (list.isEmpty()) recent_->addAction(tr("(no recent files)"))->setEnabled(false);
+    if (list.isEmpty())
+        recent_->addAction(tr("(no recent files)"))->setEnabled(false);
     else {
         recent_->addSeparator();
         recent_->addAction(tr("Clear list"), this, [] { QSettings().remove(kRecentKey); });
@@ -252,11 +255,11 @@ bool FileController::exportCanvas(const QString& path) {
     QString why = tr("cannot render");
     if (ok) ok = writeFileAtomically(path, bytes, &why);
     if (!ok)
-        error(tr("Export failed"),
-              tr("%1: cannot write the file: %2 (the previous file is unchanged)")
-                  .arg(path, why.isEmpty() ? tr("unknown error") : why));
-    else emit message(tr("Exported the canvas to %1").arg(path), 5000);
+        error(tr("Export failed"), tr("%1: cannot write the file: %2 (the previous file is unchanged)")
+                                       .arg(path, why.isEmpty() ? tr("unknown error") : why));
+    else
+        emit message(tr("Exported the canvas to %1").arg(path), 5000);
     return ok;
 }
 
-} // namespace fd
+}  // namespace fd

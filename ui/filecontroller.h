@@ -14,7 +14,9 @@ class QWidget;
 namespace fd {
 
 class Document;
-namespace canvas { class FormationScene; }
+namespace canvas {
+class FormationScene;
+}
 
 class FileController : public QObject {
     Q_OBJECT
@@ -72,4 +74,4 @@ private:
     QString lastError_;
 };
 
-} // namespace fd
+}  // namespace fd

@@ -94,7 +94,7 @@ void draw(QPainter& p, IconId id) {
     }
 }
 
-} // namespace
+}  // namespace
 
 QIcon makeIcon(IconId id) {
     QIcon icon;
@@ -110,4 +110,4 @@ QIcon makeIcon(IconId id) {
     return icon;
 }
 
-} // namespace fd
+}  // namespace fd

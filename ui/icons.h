@@ -9,4 +9,4 @@ enum class IconId { Select, AddRobot, Connect, Formation, Fit, ZoomIn, ZoomOut, 
 
 QIcon makeIcon(IconId id);
 
-} // namespace fd
+}  // namespace fd

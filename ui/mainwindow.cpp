@@ -99,15 +99,19 @@ void MainWindow::createActions() {
     connect(snap_, &QAction::toggled, view_, &canvas::CanvasView::setSnapEnabled);
 
     toolGroup_ = new QActionGroup(this);
-    const struct { IconId icon; QString text; QString key; } specs[] = {
-        {IconId::Select, tr("&Select / Move"), "S"},
-        {IconId::AddRobot, tr("&Add Robot"), "R"},
-        {IconId::Connect, tr("&Connect"), "C"}};
+    const struct {
+        IconId icon;
+        QString text;
+        QString key;
+    } specs[] = {{IconId::Select, tr("&Select / Move"), "S"},
+                 {IconId::AddRobot, tr("&Add Robot"), "R"},
+                 {IconId::Connect, tr("&Connect"), "C"}};
     for (int i = 0; i < 3; ++i) {
         auto* a = new QAction(makeIcon(specs[i].icon), specs[i].text, toolGroup_);
         a->setCheckable(true);
         a->setShortcut(QKeySequence(specs[i].key));
-        a->setToolTip(QString("%1 (%2)<br>%3").arg(QString(specs[i].text).remove('&'), specs[i].key, tools_[i]->hint()));
+        a->setToolTip(
+            QString("%1 (%2)<br>%3").arg(QString(specs[i].text).remove('&'), specs[i].key, tools_[i]->hint()));
         a->setStatusTip(tools_[i]->hint());
         connect(a, &QAction::triggered, this, [this, i] { setTool(i); });
         toolActions_.push_back(a);
@@ -226,9 +230,8 @@ void MainWindow::createStatusBar() {
     connect(view_, &canvas::CanvasView::zoomChanged, this,
             [this](double ppm) { zoomLabel_->setText(tr("%1 px/m").arg(ppm, 0, 'f', 0)); });
     auto counts = [this] {
-        countLabel_->setText(tr("n = %1 robots, %2 edges")
-                                 .arg(doc_->scenario().robotCount())
-                                 .arg(doc_->scenario().edges.size()));
+        countLabel_->setText(
+            tr("n = %1 robots, %2 edges").arg(doc_->scenario().robotCount()).arg(doc_->scenario().edges.size()));
     };
     connect(doc_, &Document::changed, this, counts);
     counts();
@@ -316,4 +319,4 @@ void MainWindow::writeSettings() {
     s.setValue("canvas/snap", snap_->isChecked());
 }
 
-} // namespace fd
+}  // namespace fd

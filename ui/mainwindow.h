@@ -24,7 +24,7 @@ namespace canvas {
 class CanvasView;
 class FormationScene;
 class Tool;
-}
+}  // namespace canvas
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -82,4 +82,4 @@ private:
     QLabel* zoomLabel_ = nullptr;
 };
 
-} // namespace fd
+}  // namespace fd

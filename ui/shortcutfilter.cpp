@@ -29,7 +29,7 @@ bool windowHasShortcut(QWidget* window, const QKeySequence& key) {
     return false;
 }
 
-} // namespace
+}  // namespace
 
 ShortcutFilter::ShortcutFilter(QWidget* window) : QObject(window), window_(window) {}
 
@@ -48,4 +48,4 @@ bool ShortcutFilter::eventFilter(QObject* watched, QEvent* event) {
     return true;
 }
 
-} // namespace fd
+}  // namespace fd

@@ -25,4 +25,4 @@ private:
     QWidget* window_;
 };
 
-} // namespace fd
+}  // namespace fd

@@ -23,13 +23,12 @@ ShortcutsDialog::ShortcutsDialog(QWidget* window) : QDialog(window), table_(new 
         for (const QKeySequence& k : a->shortcuts()) keys << k.toString(QKeySequence::NativeText);
         rows.insert(a->text().remove('&').remove(QString::fromUtf8("\u2026")), keys.join(tr(" or ")));
     }
-    const QString gestures[][2] = {
-        {tr("Rotate a robot"), tr("Ctrl+wheel over it, or drag its round handle")},
-        {tr("Free placement (no grid snap)"), tr("Shift while placing or dragging")},
-        {tr("Zoom the canvas"), tr("Wheel")},
-        {tr("Pan the canvas"), tr("Middle-button drag")},
-        {tr("Cancel a gesture, clear the selection"), tr("Esc")},
-        {tr("Context menu of a robot, edge or the canvas"), tr("Right click")}};
+    const QString gestures[][2] = {{tr("Rotate a robot"), tr("Ctrl+wheel over it, or drag its round handle")},
+                                   {tr("Free placement (no grid snap)"), tr("Shift while placing or dragging")},
+                                   {tr("Zoom the canvas"), tr("Wheel")},
+                                   {tr("Pan the canvas"), tr("Middle-button drag")},
+                                   {tr("Cancel a gesture, clear the selection"), tr("Esc")},
+                                   {tr("Context menu of a robot, edge or the canvas"), tr("Right click")}};
     table_->setColumnCount(2);
     table_->setHorizontalHeaderLabels({tr("Command"), tr("Keys")});
     table_->setRowCount(static_cast<int>(rows.size() + std::size(gestures)));
@@ -56,4 +55,4 @@ ShortcutsDialog::ShortcutsDialog(QWidget* window) : QDialog(window), table_(new 
     resize(520, 560);
 }
 
-} // namespace fd
+}  // namespace fd

@@ -19,4 +19,4 @@ private:
     QTableWidget* table_;
 };
 
-} // namespace fd
+}  // namespace fd

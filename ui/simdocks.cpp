@@ -5,11 +5,11 @@
 #include "document.h"
 #include "mainwindow.h"
 #include "panels/checkspanel.h"
-#include "plots/plotpanel.h"
 #include "playback/simcontrols.h"
 #include "playback/simexport.h"
 #include "playback/simoverlay.h"
 #include "playback/simoverlayitems.h"
+#include "plots/plotpanel.h"
 
 #include <QAction>
 #include <QDockWidget>
@@ -31,7 +31,7 @@ QDockWidget* makeDock(MainWindow* w, const QString& title, const char* name, QWi
     dock->setWidget(body);
     return dock;
 }
-} // namespace
+}  // namespace
 
 SimDocks::SimDocks(MainWindow* window) : QObject(window), window_(window) {
     model_ = new SimModel(this);
@@ -47,8 +47,8 @@ SimDocks::SimDocks(MainWindow* window) : QObject(window), window_(window) {
     inputs_ = new PlotPanel(model_, {SimPlot::Kind::Inputs});
     auto* inputsDock = makeDock(window, tr("Inputs plot"), "inputsPlotDock", inputs_);
     window->addDock(inputsDock, Qt::BottomDockWidgetArea);
-    analysis_ = new PlotPanel(model_, {SimPlot::Kind::TwinDeviation, SimPlot::Kind::FormationError,
-                                       SimPlot::Kind::MinDistance});
+    analysis_ = new PlotPanel(
+        model_, {SimPlot::Kind::TwinDeviation, SimPlot::Kind::FormationError, SimPlot::Kind::MinDistance});
     auto* analysisDock = makeDock(window, tr("Analysis plots"), "analysisPlotsDock", analysis_);
     window->addDock(analysisDock, Qt::BottomDockWidgetArea);
     window->splitDockWidget(inputsDock, analysisDock, Qt::Horizontal);
@@ -136,16 +136,17 @@ void SimDocks::follow() {
     canvas::CanvasView* view = window_->view();
     const QRectF visible = view->mapToScene(view->viewport()->rect()).boundingRect();
     if (visible.contains(robots)) return;
-    if (robots.width() < visible.width() && robots.height() < visible.height()) view->centerOn(robots.center());
-    else view->fitInView(robots, Qt::KeepAspectRatio);
+    if (robots.width() < visible.width() && robots.height() < visible.height())
+        view->centerOn(robots.center());
+    else
+        view->fitInView(robots, Qt::KeepAspectRatio);
 }
 
 bool SimDocks::showTime(int t, int timeoutMs) {
     QElapsedTimer clock;
     clock.start();
     auto busy = [this] { return pending_ || model_->isStale() || !model_->result() || !model_->result()->complete; };
-    while (busy() && clock.elapsed() < timeoutMs)
-        QCoreApplication::processEvents(QEventLoop::AllEvents, 50);
+    while (busy() && clock.elapsed() < timeoutMs) QCoreApplication::processEvents(QEventLoop::AllEvents, 50);
     if (!model_->result()) return false;
     model_->setTime(t);
     fitAll();
@@ -155,9 +156,8 @@ bool SimDocks::showTime(int t, int timeoutMs) {
 }
 
 void SimDocks::exportCsv(bool twin) {
-    const QString file = QFileDialog::getSaveFileName(window_, tr("Export trajectories"),
-                                                      twin ? "trajectories-twin.csv" : "trajectories.csv",
-                                                      tr("CSV (*.csv)"));
+    const QString file = QFileDialog::getSaveFileName(
+        window_, tr("Export trajectories"), twin ? "trajectories-twin.csv" : "trajectories.csv", tr("CSV (*.csv)"));
     if (file.isEmpty()) return;
     QString error;
     if (!writeTrajectoryCsv(window_->document()->scenario(), file, twin, &error))
@@ -183,8 +183,10 @@ void SimDocks::exportFrames() {
         progress.setValue(t);
         return !progress.wasCanceled();
     });
-    if (!error.isEmpty()) QMessageBox::warning(window_, tr("Export frames"), error);
-    else window_->statusBar()->showMessage(tr("Wrote %1 frames to %2").arg(n).arg(dir), 5000);
+    if (!error.isEmpty())
+        QMessageBox::warning(window_, tr("Export frames"), error);
+    else
+        window_->statusBar()->showMessage(tr("Wrote %1 frames to %2").arg(n).arg(dir), 5000);
 }
 
-} // namespace fd
+}  // namespace fd

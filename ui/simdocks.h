@@ -55,4 +55,4 @@ private:
     bool pending_ = false;
 };
 
-} // namespace fd
+}  // namespace fd

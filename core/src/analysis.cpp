@@ -48,7 +48,7 @@ Eigen::MatrixXd followerMatrix(const Scenario& sc, const Topology& topo) {
     return followerBlock(sc, topo, all, [](int deg) { return FollowerRow{0.0, deg > 0 ? 1.0 / deg : 0.0}; });
 }
 
-} // namespace
+}  // namespace
 
 C1Result checkC1(const Scenario& sc) {
     const int n = sc.robotCount();
@@ -85,9 +85,10 @@ C2Result checkC2(const Scenario& sc) {
         for (int j : topo.in(i))
             if (j != 0) boost::add_edge(static_cast<std::size_t>(j - 1), static_cast<std::size_t>(i - 1), g);
     std::vector<int> comp(static_cast<std::size_t>(std::max(f, 0)));
-    const int ncomp = f > 0 ? static_cast<int>(boost::strong_components(
-                                  g, boost::make_iterator_property_map(comp.begin(), boost::get(boost::vertex_index, g))))
-                            : 0;
+    const int ncomp = f > 0
+                          ? static_cast<int>(boost::strong_components(
+                                g, boost::make_iterator_property_map(comp.begin(), boost::get(boost::vertex_index, g))))
+                          : 0;
     std::vector<std::vector<int>> blocks(static_cast<std::size_t>(ncomp));
     for (int v = 0; v < f; ++v) blocks[comp[v]].push_back(v + 1);
     const ControlLaw& law = lawOf(sc.controller);
@@ -116,9 +117,8 @@ C2Result checkC2(const Scenario& sc) {
         const auto& members = blocks[bi];
         if (static_cast<int>(members.size()) > kMaxEigenBlockSize) {
             r.computed = false;
-            r.note = "a strongly connected group of " + std::to_string(members.size()) +
-                     " followers is larger than " + std::to_string(kMaxEigenBlockSize) +
-                     "; eigenvalues not computed";
+            r.note = "a strongly connected group of " + std::to_string(members.size()) + " followers is larger than " +
+                     std::to_string(kMaxEigenBlockSize) + "; eigenvalues not computed";
             continue;
         }
         if (members.size() == 1) {
@@ -141,9 +141,8 @@ C2Result checkC2(const Scenario& sc) {
         }
         for (int k = 0; k < ev.size(); ++k) r.eigenvalues.push_back(ev[k]);
     }
-    std::sort(r.eigenvalues.begin(), r.eigenvalues.end(), [](auto a, auto b) {
-        return a.real() != b.real() ? a.real() > b.real() : a.imag() > b.imag();
-    });
+    std::sort(r.eigenvalues.begin(), r.eigenvalues.end(),
+              [](auto a, auto b) { return a.real() != b.real() ? a.real() > b.real() : a.imag() > b.imag(); });
     if (!r.closedGroups.empty()) {
         std::string names;
         for (int i : r.closedGroups.front()) names += (names.empty() ? "" : ", ") + std::to_string(i + 1);
@@ -164,10 +163,8 @@ double leaderVelocityBound(const std::vector<Vec2>& d1) {
 }
 
 namespace {
-double rowSumNorm(const Eigen::MatrixXd& m) {
-    return m.rows() == 0 ? 0.0 : m.cwiseAbs().rowwise().sum().maxCoeff();
-}
-} // namespace
+double rowSumNorm(const Eigen::MatrixXd& m) { return m.rows() == 0 ? 0.0 : m.cwiseAbs().rowwise().sum().maxCoeff(); }
+}  // namespace
 
 std::optional<double> lemma1Bound(const Scenario& sc, double d1Bar) {
     const int n = sc.robotCount();
@@ -245,4 +242,4 @@ Report analyze(const Scenario& sc, const AnalysisOptions& options) {
     return r;
 }
 
-} // namespace formation
+}  // namespace formation

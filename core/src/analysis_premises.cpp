@@ -64,7 +64,7 @@ std::string runPremises(const Scenario& sc, const Report& r) {
     return {};
 }
 
-} // namespace
+}  // namespace
 
 int leaderVelocityHorizon(const LeaderVelocity& v, int steps) {
     const long long chars = static_cast<long long>(std::max(v.x.size(), v.y.size()));
@@ -126,4 +126,4 @@ void applyTheorem1Premises(const Scenario& sc, Report& r) {
     r.theorem1Note = why.empty() ? std::string() : "not guaranteed: " + why;
 }
 
-} // namespace formation
+}  // namespace formation

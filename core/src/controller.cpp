@@ -30,8 +30,13 @@ Topology Topology::fromEdges(int n, const std::vector<Edge>& edges) {
 
 LoopState::LoopState(const std::vector<RobotPose>& start) {
     const std::size_t n = start.size();
-    x.resize(n); y.resize(n); theta.resize(n);
-    yx.assign(n, 0.0); yy.assign(n, 0.0); ex.assign(n, 0.0); ey.assign(n, 0.0);
+    x.resize(n);
+    y.resize(n);
+    theta.resize(n);
+    yx.assign(n, 0.0);
+    yy.assign(n, 0.0);
+    ex.assign(n, 0.0);
+    ey.assign(n, 0.0);
     for (std::size_t i = 0; i < n; ++i) {
         x[i] = start[i].x;
         y[i] = start[i].y;
@@ -41,8 +46,16 @@ LoopState::LoopState(const std::vector<RobotPose>& start) {
 
 void StepInputs::resize(int n) {
     const auto m = static_cast<std::size_t>(n);
-    ux.resize(m); uy.resize(m); vx.resize(m); vy.resize(m);
-    u1.resize(m); u2.resize(m); u3.resize(m); sat.resize(m); gx.resize(m); gy.resize(m);
+    ux.resize(m);
+    uy.resize(m);
+    vx.resize(m);
+    vy.resize(m);
+    u1.resize(m);
+    u2.resize(m);
+    u3.resize(m);
+    sat.resize(m);
+    gx.resize(m);
+    gy.resize(m);
 }
 
 namespace {
@@ -51,14 +64,11 @@ const Scenario& validated(const Scenario& sc) {
     requireValid(sc, ValidationScope{false, false});
     return sc;
 }
-} // namespace
+}  // namespace
 
 FormationController::FormationController(const Scenario& sc)
-    : topology_(Topology::fromEdges(validated(sc).robotCount(), sc.edges)),
-      formation_(sc.formation),
-      params_(sc.controller),
-      avoidance_(sc.avoidance),
-      law_(&lawOf(sc.controller)) {}
+    : topology_(Topology::fromEdges(validated(sc).robotCount(), sc.edges)), formation_(sc.formation),
+      params_(sc.controller), avoidance_(sc.avoidance), law_(&lawOf(sc.controller)) {}
 
 void FormationController::desiredVelocity(const LoopState& s, Vec2 d1, StepInputs& out) const {
     const int n = topology_.n;
@@ -131,9 +141,9 @@ void FormationController::advance(LoopState& s, const StepInputs& in) {
         s.theta[i] = wrapAngle(s.theta[i] + in.u2[i]);
         s.ex[i] = in.gx[i] - in.vx[i];  // xi_i1(t+1) = g - v (6)
         s.ey[i] = in.gy[i] - in.vy[i];
-        s.yx[i] = in.gx[i];             // xi_i0(t+1) = g (9)
+        s.yx[i] = in.gx[i];  // xi_i0(t+1) = g (9)
         s.yy[i] = in.gy[i];
     }
 }
 
-} // namespace formation
+}  // namespace formation

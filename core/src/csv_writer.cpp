@@ -18,18 +18,24 @@ namespace {
 /// it can go on while they are formatted.
 struct Chunk {
     int n = 0;
-    bool header = false;             ///< the header line goes first
-    bool last = false;               ///< ends with t = N: write everything out
-    std::vector<int> t;              ///< t of each frame
-    std::vector<char> hasInputs;     ///< per frame: false for t = N
+    bool header = false;  ///< the header line goes first
+    bool last = false;  ///< ends with t = N: write everything out
+    std::vector<int> t;  ///< t of each frame
+    std::vector<char> hasInputs;  ///< per frame: false for t = N
     std::vector<double> x, y, theta, u1, u2;  ///< n values per frame (inputs 0 where absent)
     std::vector<std::int8_t> u3;
 
     std::size_t rows() const { return x.size(); }
     void clear() {
         header = last = false;
-        t.clear(); hasInputs.clear();
-        x.clear(); y.clear(); theta.clear(); u1.clear(); u2.clear(); u3.clear();
+        t.clear();
+        hasInputs.clear();
+        x.clear();
+        y.clear();
+        theta.clear();
+        u1.clear();
+        u2.clear();
+        u3.clear();
     }
 };
 
@@ -41,9 +47,9 @@ struct Text {
 };
 
 constexpr std::size_t kBuffer = 1u << 20;  // bytes per write() to the stream
-constexpr std::size_t kMaxRow = 256;       // a row is at most ~150 bytes
+constexpr std::size_t kMaxRow = 256;  // a row is at most ~150 bytes
 constexpr std::size_t kChunkRows = 1u << 14;
-constexpr std::size_t kQueued = 3;         // chunks waiting for the formatter
+constexpr std::size_t kQueued = 3;  // chunks waiting for the formatter
 
 inline std::uint64_t bitsOf(double v) {
     std::uint64_t b;
@@ -143,22 +149,22 @@ private:
     int n_ = -1;
     std::vector<char> labels_;
     std::vector<std::uint8_t> labelLen_;
-    std::vector<Text> theta_;   ///< per robot: its last heading
-    Text small_[256];           ///< u_i1, u_i2 by a hash of the bits
+    std::vector<Text> theta_;  ///< per robot: its last heading
+    Text small_[256];  ///< u_i1, u_i2 by a hash of the bits
 };
 
-} // namespace
+}  // namespace
 
 struct CsvWriter::Impl {
     explicit Impl(std::ostream& o) : out(o), formatter(o) {}
 
     std::ostream& out;
-    Formatter formatter;   // used by the worker only
+    Formatter formatter;  // used by the worker only
     std::mutex m;
     std::condition_variable cv;
     std::deque<std::unique_ptr<Chunk>> queued, spare;
     std::unique_ptr<Chunk> filling;
-    bool busy = false;     // the worker holds a chunk
+    bool busy = false;  // the worker holds a chunk
     bool stop = false;
     std::exception_ptr error;
     std::thread worker;
@@ -269,4 +275,4 @@ void CsvWriter::onFrame(const Frame& f) {
     }
 }
 
-} // namespace formation
+}  // namespace formation

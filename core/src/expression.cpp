@@ -20,7 +20,10 @@ std::string shown(const std::string& text) { return escapeControlCharacters(text
 std::size_t assignmentAt(const std::string& text) {
     for (std::size_t k = 0; k < text.size(); ++k) {
         if (text[k] != '=') continue;
-        if (k + 1 < text.size() && text[k + 1] == '=') { ++k; continue; }  // "=="
+        if (k + 1 < text.size() && text[k + 1] == '=') {
+            ++k;
+            continue;
+        }  // "=="
         if (k > 0 && (text[k - 1] == '<' || text[k - 1] == '>' || text[k - 1] == '!')) continue;
         return k > 0 && std::string("+-*/").find(text[k - 1]) != std::string::npos ? k - 1 : k;
     }
@@ -42,7 +45,7 @@ std::string withoutPosition(std::string msg) {
     return msg;
 }
 
-} // namespace
+}  // namespace
 
 struct Expression::Impl {
     std::string name;
@@ -54,8 +57,7 @@ struct Expression::Impl {
 Expression::Expression(std::string name, const std::string& text) : impl_(std::make_unique<Impl>()) {
     impl_->name = std::move(name);
     impl_->text = text;
-    if (text.find_first_not_of(" \t\r\n") == std::string::npos)
-        throw InputError(impl_->name, "expression is empty");
+    if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw InputError(impl_->name, "expression is empty");
     if (text.size() > static_cast<std::size_t>(Limits::kMaxExpressionLength))
         throw InputError(impl_->name, "expression is longer than " + std::to_string(Limits::kMaxExpressionLength) +
                                           " characters (limit)");
@@ -71,8 +73,7 @@ Expression::Expression(std::string name, const std::string& text) : impl_(std::m
         impl_->parser.Eval();  // forces the parse: syntax and unknown names fail here
         if (impl_->parser.GetNumResults() != 1)
             throw InputError(impl_->name, "expression '" + shown(text) + "' gives " +
-                                              std::to_string(impl_->parser.GetNumResults()) +
-                                              " values, expected one");
+                                              std::to_string(impl_->parser.GetNumResults()) + " values, expected one");
     } catch (const mu::Parser::exception_type& e) {
         std::ostringstream msg;
         msg << withoutPosition(e.GetMsg());
@@ -116,7 +117,7 @@ void requireFinite(const Expression& e, const std::string& text, int count, std:
         out[static_cast<std::size_t>(t)] = v;
     }
 }
-} // namespace
+}  // namespace
 
 std::string checkExpression(const std::string& name, const std::string& text, int steps) {
     try {
@@ -140,4 +141,4 @@ std::vector<Vec2> sampleLeaderVelocity(const LeaderVelocity& velocity, int count
     return d;
 }
 
-} // namespace formation
+}  // namespace formation

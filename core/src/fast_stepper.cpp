@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <stdexcept>
 #include <limits>
+#include <stdexcept>
 
 namespace formation {
 
@@ -17,7 +17,7 @@ namespace {
     return sectorOfK3(subcontrollerK2({vx, vy}, theta).w2);
 }
 
-} // namespace
+}  // namespace
 
 using namespace kernels;
 
@@ -41,7 +41,8 @@ FastStepper::FastStepper(const Scenario& sc) {
     const std::optional<FastKernel> kernel = lawOf(sc.controller).fastKernel(sc.controller);
     if (!kernel)
         throw InputError("controller.law", std::string("the fast stepper has no kernel for law ") +
-                                               lawOf(sc.controller).key() + " (simulate() uses the reference controller)");
+                                               lawOf(sc.controller).key() +
+                                               " (simulate() uses the reference controller)");
     n_ = topo.n;
     kernel_ = *kernel;
     vbar_ = sc.controller.vbar;
@@ -85,7 +86,8 @@ void FastStepper::loadTrig(int i, double theta) {
     // stepped. Fill that slot; searching the other seven would read seven more
     // cache lines and rarely find it. Exactly the angles displacement() of (1)
     // evaluates: theta + u2 with u2 in {0, pi/4}.
-    double* t = &trig_[trigStart_ + static_cast<std::size_t>(i) * kBlock + static_cast<std::size_t>(slot_[i]) * kSlotSize];
+    double* t =
+        &trig_[trigStart_ + static_cast<std::size_t>(i) * kBlock + static_cast<std::size_t>(slot_[i]) * kSlotSize];
     if (t[0] == theta) return;
     t[0] = theta;
     t[1] = std::cos(theta + 0.0);
@@ -95,7 +97,7 @@ void FastStepper::loadTrig(int i, double theta) {
 }
 
 void FastStepper::desiredVelocity(const LoopState& s, Vec2 d1, StepInputs& out) {
-    const EdgeArrays e{offset_.data(), nbr_.data(), rx_.data(), ry_.data(), s.x.data(),   s.y.data(),
+    const EdgeArrays e{offset_.data(), nbr_.data(), rx_.data(),     ry_.data(),    s.x.data(),   s.y.data(),
                        s.yx.data(),    s.yy.data(), degree_.data(), out.ux.data(), out.uy.data()};
     const bool proposed = kernel_.form == FastKernel::Form::NeighbourMean;  // (9); else (5)
     const double gain = kernel_.gain;
@@ -140,7 +142,7 @@ void FastStepper::addAvoidance(const LoopState& s, StepInputs& out) {
         grid_.build(x, y, n_, radius_);
         exhaustive = !grid_.outliers().empty();
     }
-    const double reach = radius_ * (1.0 + 1e-9);         // cell rounding margin
+    const double reach = radius_ * (1.0 + 1e-9);  // cell rounding margin
     for (int i = 1; i < n_; ++i) {
         close_.clear();
         const double xi = x[i], yi = y[i];
@@ -176,7 +178,7 @@ void FastStepper::computeInputs(const LoopState& s, Vec2 d1, bool quantized, Ste
     desiredVelocity(s, d1, out);
     if (avoid_) addAvoidance(s, out);
     if (!quantized) {  // the unquantized twin: g = v
-        const TwinArrays a{s.ex.data(), s.ey.data(), out.ux.data(), out.uy.data(), out.vx.data(),
+        const TwinArrays a{s.ex.data(),   s.ey.data(),   out.ux.data(), out.uy.data(), out.vx.data(),
                            out.vy.data(), out.u2.data(), out.gx.data(), out.gy.data(), code_.data()};
         twinPass(n_, vbar_, a);
         const std::int64_t* code = code_.data();
@@ -195,9 +197,9 @@ void FastStepper::computeInputs(const LoopState& s, Vec2 d1, bool quantized, Ste
     }
     const double* th = s.theta.data();
     fetchTrig(n_, th, trig_.data() + trigStart_, slot_.data(), cur_.data(), code_.data());
-    const QuantArrays q{s.ex.data(),   s.ey.data(),   out.ux.data(), out.uy.data(), cur_.data(),   out.vx.data(),
-                        out.vy.data(), out.u1.data(), out.u2.data(), out.gx.data(), out.gy.data(), code_.data(),
-                        slot_.data()};
+    const QuantArrays q{s.ex.data(),   s.ey.data(),   out.ux.data(), out.uy.data(), cur_.data(),
+                        out.vx.data(), out.vy.data(), out.u1.data(), out.u2.data(), out.gx.data(),
+                        out.gy.data(), code_.data(),  slot_.data()};
     const bool anySlow = quantizedPass(n_, vbar_, step_, invStep_, q) != 0;
     const std::int64_t* code = code_.data();
     std::uint8_t* sat = out.sat.data();
@@ -208,16 +210,18 @@ void FastStepper::computeInputs(const LoopState& s, Vec2 d1, bool quantized, Ste
     }
     if (!anySlow) return;
     for (int i = 0; i < n_; ++i) {
-        if (!(code[i] & kSlow)) [[likely]] continue;
+        if (!(code[i] & kSlow)) [[likely]]
+            continue;
         // theta_i was not in the expected slot: find or fill its slot, then the
         // same pass for this robot alone.
         loadTrig(i, th[i]);
         std::memcpy(&cur_[4 * static_cast<std::size_t>(i)],
-                    &trig_[trigStart_ + static_cast<std::size_t>(i) * kBlock + static_cast<std::size_t>(slot_[i]) * kSlotSize + 1],
+                    &trig_[trigStart_ + static_cast<std::size_t>(i) * kBlock +
+                           static_cast<std::size_t>(slot_[i]) * kSlotSize + 1],
                     4 * sizeof(double));
         code_[i] = 0;
         const std::size_t k = static_cast<std::size_t>(i);
-        const QuantArrays one{&s.ex[k],  &s.ey[k],  &out.ux[k], &out.uy[k], &cur_[4 * k], &out.vx[k], &out.vy[k],
+        const QuantArrays one{&s.ex[k],   &s.ey[k],   &out.ux[k], &out.uy[k], &cur_[4 * k], &out.vx[k], &out.vy[k],
                               &out.u1[k], &out.u2[k], &out.gx[k], &out.gy[k], &code_[k],    &slot_[k]};
         const bool stillSlow = quantizedPass(1, vbar_, step_, invStep_, one) != 0;
         sat[i] = static_cast<std::uint8_t>(code[i] & 1);
@@ -239,8 +243,8 @@ void FastStepper::computeInputs(const LoopState& s, Vec2 d1, bool quantized, Ste
 
 bool FastStepper::advance(LoopState& s, const StepInputs& in) {
     const int n = s.size();
-    const AdvanceArrays a{s.x.data(), s.y.data(), s.theta.data(), s.ex.data(), s.ey.data(), s.yx.data(),
-                          s.yy.data(), in.gx.data(), in.gy.data(), in.u2.data(), in.vx.data(), in.vy.data()};
+    const AdvanceArrays a{s.x.data(),  s.y.data(),   s.theta.data(), s.ex.data(),  s.ey.data(),  s.yx.data(),
+                          s.yy.data(), in.gx.data(), in.gy.data(),   in.u2.data(), in.vx.data(), in.vy.data()};
     const std::int64_t flags = advancePass(n, a);
     if (flags & 1) {  // wrap(theta + u2) of (1); wrapAngle returns in-range angles unchanged
         double* th = s.theta.data();
@@ -250,4 +254,4 @@ bool FastStepper::advance(LoopState& s, const StepInputs& in) {
     return !(flags & 2);
 }
 
-} // namespace formation
+}  // namespace formation

@@ -12,7 +12,7 @@ namespace formation {
 namespace {
 /// Uniform in [0, 1) from the top 53 bits (platform-independent, unlike std distributions).
 double unit(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
-} // namespace
+}  // namespace
 
 Scenario generateScenario(const GenerateOptions& o) {
     if (o.robots < 1 || o.robots > Limits::kMaxRobots)
@@ -69,4 +69,4 @@ Scenario generateScenario(const GenerateOptions& o) {
     return s;
 }
 
-} // namespace formation
+}  // namespace formation

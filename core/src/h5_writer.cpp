@@ -17,16 +17,16 @@ namespace {
 /// One (rows x n) array of the file, with the rows not yet written.
 struct Column {
     hid_t dataset = -1;
-    hid_t memType = -1;     // H5T_NATIVE_DOUBLE or H5T_NATIVE_INT8 (not owned)
-    std::size_t size = 8;   // bytes per value
-    std::vector<char> rows; // buffered rows, row-major
-    hsize_t written = 0;    // rows already in the file
+    hid_t memType = -1;  // H5T_NATIVE_DOUBLE or H5T_NATIVE_INT8 (not owned)
+    std::size_t size = 8;  // bytes per value
+    std::vector<char> rows;  // buffered rows, row-major
+    hsize_t written = 0;  // rows already in the file
     hsize_t buffered = 0;
 };
 
 constexpr std::size_t kBufferBytes = 1u << 20;
 
-} // namespace
+}  // namespace
 
 struct H5Writer::Impl {
     std::string path, temp;
@@ -81,7 +81,9 @@ struct H5Writer::Impl {
         const hsize_t start[2] = {c.written, 0}, count[2] = {c.buffered, static_cast<hsize_t>(n)};
         const hid_t fileSpace = H5Dget_space(c.dataset);
         const hid_t memSpace = H5Screate_simple(2, count, nullptr);
-        herr_t r = fileSpace < 0 || memSpace < 0 ? -1 : H5Sselect_hyperslab(fileSpace, H5S_SELECT_SET, start, nullptr, count, nullptr);
+        herr_t r = fileSpace < 0 || memSpace < 0
+                       ? -1
+                       : H5Sselect_hyperslab(fileSpace, H5S_SELECT_SET, start, nullptr, count, nullptr);
         if (r >= 0) r = H5Dwrite(c.dataset, c.memType, memSpace, fileSpace, H5P_DEFAULT, c.rows.data());
         if (memSpace >= 0) H5Sclose(memSpace);
         if (fileSpace >= 0) H5Sclose(fileSpace);
@@ -193,4 +195,4 @@ void H5Writer::commit(const std::string& analysisJson) {
     im.committed = true;
 }
 
-} // namespace formation
+}  // namespace formation

@@ -13,11 +13,34 @@ void History::onFrame(const Frame& f) {
         steps_ = f.steps;
         const std::size_t states = static_cast<std::size_t>(f.steps + 1) * n_;
         const std::size_t ins = static_cast<std::size_t>(f.steps) * n_;
-        x_.clear(); y_.clear(); th_.clear(); tx_.clear(); ty_.clear();
-        u1_.clear(); u2_.clear(); u3_.clear(); vx_.clear(); vy_.clear(); sat_.clear(); tvx_.clear(); tvy_.clear();
-        x_.reserve(states); y_.reserve(states); th_.reserve(states);
-        u1_.reserve(ins); u2_.reserve(ins); u3_.reserve(ins); vx_.reserve(ins); vy_.reserve(ins); sat_.reserve(ins);
-        if (f.twin) { tx_.reserve(states); ty_.reserve(states); tvx_.reserve(ins); tvy_.reserve(ins); }
+        x_.clear();
+        y_.clear();
+        th_.clear();
+        tx_.clear();
+        ty_.clear();
+        u1_.clear();
+        u2_.clear();
+        u3_.clear();
+        vx_.clear();
+        vy_.clear();
+        sat_.clear();
+        tvx_.clear();
+        tvy_.clear();
+        x_.reserve(states);
+        y_.reserve(states);
+        th_.reserve(states);
+        u1_.reserve(ins);
+        u2_.reserve(ins);
+        u3_.reserve(ins);
+        vx_.reserve(ins);
+        vy_.reserve(ins);
+        sat_.reserve(ins);
+        if (f.twin) {
+            tx_.reserve(states);
+            ty_.reserve(states);
+            tvx_.reserve(ins);
+            tvy_.reserve(ins);
+        }
     }
     x_.insert(x_.end(), s.x.begin(), s.x.end());
     y_.insert(y_.end(), s.y.begin(), s.y.end());
@@ -104,4 +127,4 @@ void FiguresObserver::onFrame(const Frame& f) {
     }
 }
 
-} // namespace formation
+}  // namespace formation

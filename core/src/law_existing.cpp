@@ -16,7 +16,15 @@ namespace formation {
 
 namespace {
 
-const ParameterSpec kK{"k", "controller.k", "k", "", "k: gain of the existing law (5).", 0.0001, 10, 0.01, 4,
+const ParameterSpec kK{"k",
+                       "controller.k",
+                       "k",
+                       "",
+                       "k: gain of the existing law (5).",
+                       0.0001,
+                       10,
+                       0.01,
+                       4,
                        [](const Scenario& s) { return s.controller.k; },
                        [](Scenario& s, double v) { s.controller.k = v; }};
 const std::array<const ParameterSpec*, 1> kParameters{&kK};
@@ -74,11 +82,11 @@ public:
     }
 };
 
-} // namespace
+}  // namespace
 
 const ControlLaw& laws::existing() {
     static const ExistingLaw law;
     return law;
 }
 
-} // namespace formation
+}  // namespace formation

@@ -16,9 +16,15 @@ namespace formation {
 
 namespace {
 
-const ParameterSpec kKappa{"kappa", "controller.kappa", "\u03ba", "",
+const ParameterSpec kKappa{"kappa",
+                           "controller.kappa",
+                           "\u03ba",
+                           "",
                            "\u03ba: gain of the proposed law (9); (C2) needs \u03ba < \u03ba_max \u2264 1.",
-                           0.0001, 10, 0.01, 4,
+                           0.0001,
+                           10,
+                           0.01,
+                           4,
                            [](const Scenario& s) { return s.controller.kappa; },
                            [](Scenario& s, double v) { s.controller.kappa = v; }};
 const std::array<const ParameterSpec*, 1> kParameters{&kKappa};
@@ -89,11 +95,11 @@ public:
     }
 };
 
-} // namespace
+}  // namespace
 
 const ControlLaw& laws::proposed() {
     static const ProposedLaw law;
     return law;
 }
 
-} // namespace formation
+}  // namespace formation

@@ -13,24 +13,48 @@ namespace formation {
 
 namespace {
 
-const ParameterSpec kVBar{"vbar", "controller.vbar", "v\u0304", " m",
+const ParameterSpec kVBar{"vbar",
+                          "controller.vbar",
+                          "v\u0304",
+                          " m",
                           "v\u0304: saturation bound of sat_v\u0304 in (6), the largest step length (m).",
-                          0.001, 10, 0.01, 3,
+                          0.001,
+                          10,
+                          0.01,
+                          3,
                           [](const Scenario& s) { return s.controller.vbar; },
                           [](Scenario& s, double v) { s.controller.vbar = v; }};
-const ParameterSpec kStep{"step", "controller.step", "s", " m",
+const ParameterSpec kStep{"step",
+                          "controller.step",
+                          "s",
+                          " m",
                           "s: step of the quantizer q in (8), the resolution of u_i1 (m).",
-                          0.001, 5, 0.01, 3,
+                          0.001,
+                          5,
+                          0.01,
+                          3,
                           [](const Scenario& s) { return s.controller.step; },
                           [](Scenario& s, double v) { s.controller.step = v; }};
-const ParameterSpec kKappaPhi{"kappa_phi", "collision_avoidance.kappa_phi", "\u03ba_\u03c6", "",
+const ParameterSpec kKappaPhi{"kappa_phi",
+                              "collision_avoidance.kappa_phi",
+                              "\u03ba_\u03c6",
+                              "",
                               "\u03ba_\u03c6: gain of the avoidance potential in (10).",
-                              0.0001, 10, 0.005, 4,
+                              0.0001,
+                              10,
+                              0.005,
+                              4,
                               [](const Scenario& s) { return s.avoidance.kappaPhi; },
                               [](Scenario& s, double v) { s.avoidance.kappaPhi = v; }};
-const ParameterSpec kRadius{"radius", "collision_avoidance.radius", "r", " m",
+const ParameterSpec kRadius{"radius",
+                            "collision_avoidance.radius",
+                            "r",
+                            " m",
                             "r: radius of the neighbourhood N\u2032_i(x) in (10) (m).",
-                            0.01, 100, 0.05, 3,
+                            0.01,
+                            100,
+                            0.05,
+                            3,
                             [](const Scenario& s) { return s.avoidance.radius; },
                             [](Scenario& s, double v) { s.avoidance.radius = v; }};
 
@@ -41,7 +65,7 @@ const std::vector<const ControlLaw*>& registry() {
     return laws;
 }
 
-} // namespace
+}  // namespace
 
 std::span<const ControlLaw* const> allLaws() { return registry(); }
 
@@ -83,4 +107,4 @@ const ParameterSpec* findParameter(std::string_view key) {
     return nullptr;
 }
 
-} // namespace formation
+}  // namespace formation

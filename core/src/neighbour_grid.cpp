@@ -23,8 +23,10 @@ void NeighbourGrid::build(const double* x, const double* y, int n, double cellSi
     double minX = std::numeric_limits<double>::infinity(), maxX = -minX, minY = minX, maxY = -minX;
     for (int i = 0; i < n; ++i) {
         if (!std::isfinite(x[i]) || !std::isfinite(y[i])) continue;
-        minX = std::min(minX, x[i]); maxX = std::max(maxX, x[i]);
-        minY = std::min(minY, y[i]); maxY = std::max(maxY, y[i]);
+        minX = std::min(minX, x[i]);
+        maxX = std::max(maxX, x[i]);
+        minY = std::min(minY, y[i]);
+        maxY = std::max(maxY, y[i]);
     }
     cols_ = rows_ = 0;
     if (!(minX <= maxX)) {  // no finite point
@@ -75,7 +77,11 @@ double closestPair(const double* x, const double* y, int n, NeighbourGrid& grid,
     auto consider = [&](int i, int j) {  // i < j
         const double dx = x[i] - x[j], dy = y[i] - y[j];
         const double d2 = dx * dx + dy * dy;
-        if (d2 < best2 || (d2 == best2 && (i < bi || (i == bi && j < bj)))) { best2 = d2; bi = i; bj = j; }
+        if (d2 < best2 || (d2 == best2 && (i < bi || (i == bi && j < bj)))) {
+            best2 = d2;
+            bi = i;
+            bj = j;
+        }
     };
     if (n < 2) return best2;
     if (n <= 64) {
@@ -85,8 +91,10 @@ double closestPair(const double* x, const double* y, int n, NeighbourGrid& grid,
         double minX = std::numeric_limits<double>::infinity(), maxX = -minX, minY = minX, maxY = -minX;
         for (int i = 0; i < n; ++i) {
             if (!std::isfinite(x[i]) || !std::isfinite(y[i])) continue;
-            minX = std::min(minX, x[i]); maxX = std::max(maxX, x[i]);
-            minY = std::min(minY, y[i]); maxY = std::max(maxY, y[i]);
+            minX = std::min(minX, x[i]);
+            maxX = std::max(maxX, x[i]);
+            minY = std::min(minY, y[i]);
+            maxY = std::max(maxY, y[i]);
         }
         // A pair closer than the cell side h lies in the same or adjacent
         // cells, so the answer is exact once the best pair found is within h
@@ -108,7 +116,7 @@ double closestPair(const double* x, const double* y, int n, NeighbourGrid& grid,
                         for (const auto& o : kOff) {
                             const int nx = cx + o[0], ny = cy + o[1];
                             if (nx < 0 || nx >= cols || ny >= rows) continue;
-                            for (const int* q = grid.cellBegin(nx, ny), *qe = grid.cellEnd(nx, ny); q != qe; ++q)
+                            for (const int *q = grid.cellBegin(nx, ny), *qe = grid.cellEnd(nx, ny); q != qe; ++q)
                                 consider(std::min(*p, *q), std::max(*p, *q));
                         }
                     }
@@ -124,4 +132,4 @@ double closestPair(const double* x, const double* y, int n, NeighbourGrid& grid,
     return std::sqrt(best2);
 }
 
-} // namespace formation
+}  // namespace formation

@@ -19,7 +19,7 @@ private:
     const PipelineHooks& hooks_;
 };
 
-} // namespace
+}  // namespace
 
 void quickStage(const Scenario& sc, int steps, Report& r) {
     requireValid(sc);
@@ -70,4 +70,4 @@ void denseStage(const Scenario& sc, Report& r, const PipelineHooks& hooks, const
     applyTheorem1Premises(sc, r);
 }
 
-} // namespace formation
+}  // namespace formation

@@ -12,7 +12,7 @@ nlohmann::ordered_json numberOrNull(std::optional<double> v) {
     return *v;
 }
 nlohmann::ordered_json finiteOrNull(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nullptr; }
-} // namespace
+}  // namespace
 
 std::string reportToJson(const Report& r) {
     nlohmann::ordered_json j;
@@ -70,4 +70,4 @@ std::string runFiguresToJson(const RunFigures& f) {
     return j.dump(1) + "\n";
 }
 
-} // namespace formation
+}  // namespace formation

@@ -18,21 +18,25 @@ double wrapAngle(double a) {
 
 int sectorOfK3(double w2) {
     constexpr double p8 = kPi / 8.0;
-    if (w2 >= -p8 && w2 < p8) return 0;                 // [-pi/8, pi/8)
-    if (w2 >= -5.0 * p8 && w2 < -3.0 * p8) return 1;    // [-5pi/8, -3pi/8)
-    if (w2 >= p8 && w2 < 3.0 * p8) return 2;            // [pi/8, 3pi/8)
-    if (w2 >= -3.0 * p8 && w2 < -p8) return 3;          // [-3pi/8, -pi/8)
-    if (w2 >= 3.0 * p8 && w2 < 5.0 * p8) return 4;      // [3pi/8, 5pi/8)
-    if (w2 >= -7.0 * p8 && w2 < -5.0 * p8) return 5;    // [-7pi/8, -5pi/8)
-    if (w2 >= 5.0 * p8 && w2 < 7.0 * p8) return 6;      // [5pi/8, 7pi/8)
-    return 7;                                           // otherwise
+    if (w2 >= -p8 && w2 < p8) return 0;  // [-pi/8, pi/8)
+    if (w2 >= -5.0 * p8 && w2 < -3.0 * p8) return 1;  // [-5pi/8, -3pi/8)
+    if (w2 >= p8 && w2 < 3.0 * p8) return 2;  // [pi/8, 3pi/8)
+    if (w2 >= -3.0 * p8 && w2 < -p8) return 3;  // [-3pi/8, -pi/8)
+    if (w2 >= 3.0 * p8 && w2 < 5.0 * p8) return 4;  // [3pi/8, 5pi/8)
+    if (w2 >= -7.0 * p8 && w2 < -5.0 * p8) return 5;  // [-7pi/8, -5pi/8)
+    if (w2 >= 5.0 * p8 && w2 < 7.0 * p8) return 6;  // [5pi/8, 7pi/8)
+    return 7;  // otherwise
 }
 
 Input subcontrollerK3(Polar w, double s) {
     // Rows of eq. (8): sign of w1, u2, u3.
-    static constexpr struct { double sign; double u2; int u3; } kRows[8] = {
-        {+1.0, 0.0, 0},       {+1.0, 0.0, 1},       {+1.0, kPi / 4.0, 0}, {+1.0, kPi / 4.0, 1},
-        {-1.0, 0.0, 1},       {-1.0, kPi / 4.0, 0}, {-1.0, kPi / 4.0, 1}, {-1.0, 0.0, 0},
+    static constexpr struct {
+        double sign;
+        double u2;
+        int u3;
+    } kRows[8] = {
+        {+1.0, 0.0, 0}, {+1.0, 0.0, 1},       {+1.0, kPi / 4.0, 0}, {+1.0, kPi / 4.0, 1},
+        {-1.0, 0.0, 1}, {-1.0, kPi / 4.0, 0}, {-1.0, kPi / 4.0, 1}, {-1.0, 0.0, 0},
     };
     const auto& row = kRows[sectorOfK3(w.w2)];
     return {quantize(row.sign * w.w1, s), row.u2, row.u3};
@@ -66,4 +70,4 @@ Input subcontrollerK3General(Polar w, double s, int m) {
     }
 }
 
-} // namespace formation
+}  // namespace formation

@@ -2,8 +2,8 @@
 
 #include "formation/error.h"
 #include "formation/expression.h"
-#include "formation/rules.h"
 #include "formation/robot_model.h"
+#include "formation/rules.h"
 
 #include <algorithm>
 #include <cmath>
@@ -37,7 +37,7 @@ struct Collector {
     }
 };
 
-} // namespace
+}  // namespace
 
 namespace rules {
 
@@ -78,7 +78,8 @@ std::string rotationDivisions(long long m) {
 
 std::string coordinate(double v) {
     if (!std::isfinite(v)) return "must be a finite number, got " + num(v);
-    if (std::fabs(v) > Limits::kMaxMagnitude) return "magnitude " + num(v) + " exceeds the limit " + num(Limits::kMaxMagnitude);
+    if (std::fabs(v) > Limits::kMaxMagnitude)
+        return "magnitude " + num(v) + " exceeds the limit " + num(Limits::kMaxMagnitude);
     return {};
 }
 
@@ -88,7 +89,7 @@ std::string positive(double v) {
     return {};
 }
 
-} // namespace rules
+}  // namespace rules
 
 namespace {
 
@@ -109,12 +110,12 @@ Diagnostic horizonLimit(const Scenario& sc, int steps) {
     return {};
 }
 
-} // namespace
+}  // namespace
 
 void requireHorizonWithinLimits(const Scenario& scenario, int steps) {
     if (steps < 0 || steps > Limits::kMaxSteps)
-        throw InputError("steps", "must be in 0.." + std::to_string(Limits::kMaxSteps) + ", got " +
-                                      std::to_string(steps));
+        throw InputError("steps",
+                         "must be in 0.." + std::to_string(Limits::kMaxSteps) + ", got " + std::to_string(steps));
     const Diagnostic d = horizonLimit(scenario, steps);
     if (!d.message.empty()) throw InputError(d.path, d.message);
 }
@@ -140,8 +141,8 @@ std::vector<Diagnostic> validate(const Scenario& sc, ValidationScope scope) {
             const std::string path = idx("edges", e);
             if (!c.check(path, rules::edgeEnds(ed.from + 1LL, ed.to + 1LL, static_cast<long long>(n)))) continue;
             if (!seen.insert({ed.from, ed.to}).second)
-                c.warning(path, "duplicate edge [" + std::to_string(ed.from + 1) + ", " +
-                                    std::to_string(ed.to + 1) + "] counts once");
+                c.warning(path, "duplicate edge [" + std::to_string(ed.from + 1) + ", " + std::to_string(ed.to + 1) +
+                                    "] counts once");
         }
     }
     for (const ParameterSpec* p : allParameters()) c.check(p->path, rules::positive(p->get(sc)));
@@ -151,15 +152,13 @@ std::vector<Diagnostic> validate(const Scenario& sc, ValidationScope scope) {
     if (scope.run && sc.avoidance.enabled && n > 1 && n <= static_cast<std::size_t>(Limits::kMaxRobots)) {
         // (11) divides by ||x_i - x_j||_2: two robots on one point have no direction to move apart.
         // (Sorting needs finite keys; non-finite coordinates are reported above.)
-        const bool finite = std::all_of(sc.robots.begin(), sc.robots.end(), [](const RobotPose& r) {
-            return std::isfinite(r.x) && std::isfinite(r.y);
-        });
+        const bool finite = std::all_of(sc.robots.begin(), sc.robots.end(),
+                                        [](const RobotPose& r) { return std::isfinite(r.x) && std::isfinite(r.y); });
         std::vector<std::size_t> order(finite ? n : 0);
         for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
         auto key = [&](std::size_t i) { return std::pair{sc.robots[i].x, sc.robots[i].y}; };
-        std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-            return key(a) != key(b) ? key(a) < key(b) : a < b;
-        });
+        std::sort(order.begin(), order.end(),
+                  [&](std::size_t a, std::size_t b) { return key(a) != key(b) ? key(a) < key(b) : a < b; });
         for (std::size_t k = 1; k < order.size(); ++k)
             if (key(order[k]) == key(order[k - 1])) {
                 const std::size_t a = std::min(order[k], order[k - 1]), b = std::max(order[k], order[k - 1]);
@@ -171,8 +170,8 @@ std::vector<Diagnostic> validate(const Scenario& sc, ValidationScope scope) {
     }
     lawOf(sc.controller).diagnose(sc, c.out);
     const int horizon = (sc.steps >= 1 && sc.steps <= Limits::kMaxSteps) ? sc.steps : 1;
-    for (auto [name, text] : {std::pair{"leader_velocity.x", &sc.leaderVelocity.x},
-                              std::pair{"leader_velocity.y", &sc.leaderVelocity.y}}) {
+    for (auto [name, text] :
+         {std::pair{"leader_velocity.x", &sc.leaderVelocity.x}, std::pair{"leader_velocity.y", &sc.leaderVelocity.y}}) {
         if (!scope.expressions) break;
         const std::string err = checkExpression(name, *text, horizon);
         if (!err.empty()) {
@@ -217,4 +216,4 @@ Scenario paperExample() {
     return s;
 }
 
-} // namespace formation
+}  // namespace formation

@@ -1,8 +1,8 @@
 #include "formation/scenario_io.h"
 
 #include "formation/error.h"
-#include "formation/rules.h"
 #include "formation/robot_model.h"
+#include "formation/rules.h"
 
 #include <nlohmann/json.hpp>
 
@@ -35,8 +35,7 @@ public:
     Reader(const json& obj, std::string path, std::vector<std::string>& warnings)
         : obj_(obj), path_(std::move(path)), warnings_(warnings) {
         if (!obj_.is_object())
-            throw InputError(path_.empty() ? std::string() : path_,
-                             "expected an object, got " + typeName(obj_));
+            throw InputError(path_.empty() ? std::string() : path_, "expected an object, got " + typeName(obj_));
     }
     ~Reader() = default;
 
@@ -112,7 +111,8 @@ std::string item(const std::string& path, std::size_t i) { return path + "[" + s
 
 Vec2 pair(const json& v, const std::string& path) {
     requireArray(v, path);
-    if (v.size() != 2) throw InputError(path, "expected [x, y] (2 numbers), got " + std::to_string(v.size()) + " values");
+    if (v.size() != 2)
+        throw InputError(path, "expected [x, y] (2 numbers), got " + std::to_string(v.size()) + " values");
     return {Reader::asNumber(v[0], item(path, 0)), Reader::asNumber(v[1], item(path, 1))};
 }
 
@@ -147,17 +147,19 @@ Scenario readScenario(const json& root, std::vector<std::string>& warnings) {
         throw InputError("format", std::string("missing key: not a scenario file (expected \"") + kFormatTag + "\")");
     const std::string format = top.string("format");
     if (format != kFormatTag)
-        throw InputError("format", "not a scenario file: \"" + displayKey(format) + "\" (expected \"" + kFormatTag + "\")");
+        throw InputError("format",
+                         "not a scenario file: \"" + displayKey(format) + "\" (expected \"" + kFormatTag + "\")");
     const long long version = top.integer("version");
     if (version > kFormatVersion)
-        throw InputError("version", "version " + std::to_string(version) +
-                                        " is newer than this program reads (" + std::to_string(kFormatVersion) +
-                                        "); update Formation Designer");
+        throw InputError("version", "version " + std::to_string(version) + " is newer than this program reads (" +
+                                        std::to_string(kFormatVersion) + "); update Formation Designer");
     if (version < 1) throw InputError("version", "must be 1 or 2, got " + std::to_string(version));
 
     Scenario sc;
-    if (top.has("name")) sc.name = top.string("name");
-    else top.get("name");  // "missing key"
+    if (top.has("name"))
+        sc.name = top.string("name");
+    else
+        top.get("name");  // "missing key"
 
     const json& robots = requireArray(top.get("robots"), "robots");
     // The rules of validate() (formation/rules.h), applied while reading.
@@ -190,8 +192,9 @@ Scenario readScenario(const json& root, std::vector<std::string>& warnings) {
         const long long i = Reader::asInteger(ed[1], item(path, 1));
         require(path, rules::edgeEnds(j, i, n));
         if (i == 1)  // kept (the file still loads); the laws (5) and (9) give the leader no neighbours
-            warnings.push_back(path + ": edge " + std::to_string(j) + " -> 1 into the leader has no effect "
-                                      "(the leader follows d_1(t) and observes no robot)");
+            warnings.push_back(path + ": edge " + std::to_string(j) +
+                               " -> 1 into the leader has no effect "
+                               "(the leader follows d_1(t) and observes no robot)");
         sc.edges.push_back({static_cast<int>(j - 1), static_cast<int>(i - 1)});
     }
 
@@ -205,7 +208,8 @@ Scenario readScenario(const json& root, std::vector<std::string>& warnings) {
         Reader c(top.get("controller"), "controller", warnings);
         const std::string law = c.string("law");
         const ControlLaw* found = findLaw(law);
-        if (!found) throw InputError("controller.law", "unknown law \"" + displayKey(law) + "\" (expected " + lawKeys() + ")");
+        if (!found)
+            throw InputError("controller.law", "unknown law \"" + displayKey(law) + "\" (expected " + lawKeys() + ")");
         sc.controller.law = found->id();
         readParameters(c, "controller.", sc);
         if (c.has("rotation_divisions")) {
@@ -291,8 +295,10 @@ private:
     std::string path() const {
         std::string p;
         for (const Frame& f : frames_) {
-            if (f.array) p += "[" + std::to_string(f.index) + "]";
-            else if (!f.key.empty()) p += (p.empty() ? "" : ".") + f.key;  // no key read yet: the object itself
+            if (f.array)
+                p += "[" + std::to_string(f.index) + "]";
+            else if (!f.key.empty())
+                p += (p.empty() ? "" : ".") + f.key;  // no key read yet: the object itself
         }
         return p;
     }
@@ -332,7 +338,7 @@ private:
     std::string message_;
 };
 
-} // namespace
+}  // namespace
 
 LoadedScenario parseScenario(const std::string& text) {
     if (text.size() > static_cast<std::size_t>(Limits::kMaxFileBytes))
@@ -358,8 +364,8 @@ LoadedScenario loadScenarioFile(const std::string& fileName) {
     const auto size = in.tellg();
     if (size < 0) throw InputError(fileName, "cannot read the file (is it a directory?)");
     if (size > Limits::kMaxFileBytes)
-        throw InputError(fileName, "file is larger than " + std::to_string(Limits::kMaxFileBytes >> 20) +
-                                       " MiB (limit)");
+        throw InputError(fileName,
+                         "file is larger than " + std::to_string(Limits::kMaxFileBytes >> 20) + " MiB (limit)");
     in.seekg(0);
     std::string text(static_cast<std::size_t>(size), '\0');
     if (!in.read(text.data(), size)) throw InputError(fileName, "cannot read the file");
@@ -398,4 +404,4 @@ std::string toJson(const Scenario& sc) {
     return j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 }
 
-} // namespace formation
+}  // namespace formation

@@ -30,7 +30,7 @@ void checkFinite(const LoopState& s, int t, const char* which) {
                                     " (the gains or velocities are too large for this scenario)");
 }
 
-} // namespace
+}  // namespace
 
 namespace {
 
@@ -83,10 +83,9 @@ void run(Stepper& stepper, const Scenario& scenario, const SimulationOptions& op
     }
 }
 
-} // namespace
+}  // namespace
 
-void simulate(const Scenario& scenario, const SimulationOptions& options,
-              std::vector<SimulationObserver*> observers) {
+void simulate(const Scenario& scenario, const SimulationOptions& options, std::vector<SimulationObserver*> observers) {
     // d_1(t) is evaluated once, by sampleLeaderVelocity below (the same errors
     // as validate() would give, for the horizon actually simulated).
     requireValid(scenario, false);
@@ -109,4 +108,4 @@ void simulate(const Scenario& scenario, const SimulationOptions& options,
     }
 }
 
-} // namespace formation
+}  // namespace formation

@@ -19,9 +19,9 @@ constexpr double kS8 = 0.38268343236508978178;  // sin(pi/8)
 /// Each 0 or 1, as wide as a double so that vector lanes need no repacking.
 struct Decision {
     std::int64_t clear;  ///< 0: within ~1e-9 rad of a sector boundary, v = 0 or NaN
-    std::int64_t neg;    ///< the sign of u_i1 is -1 (rows 4..7 of (8))
-    std::int64_t turn;   ///< u_i2 = pi/4 (rows 2, 3, 5, 6)
-    std::int64_t u3;     ///< u_i3 = 1 (rows 1, 3, 4, 6)
+    std::int64_t neg;  ///< the sign of u_i1 is -1 (rows 4..7 of (8))
+    std::int64_t turn;  ///< u_i2 = pi/4 (rows 2, 3, 5, 6)
+    std::int64_t u3;  ///< u_i3 = 1 (rows 1, 3, 4, 6)
 };
 
 inline double smaller(double a, double b) { return a < b ? a : b; }
@@ -62,7 +62,7 @@ inline double stepsOfQ(double w2, std::int64_t neg, double invStep, std::int64_t
     // condition (it "may trap") would keep the loop from being vectorised.
     const double z = (neg ? -1.0 : 1.0) * (std::sqrt(w2) * invStep) + 0.5;
     constexpr double kRound = 6755399441055744.0;  // 1.5 * 2^52: z + kRound has no fraction bits
-    const double t = (z + kRound) - kRound;        // an integer next to z for |z| < 2^51 (+0 near 0)
+    const double t = (z + kRound) - kRound;  // an integer next to z for |z| < 2^51 (+0 near 0)
     const double fz = t - (t > z ? 1.0 : 0.0);  // floor(z) there; garbage (caught by ok) elsewhere
     const double fr = z - fz;
     ok = static_cast<std::int64_t>(fr > 1e-9) & static_cast<std::int64_t>(fr < 1.0 - 1e-9) &
@@ -78,7 +78,7 @@ inline double pick(std::uint64_t mask, double a, double b) {
 /// Rows of (8) by (neg, turn, u3).
 constexpr int kRowOf[8] = {0, 1, 2, 3, 7, 4, 5, 6};
 
-} // namespace
+}  // namespace
 
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
 #define FD_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
@@ -120,11 +120,11 @@ FD_SCALAR void fetchTrig(int n, const double* __restrict theta, const double* __
 FD_VECTOR_CLONES std::int64_t quantizedPass(int n, double vbar, double step, double invStep, const QuantArrays& q) {
     // Local restrict copies: the compiler may keep the pointers in registers
     // and needs no run-time overlap checks (the arrays are distinct vectors).
-    const double *__restrict ex = q.ex, *__restrict ey = q.ey, *__restrict ux = q.ux, *__restrict uy = q.uy;
+    const double* __restrict ex = q.ex, * __restrict ey = q.ey, * __restrict ux = q.ux, * __restrict uy = q.uy;
     const double* __restrict cur = q.cur;
-    double *__restrict vxs = q.vx, *__restrict vys = q.vy, *__restrict u1s = q.u1, *__restrict u2s = q.u2;
-    double *__restrict gxs = q.gx, *__restrict gys = q.gy;
-    std::int64_t *__restrict code = q.code, *__restrict slots = q.slot;
+    double* __restrict vxs = q.vx, * __restrict vys = q.vy, * __restrict u1s = q.u1, * __restrict u2s = q.u2;
+    double* __restrict gxs = q.gx, * __restrict gys = q.gy;
+    std::int64_t* __restrict code = q.code, * __restrict slots = q.slot;
     std::int64_t anySlow = 0;
     // Every array is of doubles or 64-bit integers, so that a vector holds the
     // same number of robots for all of them.
@@ -159,8 +159,8 @@ FD_VECTOR_CLONES std::int64_t quantizedPass(int n, double vbar, double step, dou
 }
 
 FD_VECTOR_CLONES void twinPass(int n, double vbar, const TwinArrays& a) {
-    const double *__restrict ex = a.ex, *__restrict ey = a.ey, *__restrict ux = a.ux, *__restrict uy = a.uy;
-    double *__restrict vxs = a.vx, *__restrict vys = a.vy, *__restrict u2 = a.u2, *__restrict gx = a.gx;
+    const double* __restrict ex = a.ex, * __restrict ey = a.ey, * __restrict ux = a.ux, * __restrict uy = a.uy;
+    double* __restrict vxs = a.vx, * __restrict vys = a.vy, * __restrict u2 = a.u2, * __restrict gx = a.gx;
     double* __restrict gy = a.gy;
     std::int64_t* __restrict sat = a.sat;
     FD_IVDEP
@@ -181,10 +181,10 @@ FD_VECTOR_CLONES void twinPass(int n, double vbar, const TwinArrays& a) {
 /// Returns bit 0: some theta is left outside (-pi, pi]; bit 1: some
 /// position or xi_i1 is not finite. (Reductions as wide as a double lane.)
 FD_VECTOR_CLONES std::int64_t advancePass(int n, const AdvanceArrays& a) {
-    double *__restrict x = a.x, *__restrict y = a.y, *__restrict th = a.theta;
-    double *__restrict ex = a.ex, *__restrict ey = a.ey, *__restrict yx = a.yx, *__restrict yy = a.yy;
-    const double *__restrict gxs = a.gx, *__restrict gys = a.gy, *__restrict u2 = a.u2;
-    const double *__restrict vx = a.vx, *__restrict vy = a.vy;
+    double* __restrict x = a.x, * __restrict y = a.y, * __restrict th = a.theta;
+    double* __restrict ex = a.ex, * __restrict ey = a.ey, * __restrict yx = a.yx, * __restrict yy = a.yy;
+    const double* __restrict gxs = a.gx, * __restrict gys = a.gy, * __restrict u2 = a.u2;
+    const double* __restrict vx = a.vx, * __restrict vy = a.vy;
     std::int64_t outside = 0, bad = 0;
     FD_IVDEP
     for (int i = 0; i < n; ++i) {
@@ -201,7 +201,7 @@ FD_VECTOR_CLONES std::int64_t advancePass(int n, const AdvanceArrays& a) {
         const double e = gx - vx[i], f = gy - vy[i];
         ex[i] = e;  // xi_i1(t+1) = g - v (6)
         ey[i] = f;
-        yx[i] = gx; // xi_i0(t+1) = g (9)
+        yx[i] = gx;  // xi_i0(t+1) = g (9)
         yy[i] = gy;
         bad |= static_cast<std::int64_t>(!((std::fabs(xi) <= DBL_MAX) & (std::fabs(yi) <= DBL_MAX) &
                                            (std::fabs(e) <= DBL_MAX) & (std::fabs(f) <= DBL_MAX)));
@@ -216,17 +216,18 @@ FD_VECTOR_CLONES std::int64_t advancePass(int n, const AdvanceArrays& a) {
 /// are never -0), so there is no branch, and no scatter (one robot per iteration).
 template <bool Proposed, bool Divide>
 [[gnu::always_inline]] inline void firstTwoEdgesOf(int n, double gain, const EdgeArrays& a) {
-    const int *__restrict offset = a.offset, *__restrict nbr = a.nbr;
-    const double *__restrict rx = a.rx, *__restrict ry = a.ry, *__restrict x = a.x, *__restrict y = a.y;
-    const double *__restrict yx = a.yx, *__restrict yy = a.yy;
-    double *__restrict ux = a.ux, *__restrict uy = a.uy;
+    const int* __restrict offset = a.offset, * __restrict nbr = a.nbr;
+    const double* __restrict rx = a.rx, * __restrict ry = a.ry, * __restrict x = a.x, * __restrict y = a.y;
+    const double* __restrict yx = a.yx, * __restrict yy = a.yy;
+    double* __restrict ux = a.ux, * __restrict uy = a.uy;
     const double* __restrict degree = a.degree;
     FD_IVDEP
     for (int i = 1; i < n; ++i) {
         const int o = offset[i], deg = offset[i + 1] - o;
         const double q = Divide ? degree[i] : 1.0;  // x / 1.0 == x
         const int ja = nbr[o], jb = nbr[o + 1];
-        const std::uint64_t ma = 0 - static_cast<std::uint64_t>(deg >= 1), mb = 0 - static_cast<std::uint64_t>(deg >= 2);
+        const std::uint64_t ma = 0 - static_cast<std::uint64_t>(deg >= 1),
+                            mb = 0 - static_cast<std::uint64_t>(deg >= 2);
         const double dxa = x[i] - x[ja] - rx[o], dya = y[i] - y[ja] - ry[o];
         const double dxb = x[i] - x[jb] - rx[o + 1], dyb = y[i] - y[jb] - ry[o + 1];
         if constexpr (Proposed) {  // (9): + (y_j - kappa d)
@@ -243,9 +244,12 @@ template <bool Proposed, bool Divide>
 
 /// divide: also / |N_i| of (9) (when no follower has more than two in-neighbours).
 FD_VECTOR_CLONES void firstTwoEdges(int n, bool proposed, double gain, bool divide, const EdgeArrays& a) {
-    if (proposed && divide) firstTwoEdgesOf<true, true>(n, gain, a);
-    else if (proposed) firstTwoEdgesOf<true, false>(n, gain, a);
-    else firstTwoEdgesOf<false, false>(n, gain, a);
+    if (proposed && divide)
+        firstTwoEdgesOf<true, true>(n, gain, a);
+    else if (proposed)
+        firstTwoEdgesOf<true, false>(n, gain, a);
+    else
+        firstTwoEdgesOf<false, false>(n, gain, a);
 }
 
 int sectorRow(double vx, double vy, double c, double s) {
@@ -253,4 +257,4 @@ int sectorRow(double vx, double vy, double c, double s) {
     return d.clear ? kRowOf[d.neg * 4 + d.turn * 2 + d.u3] : -1;
 }
 
-} // namespace formation::kernels
+}  // namespace formation::kernels

@@ -26,11 +26,11 @@ inline double clampVbar(double v, double c) {
 
 /// Per-robot arrays of the quantized pass (all of size n).
 struct QuantArrays {
-    const double *ex, *ey, *ux, *uy;          // xi_i1(t), u-tilde_i(t)
-    const double* cur;                        // 4 per robot: cos, sin of theta_i and of theta_i + pi/4
-    double *vx, *vy, *u1, *u2, *gx, *gy;      // outputs
-    std::int64_t* code;                       // in: kSlow or 0; out: + bit 0: sat, bit 1: u_i3
-    std::int64_t* slot;                       // in: slot of theta_i(t); out: of theta_i(t+1)
+    const double *ex, *ey, *ux, *uy;  // xi_i1(t), u-tilde_i(t)
+    const double* cur;  // 4 per robot: cos, sin of theta_i and of theta_i + pi/4
+    double *vx, *vy, *u1, *u2, *gx, *gy;  // outputs
+    std::int64_t* code;  // in: kSlow or 0; out: + bit 0: sat, bit 1: u_i3
+    std::int64_t* slot;  // in: slot of theta_i(t); out: of theta_i(t+1)
 };
 
 /// Copies the cos/sin of theta_i (4 doubles) from robot i's trig block to
@@ -45,9 +45,9 @@ std::int64_t quantizedPass(int n, double vbar, double step, double invStep, cons
 
 /// Per-robot arrays of the unquantized twin's inputs (all of size n).
 struct TwinArrays {
-    const double *ex, *ey, *ux, *uy;          // xi_i1(t), u-tilde_i(t)
-    double *vx, *vy, *u2, *gx, *gy;           // outputs: v, u2 = 0, g = v
-    std::int64_t* sat;                        // out: 1 when sat_vbar clipped v
+    const double *ex, *ey, *ux, *uy;  // xi_i1(t), u-tilde_i(t)
+    double *vx, *vy, *u2, *gx, *gy;  // outputs: v, u2 = 0, g = v
+    std::int64_t* sat;  // out: 1 when sat_vbar clipped v
 };
 
 /// K_i1 (6) of the twin, v_i = sat_vbar(-xi_i1 + u-tilde_i), and g = v
@@ -55,8 +55,8 @@ struct TwinArrays {
 void twinPass(int n, double vbar, const TwinArrays& a);
 
 struct AdvanceArrays {
-    double *x, *y, *theta, *ex, *ey, *yx, *yy;       // the state, updated in place
-    const double *gx, *gy, *u2, *vx, *vy;            // the inputs of the step
+    double *x, *y, *theta, *ex, *ey, *yx, *yy;  // the state, updated in place
+    const double *gx, *gy, *u2, *vx, *vy;  // the inputs of the step
 };
 
 /// x(t+1), theta(t+1) (wrapped below 3 pi), xi_i1(t+1), xi_i0(t+1); bit 0 of
@@ -64,11 +64,11 @@ struct AdvanceArrays {
 std::int64_t advancePass(int n, const AdvanceArrays& a);
 
 struct EdgeArrays {
-    const int *offset, *nbr;                // CSR of N_i (nbr padded by 2 entries)
-    const double *rx, *ry;                  // r_ij per CSR entry (padded)
-    const double *x, *y, *yx, *yy;          // x_j(t), xi_j0(t)
+    const int *offset, *nbr;  // CSR of N_i (nbr padded by 2 entries)
+    const double *rx, *ry;  // r_ij per CSR entry (padded)
+    const double *x, *y, *yx, *yy;  // x_j(t), xi_j0(t)
     const double* degree;
-    double *ux, *uy;                        // out: the sums over the first two in-neighbours
+    double *ux, *uy;  // out: the sums over the first two in-neighbours
 };
 
 /// The sums of (9) or (5) over the first two in-neighbours of each follower
@@ -79,4 +79,4 @@ void firstTwoEdges(int n, bool proposed, double gain, bool divide, const EdgeArr
 /// within ~1e-9 rad of a boundary (or v = 0, NaN).
 int sectorRow(double vx, double vy, double c, double s);
 
-} // namespace formation::kernels
+}  // namespace formation::kernels

@@ -49,7 +49,6 @@ using Sparse = detail::SparseRows;
 constexpr int kBlock = 16;  ///< columns per block (a row of a block is one 128-byte run)
 constexpr int kChunk = 32;  ///< terms per pass over the blocks
 
-
 /// Compressed rows of a sparse matrix.
 struct Csr {
     std::vector<int> start, col;
@@ -68,8 +67,9 @@ struct Blocked {
     int n = 0, blocks = 0;
     const std::vector<int>* slot = nullptr;
     std::vector<double> data;
-    Blocked(int rows, int cols, const std::vector<int>& slots) : n(rows), blocks((cols + kBlock - 1) / kBlock),
-        slot(&slots), data(static_cast<std::size_t>(rows) * blocks * kBlock, 0.0) {}
+    Blocked(int rows, int cols, const std::vector<int>& slots)
+        : n(rows), blocks((cols + kBlock - 1) / kBlock), slot(&slots),
+          data(static_cast<std::size_t>(rows) * blocks * kBlock, 0.0) {}
     double* block(int b) { return data.data() + static_cast<std::size_t>(b) * n * kBlock; }
     double& at(int i, int j) {
         const int p = (*slot)[static_cast<std::size_t>(j)];
@@ -120,7 +120,7 @@ void stepBlock(const Csr& b, const Csr* c, const double* cur, const double* prev
     }
 }
 
-} // namespace
+}  // namespace
 
 Theorem1Result theorem1SumColumns(const Scenario& sc, const Theorem1Options& opt) {
     Theorem1Result res;
@@ -145,7 +145,10 @@ Theorem1Result theorem1SumColumns(const Scenario& sc, const Theorem1Options& opt
         changed = false;
         for (int i = n - 1; i >= 1; --i)
             for (int j : topo.in(i))
-                if (minReach[i] < minReach[j]) { minReach[j] = minReach[i]; changed = true; }
+                if (minReach[i] < minReach[j]) {
+                    minReach[j] = minReach[i];
+                    changed = true;
+                }
     }
     std::vector<int> order(static_cast<std::size_t>(cols));
     for (int j = 0; j < cols; ++j) order[j] = j;
@@ -167,8 +170,8 @@ Theorem1Result theorem1SumColumns(const Scenario& sc, const Theorem1Options& opt
         }
     }
     const double norm0 = u.rowSumNorm();
-    double prevNorm = norm0;             // ||U_l|| for the current l
-    double prevTopDiff = 0.0;            // top of P_{l-1} = U_l - U_{l-1}, see below
+    double prevNorm = norm0;  // ||U_l|| for the current l
+    double prevTopDiff = 0.0;  // top of P_{l-1} = U_l - U_{l-1}, see below
     if (proposed) {
         double m = 0.0;  // ||U_0 - U_{-1}||
         for (int i = 0; i < n; ++i) {
@@ -201,7 +204,8 @@ Theorem1Result theorem1SumColumns(const Scenario& sc, const Theorem1Options& opt
             std::fill_n(next, static_cast<std::size_t>(firstRow[blk]) * kBlock, 0.0);
             if (!proposed) std::fill_n(prev, static_cast<std::size_t>(firstRow[blk]) * kBlock, 0.0);
             for (int t = 0; t < count0; ++t) {
-                stepBlock(b, proposed ? &c : nullptr, cur, prev, next, firstRow[blk], n, diff.data() + static_cast<std::size_t>(t) * n,
+                stepBlock(b, proposed ? &c : nullptr, cur, prev, next, firstRow[blk], n,
+                          diff.data() + static_cast<std::size_t>(t) * n,
                           absSum.data() + static_cast<std::size_t>(t) * n);
                 std::swap(prev, cur);  // prev <- U_l, cur <- U_{l+1}
                 std::swap(cur, next);
@@ -215,7 +219,7 @@ Theorem1Result theorem1SumColumns(const Scenario& sc, const Theorem1Options& opt
             if (opt.cancel && opt.cancel->load(std::memory_order_relaxed)) throw Cancelled();
             const double* dRow = diff.data() + static_cast<std::size_t>(t) * n;
             const double* aRow = absSum.data() + static_cast<std::size_t>(t) * n;
-            const double topDiff = *std::max_element(dRow, dRow + n);   // ||U_{l+1} - U_l||
+            const double topDiff = *std::max_element(dRow, dRow + n);  // ||U_{l+1} - U_l||
             const double nextNorm = *std::max_element(aRow, aRow + n);  // ||U_{l+1}||
             // P_l = E_{l+1} - E_l: top = U_{l+1} - U_l, bottom = U_l - U_{l-1}.
             const double term = proposed ? std::max(topDiff, prevTopDiff) : topDiff;
@@ -229,4 +233,4 @@ Theorem1Result theorem1SumColumns(const Scenario& sc, const Theorem1Options& opt
     return res;
 }
 
-} // namespace formation
+}  // namespace formation

@@ -23,7 +23,7 @@ using Sparse = detail::SparseRows;
 
 double rowSumNorm(const Eigen::MatrixXd& m) { return m.cwiseAbs().rowwise().sum().maxCoeff(); }
 
-} // namespace
+}  // namespace
 
 Theorem1Result theorem1SumReference(const Scenario& sc, const Theorem1Options& opt) {
     Theorem1Result res;
@@ -55,8 +55,10 @@ Theorem1Result theorem1SumReference(const Scenario& sc, const Theorem1Options& o
 
     for (int l = 0; l < maxTerms; ++l) {
         if (opt.cancel && opt.cancel->load(std::memory_order_relaxed)) throw Cancelled();
-        if (proposed) uNext.noalias() = b * u - c * uPrev;
-        else uNext.noalias() = b * u;
+        if (proposed)
+            uNext.noalias() = b * u - c * uPrev;
+        else
+            uNext.noalias() = b * u;
         // P_l = E_{l+1} - E_l: top = U_{l+1} - U_l, bottom = U_l - U_{l-1}.
         const double topDiff = rowSumNorm(uNext - u);
         const double term = proposed ? std::max(topDiff, prevTopDiff) : topDiff;
@@ -70,4 +72,4 @@ Theorem1Result theorem1SumReference(const Scenario& sc, const Theorem1Options& o
     return res;
 }
 
-} // namespace formation
+}  // namespace formation

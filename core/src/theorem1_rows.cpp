@@ -66,7 +66,7 @@ Merged merge(const detail::Recurrence& rec, int n) {
 
 /// Rows in descending size (balance), with their ancestor counts and state offsets.
 struct RowPlan {
-    std::vector<int> rows;            ///< followers 1..n-1, largest ancestor set first
+    std::vector<int> rows;  ///< followers 1..n-1, largest ancestor set first
     std::vector<std::size_t> offset;  ///< state of rows[r] at offset[r] (size = its ancestor count)
     std::size_t total = 0;
 };
@@ -110,7 +110,7 @@ int nextPass(const std::vector<double>& terms, const Theorem1Result& res, double
     return std::min(2 * pass, 4096);
 }
 
-} // namespace
+}  // namespace
 
 Theorem1Result theorem1Sum(const Scenario& sc, const Theorem1Options& opt) {
     Theorem1Result res;
@@ -154,7 +154,8 @@ Theorem1Result theorem1Sum(const Scenario& sc, const Theorem1Options& opt) {
     detail::SeriesStopRule rule(opt, proposed ? 2.0 : norm0);
 
     const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-    const int threads = static_cast<int>(std::min<std::size_t>({hw, 8u, std::max<std::size_t>(plan.rows.size() / 64, 1)}));
+    const int threads =
+        static_cast<int>(std::min<std::size_t>({hw, 8u, std::max<std::size_t>(plan.rows.size() / 64, 1)}));
     std::vector<Scratch> scratch;
     for (int t = 0; t < threads; ++t) scratch.emplace_back(n);
 
@@ -172,7 +173,10 @@ Theorem1Result theorem1Sum(const Scenario& sc, const Theorem1Options& opt) {
             double* dmax = dm[static_cast<std::size_t>(t)].data();
             double* nmax = nm[static_cast<std::size_t>(t)].data();
             for (std::size_t r; (r = nextRow.fetch_add(1)) < plan.rows.size();) {
-                if (opt.cancel && opt.cancel->load(std::memory_order_relaxed)) { cancelled = true; return; }
+                if (opt.cancel && opt.cancel->load(std::memory_order_relaxed)) {
+                    cancelled = true;
+                    return;
+                }
                 const int i = plan.rows[r];
                 ancestors(topo, i, s.mark, s.members);
                 const int m = static_cast<int>(s.members.size());
@@ -185,7 +189,8 @@ Theorem1Result theorem1Sum(const Scenario& sc, const Theorem1Options& opt) {
                 for (int p = 0; p < m; ++p) {
                     const int k = s.members[static_cast<std::size_t>(p)];
                     if (k == 0) leader = p;
-                    for (int e = pat.start[static_cast<std::size_t>(k)]; e < pat.start[static_cast<std::size_t>(k) + 1]; ++e) {
+                    for (int e = pat.start[static_cast<std::size_t>(k)]; e < pat.start[static_cast<std::size_t>(k) + 1];
+                         ++e) {
                         s.col.push_back(s.mark[static_cast<std::size_t>(pat.col[static_cast<std::size_t>(e)])]);
                         s.vb.push_back(pat.vb[static_cast<std::size_t>(e)]);
                         s.vc.push_back(pat.vc[static_cast<std::size_t>(e)]);
@@ -268,4 +273,4 @@ Theorem1Result theorem1Sum(const Scenario& sc, const Theorem1Options& opt) {
     return res;
 }
 
-} // namespace formation
+}  // namespace formation

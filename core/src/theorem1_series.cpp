@@ -19,11 +19,14 @@ Recurrence buildRecurrence(const Scenario& sc, const Topology& topo) {
     tb.emplace_back(0, 0, 1.0);  // leader row: x_1(t+1) = x_1(t) + d_1(t)
     for (int i = 1; i < n; ++i) {
         const int deg = topo.degree(i);
-        if (deg == 0) { tb.emplace_back(i, i, 1.0); continue; }  // u-tilde_i = 0
+        if (deg == 0) {
+            tb.emplace_back(i, i, 1.0);
+            continue;
+        }  // u-tilde_i = 0
         const SeriesRow row = law.theorem1Row(deg, sc.controller);
-        tb.emplace_back(i, i, row.self);                     // (9): I - kappa (DL)_ii; (5): 1 - k |N_i|
+        tb.emplace_back(i, i, row.self);  // (9): I - kappa (DL)_ii; (5): 1 - k |N_i|
         for (int j : topo.in(i)) {
-            tb.emplace_back(i, j, row.neighbour);            // (9): (DA)_ij - kappa (DL)_ij; (5): k
+            tb.emplace_back(i, j, row.neighbour);  // (9): (DA)_ij - kappa (DL)_ij; (5): k
             if (r.proposed) tc.emplace_back(i, j, row.memory);  // (9): (DA)_ij
         }
     }
@@ -57,12 +60,14 @@ bool uncertifiable(const Scenario& sc, const Topology& topo, Theorem1Result& res
     if (n > 0) seen[0] = 1;
     for (std::size_t q = 0; q < queue.size(); ++q)
         for (int i : out[static_cast<std::size_t>(queue[q])])
-            if (!seen[static_cast<std::size_t>(i)]) { seen[static_cast<std::size_t>(i)] = 1; queue.push_back(i); }
+            if (!seen[static_cast<std::size_t>(i)]) {
+                seen[static_cast<std::size_t>(i)] = 1;
+                queue.push_back(i);
+            }
     for (int i = 1; i < n; ++i) {
         if (seen[static_cast<std::size_t>(i)]) continue;
-        res.reason = "not certified: robot 1 cannot reach robot " + std::to_string(i + 1) +
-                     " ((C1) fails), so row " + std::to_string(i + 1) +
-                     " of F*^l never involves the leader and ||F*^l - Pi|| >= 1 for every l";
+        res.reason = "not certified: robot 1 cannot reach robot " + std::to_string(i + 1) + " ((C1) fails), so row " +
+                     std::to_string(i + 1) + " of F*^l never involves the leader and ||F*^l - Pi|| >= 1 for every l";
         return true;
     }
     return false;
@@ -72,8 +77,7 @@ SeriesStopRule::Verdict SeriesStopRule::add(int l, double term, double en, Theor
     if (!std::isfinite(term) || !std::isfinite(en) || en > 1e12) {
         res.terms = l + 1;
         res.partialSum = prefix_.back();
-        res.reason = "F*^l diverges: ||F*^l|| exceeds 1e12 at l = " + std::to_string(l + 1) +
-                     " (check (C1) and (C2))";
+        res.reason = "F*^l diverges: ||F*^l|| exceeds 1e12 at l = " + std::to_string(l + 1) + " (check (C1) and (C2))";
         return Verdict::Done;
     }
     prefix_.push_back(prefix_.back() + term);
@@ -121,7 +125,7 @@ void SeriesStopRule::giveUp(int maxTerms, Theorem1Result& res) const {
                  " terms (||F*^l - Pi|| = " + s.str() + "); the bound is not finite or not certified";
 }
 
-} // namespace formation::detail
+}  // namespace formation::detail
 
 namespace formation {
 
@@ -134,4 +138,4 @@ int theorem1TermLimit(const Scenario& sc) {
     return static_cast<int>(std::clamp(terms, 20000.0, 2e6));
 }
 
-} // namespace formation
+}  // namespace formation

@@ -57,7 +57,7 @@ public:
 private:
     const Theorem1Options& opt_;
     std::vector<double> prefix_{0.0};  ///< prefix_[l] = sum of the first l terms
-    std::vector<double> eNorm_;        ///< eNorm_[l] = ||E_l||
+    std::vector<double> eNorm_;  ///< eNorm_[l] = ||E_l||
 };
 
-} // namespace formation::detail
+}  // namespace formation::detail

@@ -46,7 +46,7 @@ double spectralRadiusOfM(const Scenario& sc, double kappa) {
     m.bottomLeftCorner(f, f) = Eigen::MatrixXd::Identity(f, f);
     return m.eigenvalues().cwiseAbs().maxCoeff();
 }
-} // namespace
+}  // namespace
 
 TEST(C2, CycleGivesKappaMaxBelowOne) {
     // 1 -> 2 -> 3 -> 4 -> 2: D_f A_f has lambda^3 = 1/2, so complex eigenvalues
@@ -119,9 +119,9 @@ TEST(Analyze, ReportsEveryFigure) {
     EXPECT_LT(r.run.performanceIndex, *r.theorem1Bound);  // Theorem 1 holds on the run
     EXPECT_GT(r.run.minDistance, 0.0);
     const std::string json = reportToJson(r);
-    for (const char* key : {"\"c1\"", "\"unreachable\"", "\"c2\"", "\"kappa_max\"", "\"eigenvalues\"", "\"epsilon\"",
-                            "\"d1_bar\"", "\"lemma1_bound\"", "\"quantization_error_bound\"", "\"theorem1_sum\"",
-                            "\"theorem1_bound\"", "\"performance_index\"", "\"saturated\"", "\"min_distance\"",
-                            "\"final_formation_error\""})
+    for (const char* key :
+         {"\"c1\"", "\"unreachable\"", "\"c2\"", "\"kappa_max\"", "\"eigenvalues\"", "\"epsilon\"", "\"d1_bar\"",
+          "\"lemma1_bound\"", "\"quantization_error_bound\"", "\"theorem1_sum\"", "\"theorem1_bound\"",
+          "\"performance_index\"", "\"saturated\"", "\"min_distance\"", "\"final_formation_error\""})
         EXPECT_NE(json.find(key), std::string::npos) << key;
 }

@@ -19,7 +19,7 @@ Scenario twoRobots() {
     s.steps = 2;
     return s;
 }
-} // namespace
+}  // namespace
 
 TEST(Controller, OneStepByHand) {
     const Scenario sc = twoRobots();
@@ -57,7 +57,7 @@ TEST(Controller, OneStepByHand) {
     EXPECT_NEAR(st.theta[0], kPi / 4, 1e-15);
     EXPECT_NEAR(st.ex[0], h - 0.03, 1e-15);  // xi_11(1) = g - v (6)
     EXPECT_NEAR(st.ey[0], h - 0.04, 1e-15);
-    EXPECT_NEAR(st.yx[0], h, 1e-15);         // xi_10(1) = g (9)
+    EXPECT_NEAR(st.yx[0], h, 1e-15);  // xi_10(1) = g (9)
     EXPECT_NEAR(st.x[1], -1.0 + h, 1e-15);
     EXPECT_NEAR(st.y[1], 0.3 - h, 1e-15);
     EXPECT_NEAR(st.theta[1], 3 * kPi / 4, 1e-15);
@@ -163,7 +163,7 @@ double minDistanceOfRun(const Scenario& sc, int i, int j) {
     for (int t = 0; t <= h.steps(); ++t) m = std::min(m, norm2(h.position(t, i) - h.position(t, j)));
     return m;
 }
-} // namespace
+}  // namespace
 
 TEST(Controller, AvoidanceKeepsTwoRobotsApart) {
     // Followers 2 and 3 start on each other's path: their targets are swapped

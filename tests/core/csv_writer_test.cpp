@@ -75,7 +75,7 @@ Scenario generated(int n, unsigned seed, bool avoidance) {
     return sc;
 }
 
-} // namespace
+}  // namespace
 
 TEST(CsvWriter, QuantizedRunReadsBackBitIdentical) {
     for (const auto& [n, avoid] : {std::pair{5, false}, std::pair{200, true}, std::pair{1500, false}}) {
@@ -129,8 +129,18 @@ TEST(CsvWriter, TwinReadsBackBitIdentical) {
 // Values a run rarely produces: signed zeros, subnormals, extremes, and many
 // distinct values of one column (the per-column caches must not mix them up).
 TEST(CsvWriter, ExtremeValuesReadBackBitIdentical) {
-    const double special[] = {0.0, -0.0, 5e-324, -2.2250738585072014e-308, 1.7976931348623157e308, 0.1, 1.0 / 3.0,
-                              -123456789.125, 1e-7, 1e21, 0.7853981633974483, 9007199254740993.0};
+    const double special[] = {0.0,
+                              -0.0,
+                              5e-324,
+                              -2.2250738585072014e-308,
+                              1.7976931348623157e308,
+                              0.1,
+                              1.0 / 3.0,
+                              -123456789.125,
+                              1e-7,
+                              1e21,
+                              0.7853981633974483,
+                              9007199254740993.0};
     const int n = 64;
     LoopState s{std::vector<RobotPose>(n)};
     StepInputs in;

@@ -39,7 +39,7 @@ struct CancelAt : SimulationObserver {
     }
 };
 
-} // namespace
+}  // namespace
 
 TEST(H5Writer, FailedRunLeavesThePreviousFile) {
     const fs::path dir = freshDir("h5_cancel");

@@ -26,8 +26,12 @@ TEST(Laws, RegistryByKeyAndId) {
 
 TEST(Laws, ParametersInFileOrderWithPathsAndAccessors) {
     const char* keys[] = {"kappa", "k", "vbar", "step", "kappa_phi", "radius"};
-    const char* paths[] = {"controller.kappa", "controller.k", "controller.vbar", "controller.step",
-                           "collision_avoidance.kappa_phi", "collision_avoidance.radius"};
+    const char* paths[] = {"controller.kappa",
+                           "controller.k",
+                           "controller.vbar",
+                           "controller.step",
+                           "collision_avoidance.kappa_phi",
+                           "collision_avoidance.radius"};
     const auto all = allParameters();
     ASSERT_EQ(all.size(), 6u);
     Scenario sc = paperExample();

@@ -39,7 +39,7 @@ Scenario fourCycle(double kappa) {
     return s;
 }
 
-} // namespace
+}  // namespace
 
 TEST(ClosedGroup, EigenvalueOneIsDecidedFromTheGraph) {
     const Scenario sc = closedTriangle();
@@ -210,7 +210,7 @@ double bruteForceSum(const Scenario& s, int terms) {
     }
     return sum;
 }
-} // namespace
+}  // namespace
 
 TEST(Theorem1NearKappaMax, CycleAtKappa023IsFiniteAndCertified) {
     const Scenario sc = fourCycle(0.23);

@@ -6,8 +6,8 @@
 using namespace formation;
 
 TEST(Wrap, MapsIntoHalfOpenInterval) {
-    EXPECT_DOUBLE_EQ(wrapAngle(kPi), kPi);            // pi stays pi
-    EXPECT_DOUBLE_EQ(wrapAngle(-kPi), kPi);           // -pi is outside (-pi, pi]
+    EXPECT_DOUBLE_EQ(wrapAngle(kPi), kPi);  // pi stays pi
+    EXPECT_DOUBLE_EQ(wrapAngle(-kPi), kPi);  // -pi is outside (-pi, pi]
     EXPECT_DOUBLE_EQ(wrapAngle(0.0), 0.0);
     EXPECT_NEAR(wrapAngle(3 * kPi), kPi, 1e-12);
     EXPECT_NEAR(wrapAngle(-3 * kPi), kPi, 1e-12);
@@ -28,10 +28,10 @@ TEST(Wrap, MapsIntoHalfOpenInterval) {
 TEST(Quantizer, MidTreadWithStepS) {
     const double s = 0.05;
     EXPECT_EQ(quantize(0.0, s), 0.0);
-    EXPECT_EQ(quantize(0.02, s), 0.0);            // below s/2 -> 0 (the golden run's t = 0)
-    EXPECT_DOUBLE_EQ(quantize(0.025, s), 0.05);   // s/2 rounds up: floor(1/2 + 1/2) = 1
+    EXPECT_EQ(quantize(0.02, s), 0.0);  // below s/2 -> 0 (the golden run's t = 0)
+    EXPECT_DOUBLE_EQ(quantize(0.025, s), 0.05);  // s/2 rounds up: floor(1/2 + 1/2) = 1
     EXPECT_DOUBLE_EQ(quantize(0.0249, s), 0.0);
-    EXPECT_DOUBLE_EQ(quantize(-0.025, s), 0.0);   // floor(-1/2 + 1/2) = 0
+    EXPECT_DOUBLE_EQ(quantize(-0.025, s), 0.0);  // floor(-1/2 + 1/2) = 0
     EXPECT_DOUBLE_EQ(quantize(-0.0251, s), -0.05);
     EXPECT_DOUBLE_EQ(quantize(0.074, s), 0.05);
     EXPECT_DOUBLE_EQ(quantize(0.076, s), 0.1);
@@ -48,25 +48,29 @@ TEST(Saturation, ClampsEachElement) {
 TEST(Displacement, StraightLateralAndBackwards) {
     // u3 = 0 walks along theta + u2; u3 = 1 walks to the right of it (docs/paper-notes.md, (1)).
     Vec2 g = displacement(0.0, {0.05, 0.0, 0});
-    EXPECT_NEAR(g.x, 0.05, 1e-15); EXPECT_NEAR(g.y, 0.0, 1e-15);
+    EXPECT_NEAR(g.x, 0.05, 1e-15);
+    EXPECT_NEAR(g.y, 0.0, 1e-15);
     g = displacement(0.0, {0.05, 0.0, 1});
-    EXPECT_NEAR(g.x, 0.0, 1e-15); EXPECT_NEAR(g.y, -0.05, 1e-15);
+    EXPECT_NEAR(g.x, 0.0, 1e-15);
+    EXPECT_NEAR(g.y, -0.05, 1e-15);
     g = displacement(kPi / 2, {-0.1, kPi / 4, 0});
-    EXPECT_NEAR(g.x, 0.1 * std::sqrt(0.5), 1e-15); EXPECT_NEAR(g.y, -0.1 * std::sqrt(0.5), 1e-15);
+    EXPECT_NEAR(g.x, 0.1 * std::sqrt(0.5), 1e-15);
+    EXPECT_NEAR(g.y, -0.1 * std::sqrt(0.5), 1e-15);
 }
 
 namespace {
 struct Row {
     double lo, hi;  // sector [lo, hi) in units of pi/8
-    double sign, u2; int u3;
+    double sign, u2;
+    int u3;
     double direction;  // expected direction of motion relative to theta, units of pi/4
 };
 // Eq. (8) row by row, with the direction docs/paper-notes.md derives for each.
 const Row kRows[8] = {
-    {-1, 1, +1, 0.0, 0, 0},  {-5, -3, +1, 0.0, 1, -2}, {1, 3, +1, kPi / 4, 0, 1},  {-3, -1, +1, kPi / 4, 1, -1},
-    {3, 5, -1, 0.0, 1, 2},   {-7, -5, -1, kPi / 4, 0, -3}, {5, 7, -1, kPi / 4, 1, 3}, {7, 9, -1, 0.0, 0, 4},
+    {-1, 1, +1, 0.0, 0, 0}, {-5, -3, +1, 0.0, 1, -2},     {1, 3, +1, kPi / 4, 0, 1}, {-3, -1, +1, kPi / 4, 1, -1},
+    {3, 5, -1, 0.0, 1, 2},  {-7, -5, -1, kPi / 4, 0, -3}, {5, 7, -1, kPi / 4, 1, 3}, {7, 9, -1, 0.0, 0, 4},
 };
-} // namespace
+}  // namespace
 
 TEST(SubcontrollerK3, EveryRowOfEq8) {
     const double s = 0.05, w1 = 0.1234, theta = 0.3;

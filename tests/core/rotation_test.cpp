@@ -44,7 +44,7 @@ void expectTable(int m, const std::vector<HandRow>& rows) {
     }
 }
 
-} // namespace
+}  // namespace
 
 TEST(RotationStep, GeneralFormulaIsEq8ForFourDivisions) {
     // Every boundary of (8), one ulp either side, and a dense sweep of (-pi, pi].
@@ -72,14 +72,30 @@ TEST(RotationStep, TwoDivisionsHandTable) {
 }
 
 TEST(RotationStep, SixDivisionsHandTable) {
-    expectTable(6, {{0, +1, 0, 0},  {1, +1, 1, 0},  {2, +1, 2, 0},  {3, -1, 0, 1},
-                    {4, -1, 1, 1},  {5, -1, 2, 1},  {6, -1, 0, 0},  {-1, +1, 2, 1},
-                    {-2, +1, 1, 1}, {-3, +1, 0, 1}, {-4, -1, 2, 0}, {-5, -1, 1, 0}});
+    expectTable(6, {{0, +1, 0, 0},
+                    {1, +1, 1, 0},
+                    {2, +1, 2, 0},
+                    {3, -1, 0, 1},
+                    {4, -1, 1, 1},
+                    {5, -1, 2, 1},
+                    {6, -1, 0, 0},
+                    {-1, +1, 2, 1},
+                    {-2, +1, 1, 1},
+                    {-3, +1, 0, 1},
+                    {-4, -1, 2, 0},
+                    {-5, -1, 1, 0}});
 }
 
 TEST(RotationStep, EightDivisionsHandTable) {
-    expectTable(8, {{0, +1, 0, 0}, {3, +1, 3, 0}, {4, -1, 0, 1}, {6, -1, 2, 1}, {8, -1, 0, 0},
-                    {-2, +1, 2, 1}, {-4, +1, 0, 1}, {-5, -1, 3, 0}, {-7, -1, 1, 0}});
+    expectTable(8, {{0, +1, 0, 0},
+                    {3, +1, 3, 0},
+                    {4, -1, 0, 1},
+                    {6, -1, 2, 1},
+                    {8, -1, 0, 0},
+                    {-2, +1, 2, 1},
+                    {-4, +1, 0, 1},
+                    {-5, -1, 3, 0},
+                    {-7, -1, 1, 0}});
 }
 
 TEST(RotationStep, BoundariesAreHalfOpen) {
@@ -154,9 +170,8 @@ TEST(RotationStep, FileKeyAndVersion) {
     EXPECT_EQ(errorOf(replaced(eight, "\"rotation_divisions\": 8", "\"rotation_divisions\": 0")),
               "controller.rotation_divisions: must be an even integer in 2..1024, got 0");
     EXPECT_EQ(errorOf(replaced(eight, "\"version\": 2", "\"version\": 3")).substr(0, 9), "version: ");
-    const std::string v1WithFour =
-        replaced(replaced(eight, "\"version\": 2", "\"version\": 1"), "\"rotation_divisions\": 8",
-                 "\"rotation_divisions\": 4");
+    const std::string v1WithFour = replaced(replaced(eight, "\"version\": 2", "\"version\": 1"),
+                                            "\"rotation_divisions\": 8", "\"rotation_divisions\": 4");
     EXPECT_EQ(parseScenario(v1WithFour).scenario, paperExample());
     s.controller.rotationDivisions = 5;
     EXPECT_THROW(requireValid(s), InputError);

@@ -22,7 +22,7 @@ std::string withReplaced(const std::string& from, const std::string& to) {
     EXPECT_NE(pos, std::string::npos) << from;
     return s.replace(pos, from.size(), to);
 }
-} // namespace
+}  // namespace
 
 TEST(ScenarioIo, RoundTripIsExact) {
     Scenario s = paperExample();
@@ -52,9 +52,9 @@ TEST(ScenarioIo, ErrorsNameThePath) {
     EXPECT_EQ(errorOf("{\"a\": 1}"),
               "format: missing key: not a scenario file (expected \"formation-designer-scenario\")");
     EXPECT_NE(errorOf("{\"format\": ").find("malformed JSON: parse error at line 1"), std::string::npos);
-    EXPECT_NE(errorOf(withReplaced("\"y\": \"0.03*sin(0.05*t)\"", "\"y\": \"0.03*sin(0.05*t\""))
-                  .find("leader_velocity.y: "),
-              std::string::npos);
+    EXPECT_NE(
+        errorOf(withReplaced("\"y\": \"0.03*sin(0.05*t)\"", "\"y\": \"0.03*sin(0.05*t\"")).find("leader_velocity.y: "),
+        std::string::npos);
 }
 
 TEST(ScenarioIo, EdgeChecks) {
@@ -63,7 +63,8 @@ TEST(ScenarioIo, EdgeChecks) {
               "edges[4]: robot 9 does not exist (robots are 1..5)");
     EXPECT_EQ(errorOf(withReplaced("[\n      3,\n      5\n    ]", "[\n      5,\n      5\n    ]")),
               "edges[4]: self-loop on robot 5 is not allowed");
-    const LoadedScenario dup = parseScenario(withReplaced("[\n      3,\n      5\n    ]", "[\n      1,\n      2\n    ]"));
+    const LoadedScenario dup =
+        parseScenario(withReplaced("[\n      3,\n      5\n    ]", "[\n      1,\n      2\n    ]"));
     ASSERT_EQ(dup.warnings.size(), 1u);
     EXPECT_EQ(dup.warnings[0], "edges[4]: duplicate edge [1, 2] counts once");
 }
@@ -75,7 +76,8 @@ TEST(ScenarioIo, UnknownKeysWarn) {
 }
 
 TEST(ScenarioIo, SizesMustAgree) {
-    EXPECT_EQ(errorOf(withReplaced("[\n      -0.8,\n      -0.6\n    ]\n  ]", "[\n      -0.8,\n      -0.6\n    ],\n [0, 0]\n  ]")),
+    EXPECT_EQ(errorOf(withReplaced("[\n      -0.8,\n      -0.6\n    ]\n  ]",
+                                   "[\n      -0.8,\n      -0.6\n    ],\n [0, 0]\n  ]")),
               "formation: has 6 entries but there are 5 robots");
 }
 

@@ -27,7 +27,7 @@ TEST(Simulator, UnquantizedTwinFollowsEq16And17) {
     for (int t = 0; t < sc.steps; ++t) {
         std::vector<Vec2> next(n);
         next[0] = cur[0] + Vec2{0.02, 0.03 * std::sin(0.05 * t)};  // (16)
-        for (int i = 1; i < n; ++i) {                              // (17)
+        for (int i = 1; i < n; ++i) {  // (17)
             Vec2 acc;
             for (int j : topo.in(i)) {
                 const Vec2 r = sc.formation[i] - sc.formation[j];
@@ -109,13 +109,20 @@ TEST(CsvWriter, HeaderRowsAndEmptyLastInputs) {
 TEST(ClosestPair, GridEqualsBruteForce) {
     std::vector<double> x, y;
     unsigned s = 12345;
-    auto rnd = [&] { s = s * 1103515245u + 12345u; return (s >> 8) / 16777216.0; };
-    for (int i = 0; i < 500; ++i) { x.push_back(rnd() * 30); y.push_back(rnd() * 10); }
+    auto rnd = [&] {
+        s = s * 1103515245u + 12345u;
+        return (s >> 8) / 16777216.0;
+    };
+    for (int i = 0; i < 500; ++i) {
+        x.push_back(rnd() * 30);
+        y.push_back(rnd() * 10);
+    }
     double brute = 1e9;
     for (int i = 0; i < 500; ++i)
         for (int j = i + 1; j < 500; ++j) brute = std::min(brute, std::hypot(x[i] - x[j], y[i] - y[j]));
     EXPECT_DOUBLE_EQ(closestPair(x.data(), y.data(), 500), brute);
-    x.resize(2); y.resize(2);
+    x.resize(2);
+    y.resize(2);
     EXPECT_DOUBLE_EQ(closestPair(x.data(), y.data(), 2), std::hypot(x[0] - x[1], y[0] - y[1]));
 }
 

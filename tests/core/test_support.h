@@ -14,4 +14,4 @@ inline Scenario fiveRobots(std::vector<std::pair<int, int>> edges) {
     return s;
 }
 
-} // namespace formation::testing
+}  // namespace formation::testing

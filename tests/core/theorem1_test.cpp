@@ -30,7 +30,7 @@ double bruteForceSum(const Scenario& s, int terms) {
     const Eigen::MatrixXd in = Eigen::MatrixXd::Identity(n, n);
     Eigen::MatrixXd f = Eigen::MatrixXd::Zero(4 * n, 4 * n);
     const Eigen::MatrixXd top = in + d * a - s.controller.kappa * d * l;  // concrete: kroneckerProduct
-    const Eigen::MatrixXd da = d * a;                                      // takes plain matrices
+    const Eigen::MatrixXd da = d * a;  // takes plain matrices
     f.topLeftCorner(2 * n, 2 * n) = Eigen::kroneckerProduct(top, i2);
     f.topRightCorner(2 * n, 2 * n) = -Eigen::kroneckerProduct(da, i2);
     f.bottomLeftCorner(2 * n, 2 * n) = Eigen::MatrixXd::Identity(2 * n, 2 * n);
@@ -43,12 +43,12 @@ double bruteForceSum(const Scenario& s, int terms) {
     }
     return sum;
 }
-} // namespace
+}  // namespace
 
 TEST(Theorem1, NotesReproductionFigures) {
     EXPECT_NEAR(bound(fiveRobots({{1, 2}, {1, 3}, {2, 4}, {3, 5}, {5, 4}})), 1.26597, 1e-4);  // paper: E <= 1.266
-    EXPECT_NEAR(bound(fiveRobots({{1, 2}, {1, 3}, {1, 4}, {1, 5}})), 0.65529, 1e-4);          // star
-    EXPECT_NEAR(bound(fiveRobots({{1, 2}, {2, 3}, {3, 4}, {4, 5}})), 1.94928, 1e-4);          // chain
+    EXPECT_NEAR(bound(fiveRobots({{1, 2}, {1, 3}, {1, 4}, {1, 5}})), 0.65529, 1e-4);  // star
+    EXPECT_NEAR(bound(fiveRobots({{1, 2}, {2, 3}, {3, 4}, {4, 5}})), 1.94928, 1e-4);  // chain
 }
 
 TEST(Theorem1, ReductionEqualsFullKroneckerMatrix) {

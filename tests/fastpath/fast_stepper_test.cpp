@@ -16,16 +16,14 @@ using namespace formation;
 
 namespace {
 
-int referenceRow(double vx, double vy, double theta) {
-    return sectorOfK3(wrapAngle(std::atan2(vy, vx) - theta));
-}
+int referenceRow(double vx, double vy, double theta) { return sectorOfK3(wrapAngle(std::atan2(vy, vx) - theta)); }
 
 void expectSameRow(double vx, double vy, double theta) {
     const int fast = sectorFast(vx, vy, theta, std::cos(theta + 0.0), std::sin(theta + 0.0));
     ASSERT_EQ(fast, referenceRow(vx, vy, theta)) << "v = (" << vx << ", " << vy << "), theta = " << theta;
 }
 
-} // namespace
+}  // namespace
 
 TEST(SectorFast, RandomDirections) {
     std::mt19937_64 rng(7);
@@ -86,14 +84,14 @@ double maxDifference(const Scenario& sc, int steps, int* rotations = nullptr) {
         FormationController::advance(a, ia);
         EXPECT_TRUE(FastStepper::advance(b, ib));
         for (int i = 0; i < sc.robotCount(); ++i)
-            worst = std::max({worst, std::fabs(a.x[i] - b.x[i]), std::fabs(a.y[i] - b.y[i]),
-                              std::fabs(a.theta[i] - b.theta[i])});
+            worst = std::max(
+                {worst, std::fabs(a.x[i] - b.x[i]), std::fabs(a.y[i] - b.y[i]), std::fabs(a.theta[i] - b.theta[i])});
     }
     if (rotations) *rotations = turns;
     return worst;
 }
 
-} // namespace
+}  // namespace
 
 class FastStepperEquality : public ::testing::TestWithParam<std::tuple<Law, bool>> {};
 
@@ -114,7 +112,9 @@ TEST_P(FastStepperEquality, RandomScenarios500Steps) {
             const double diff = maxDifference(sc, 500, &rotations);
             EXPECT_LE(diff, 1e-12) << "n = " << n << ", seed " << g.seed;
             EXPECT_EQ(diff, 0.0) << "not bit-identical: n = " << n << ", seed " << g.seed;
-            if (n >= 37) { EXPECT_GT(rotations, 0); }  // the rotating rows of (8) are exercised
+            if (n >= 37) {
+                EXPECT_GT(rotations, 0);
+            }  // the rotating rows of (8) are exercised
         }
     }
 }
@@ -137,7 +137,7 @@ struct Recorder : SimulationObserver {
         if (f.twinInputs) u1.insert(u1.end(), f.twinInputs->u1.begin(), f.twinInputs->u1.end());
     }
 };
-} // namespace
+}  // namespace
 
 TEST(FastStepper, SimulateMatchesReferenceWithTwin) {
     GenerateOptions g;

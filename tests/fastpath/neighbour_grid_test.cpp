@@ -41,12 +41,16 @@ double bruteClosest(const Points& p, int* a, int* b) {
         for (int j = i + 1; j < p.n(); ++j) {
             const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j];
             const double d2 = dx * dx + dy * dy;
-            if (d2 < best) { best = d2; *a = i; *b = j; }
+            if (d2 < best) {
+                best = d2;
+                *a = i;
+                *b = j;
+            }
         }
     return std::sqrt(best);
 }
 
-} // namespace
+}  // namespace
 
 TEST(NeighbourGrid, CandidatesCoverEveryPointWithinRadius) {
     NeighbourGrid grid;

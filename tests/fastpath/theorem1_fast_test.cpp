@@ -20,7 +20,7 @@ void expectSame(const Scenario& sc) {
     EXPECT_NEAR(fast.terms, ref.terms, 1);  // a borderline stop may differ by one term (rounding of the sums)
     EXPECT_EQ(fast.reason.substr(0, 18), ref.reason.substr(0, 18));
 }
-} // namespace
+}  // namespace
 
 TEST(Theorem1Fast, MatchesReferenceOnRandomScenarios) {
     for (int n : {1, 2, 5, 17, 40, 90}) {
@@ -45,7 +45,7 @@ TEST(Theorem1Fast, MatchesReferenceWithCyclesAndDivergence) {
     sc.edges.push_back({20, 5});  // a cycle among the followers
     sc.edges.push_back({29, 10});
     expectSame(sc);
-    sc.controller.kappa = 1.9;    // far above kappa_max: diverges
+    sc.controller.kappa = 1.9;  // far above kappa_max: diverges
     expectSame(sc);
     EXPECT_FALSE(theorem1Sum(sc).finite);
 }
@@ -71,7 +71,10 @@ TEST(Theorem1Fast, ProgressAndCancel) {
     Scenario sc = generateScenario(g);
     int calls = 0;
     Theorem1Options o;
-    o.progress = [&](int terms, double) { ++calls; return terms < 100; };
+    o.progress = [&](int terms, double) {
+        ++calls;
+        return terms < 100;
+    };
     EXPECT_THROW(theorem1Sum(sc, o), Cancelled);
     EXPECT_GE(calls, 2);
     std::atomic<bool> cancel{true};

@@ -62,7 +62,10 @@ void compareCsv(const std::string& mine, const std::string& gold, bool compareTh
         EXPECT_EQ(a[r][1], b[r][1]);
         for (size_t c = 2; c < 8; ++c) {
             if (c == 4 && !compareTheta) continue;
-            if (b[r][c].empty()) { EXPECT_TRUE(a[r][c].empty()) << "row " << r << " col " << c; continue; }
+            if (b[r][c].empty()) {
+                EXPECT_TRUE(a[r][c].empty()) << "row " << r << " col " << c;
+                continue;
+            }
             ASSERT_FALSE(a[r][c].empty()) << "row " << r << " col " << c;
             const double x = std::stod(a[r][c]), y = std::stod(b[r][c]);
             const double d = c == 4 ? angleDiff(x, y) : std::fabs(x - y);
@@ -72,7 +75,7 @@ void compareCsv(const std::string& mine, const std::string& gold, bool compareTh
     }
 }
 
-} // namespace
+}  // namespace
 
 TEST(Golden, QuantizedTrajectory) {
     const std::string out = ::testing::TempDir() + "golden_q.csv";
@@ -102,8 +105,10 @@ TEST(Golden, AnalysisFigures) {
         ASSERT_TRUE(mine.contains(it.key()));
         const auto& a = mine[it.key()];
         const auto& b = it.value();
-        if (b.is_boolean()) EXPECT_EQ(a, b);
-        else if (b.is_number()) EXPECT_NEAR(a.get<double>(), b.get<double>(), 1e-9);
+        if (b.is_boolean())
+            EXPECT_EQ(a, b);
+        else if (b.is_number())
+            EXPECT_NEAR(a.get<double>(), b.get<double>(), 1e-9);
         else if (b.is_array()) {
             ASSERT_EQ(a.size(), b.size());
             const std::string fa = a.flatten().dump(), fb = b.flatten().dump();

@@ -57,7 +57,7 @@ int crashChild(const QString& dir, const QString& original) {
     std::abort();
 }
 
-} // namespace
+}  // namespace
 
 class AutosaveTest : public QObject {
     Q_OBJECT
@@ -122,10 +122,10 @@ private slots:
         QVERIFY(restored.scenario() == expected);
         QVERIFY(restored.isModified());
         QCOMPARE(restored.fileName(), QFileInfo(original).absoluteFilePath());
-        QVERIFY(!QFile::exists(found[0].path));                // the old file is gone ...
-        QVERIFY(QFile::exists(saver2.recoveryFilePath()));     // ... and this instance protects the work
+        QVERIFY(!QFile::exists(found[0].path));  // the old file is gone ...
+        QVERIFY(QFile::exists(saver2.recoveryFilePath()));  // ... and this instance protects the work
         QCOMPARE(recoveryFiles(dir).size(), 1);
-        restored.undoStack()->undo();                          // one step back: the file on disk
+        restored.undoStack()->undo();  // one step back: the file on disk
         QVERIFY(restored.scenario() == onDisk);
         restored.undoStack()->redo();
         QVERIFY(restored.scenario() == expected);
@@ -133,7 +133,7 @@ private slots:
         QVERIFY2(restored.save(restored.fileName(), &err), qPrintable(err));  // Save writes back where it came from
         QVERIFY(formation::loadScenarioFile(original.toStdString()).scenario == expected);
         QVERIFY(!restored.isModified());
-        QVERIFY(recoveryFiles(dir).isEmpty());                 // clean save removes it
+        QVERIFY(recoveryFiles(dir).isEmpty());  // clean save removes it
     }
 
     void realCrashOfAnotherProcessIsOffered() {

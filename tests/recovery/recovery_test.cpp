@@ -62,14 +62,18 @@ void answerNextMessageBox(const QString& label, QString* seenText) {
         if (!box) return;
         if (seenText) *seenText = box->text() + "\n" + box->informativeText();
         for (QAbstractButton* b : box->buttons())
-            if (b->text().remove('&').contains(label)) { b->click(); poll->deleteLater(); return; }
+            if (b->text().remove('&').contains(label)) {
+                b->click();
+                poll->deleteLater();
+                return;
+            }
         box->reject();
         poll->deleteLater();
     });
     poll->start(20);
 }
 
-} // namespace
+}  // namespace
 
 class RecoveryTest : public QObject {
     Q_OBJECT
@@ -87,8 +91,10 @@ private slots:
         QJsonObject root = QJsonDocument::fromJson(valid).object();
         const auto variant = [&](const char* key, const QJsonValue& v) {
             QJsonObject o = root;
-            if (v.isUndefined()) o.remove(key);
-            else o[key] = v;
+            if (v.isUndefined())
+                o.remove(key);
+            else
+                o[key] = v;
             return QJsonDocument(o).toJson();
         };
         QJsonObject badScenario = root["scenario"].toObject();
@@ -125,7 +131,11 @@ private slots:
         QStringList reports;
         int asked = 0;
         const fd::RecoveryOutcome out = fd::offerRecovery(
-            &doc, nullptr, dir, [&](const fd::RecoveryCandidate&) { ++asked; return RecoveryChoice::Later; },
+            &doc, nullptr, dir,
+            [&](const fd::RecoveryCandidate&) {
+                ++asked;
+                return RecoveryChoice::Later;
+            },
             [&](const QString& text) { reports << text; });
         QCOMPARE(out.damaged, int(damaged.size()));
         QCOMPARE(reports.size(), int(damaged.size()));
@@ -156,7 +166,10 @@ private slots:
         Document doc;
         QStringList offered;
         auto ask = [&](RecoveryChoice choice) {
-            return [&offered, choice](const fd::RecoveryCandidate& c) { offered << c.path; return choice; };
+            return [&offered, choice](const fd::RecoveryCandidate& c) {
+                offered << c.path;
+                return choice;
+            };
         };
         fd::RecoveryOutcome out = fd::offerRecovery(&doc, nullptr, tmp.path(), ask(RecoveryChoice::Restore), {});
         QCOMPARE(out.restored, 1);
@@ -206,7 +219,11 @@ private slots:
         Document* doc = w.document();
         doc->addRobot({0.1, 0.2});
         const QString name = doc->fileName();
-        const QByteArray hostname = [] { QFile f("/etc/hostname"); f.open(QIODevice::ReadOnly); return f.readAll(); }();
+        const QByteArray hostname = [] {
+            QFile f("/etc/hostname");
+            f.open(QIODevice::ReadOnly);
+            return f.readAll();
+        }();
         for (const QString& path : {tmp.filePath("no/such/folder/x.json"), tmp.filePath("a_folder"),
                                     QStringLiteral("/etc/hostname/x.json")}) {
             QVERIFY2(!w.files()->saveTo(path), qPrintable(path));

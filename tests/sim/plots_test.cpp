@@ -52,7 +52,7 @@ QStringList legendNames(SimPlot* p) {
     return names;
 }
 
-} // namespace
+}  // namespace
 
 class PlotsTest : public QObject {
     Q_OBJECT
@@ -127,8 +127,10 @@ private slots:
             if (!g->objectName().startsWith("e_") || g->objectName() == "e_max" || g->dataCount() == 0) continue;
             double peak = 0;
             for (auto it = g->data()->constBegin(); it != g->data()->constEnd(); ++it) peak = std::max(peak, it->value);
-            if (g->name().startsWith("robot ")) worstNamed = std::min(worstNamed, peak);
-            else bestUnnamed = std::max(bestUnnamed, peak);
+            if (g->name().startsWith("robot "))
+                worstNamed = std::min(worstNamed, peak);
+            else
+                bestUnnamed = std::max(bestUnnamed, peak);
         }
         QVERIFY(worstNamed >= bestUnnamed);
         p->replot();

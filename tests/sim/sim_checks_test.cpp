@@ -50,7 +50,7 @@ QString markOf(ChecksPanel& panel, CheckId id) {
     return labels.isEmpty() ? QString() : labels.front()->text();
 }
 
-} // namespace
+}  // namespace
 
 class SimChecksTest : public QObject {
     Q_OBJECT

@@ -27,7 +27,7 @@ bool computeAndWait(SimModel& m, const formation::Scenario& sc) {
     return spy.wait(60000) && m.result() && m.result()->complete;
 }
 
-} // namespace
+}  // namespace
 
 class SimModelTest : public QObject {
     Q_OBJECT

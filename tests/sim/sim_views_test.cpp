@@ -1,17 +1,18 @@
 // Plots, overlay, controls and exports of the simulation.
 #include "panels/checkspanel.h"
-#include "plots/plotpanel.h"
 #include "playback/simcontrols.h"
 #include "playback/simexport.h"
 #include "playback/simoverlay.h"
+#include "plots/plotpanel.h"
 
 #include "canvas/canvas.h"
-#include "formation/history.h"
 #include "formation/generate.h"
+#include "formation/history.h"
 #include "formation/scenario_io.h"
 
 #include <QAction>
 #include <QDockWidget>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QGraphicsScene>
 #include <QGraphicsView>
@@ -19,7 +20,6 @@
 #include <QSignalSpy>
 #include <QSlider>
 #include <QTemporaryDir>
-#include <QElapsedTimer>
 #include <QTest>
 
 #include <sstream>
@@ -46,7 +46,7 @@ QVector<double> values(QCPGraph* g) {
     return v;
 }
 
-} // namespace
+}  // namespace
 
 class SimViewsTest : public QObject {
     Q_OBJECT

@@ -5,8 +5,8 @@
 #include "canvas/canvas.h"
 #include "canvas/canvasview.h"
 #include "canvas/edgeitem.h"
-#include "canvas/robotitem.h"
 #include "canvas/formationscene.h"
+#include "canvas/robotitem.h"
 #include "document.h"
 #include "filecontroller.h"
 #include "mainwindow.h"
@@ -60,7 +60,7 @@ const double kV[5][2] = {{0, 0}, {-0.4, 0.3}, {-0.4, -0.3}, {-0.8, 0.6}, {-0.8, 
 const double kStart[5][2] = {{0, 0}, {-0.3, 0.9}, {0.4, -0.5}, {-1.2, -0.2}, {-0.6, -1.1}};
 const int kEdges[5][2] = {{1, 2}, {1, 3}, {2, 4}, {5, 4}, {3, 5}};
 
-} // namespace
+}  // namespace
 
 class CanvasTest : public QObject {
     Q_OBJECT
@@ -171,7 +171,7 @@ private slots:
         t.drag(t.w.view()->mapFromScene(handle), t.at(0, 0.5));
         QVERIFY(std::abs(t.doc()->scenario().robots[0].theta - M_PI / 2) < 1e-9);
         QCOMPARE(t.doc()->scenario().robots[0].x, 0.0);  // rotated, not moved
-        QCOMPARE(t.doc()->undoStack()->count(), 3);      // the whole drag is one step
+        QCOMPARE(t.doc()->undoStack()->count(), 3);  // the whole drag is one step
     }
 
     void parameterEditsAreUndoable() {

@@ -13,23 +13,23 @@
 #include "mainwindow.h"
 #include "panels/expressionfield.h"
 #include "panels/parameterpanel.h"
-#include "shortcutsdialog.h"
 #include "playback/simoverlay.h"
 #include "playback/simoverlayitems.h"
-#include "simdocks.h"
+#include "shortcutsdialog.h"
 #include "sim/simmodel.h"
+#include "simdocks.h"
 
 #include "formation/scenario_io.h"
 
 #include <QAction>
 #include <QApplication>
+#include <QContextMenuEvent>
 #include <QElapsedTimer>
 #include <QFile>
 #include <QFileInfo>
 #include <QLineEdit>
 #include <QMenu>
 #include <QMenuBar>
-#include <QContextMenuEvent>
 #include <QPainter>
 #include <QScrollArea>
 #include <QSignalSpy>
@@ -88,7 +88,7 @@ QVector<double> values(QCPGraph* g) {
     return v;
 }
 
-} // namespace
+}  // namespace
 
 class DesignerTest : public QObject {
     Q_OBJECT
@@ -193,7 +193,8 @@ private slots:
             const double a = k * 2 * M_PI / 64;
             bool hit = false;
             for (double rad : {30.5, 31.5, 32.0, 32.5, 33.5}) {
-                const QColor px = img.pixelColor(QPoint(40 + qRound(rad * std::cos(a)), 40 + qRound(rad * std::sin(a))));
+                const QColor px =
+                    img.pixelColor(QPoint(40 + qRound(rad * std::cos(a)), 40 + qRound(rad * std::sin(a))));
                 hit |= px.green() > px.red() + 30 && px.green() > px.blue() + 20;
             }
             green += hit;
@@ -216,13 +217,16 @@ private slots:
         fd::ParameterPanel* panel = t.w.parameterPanel();
         auto* scroll = qobject_cast<QScrollArea*>(panel->parentWidget()->parentWidget());
         QVERIFY(scroll);
-        for (QWidget* field : {static_cast<QWidget*>(panel->spinBox(fd::Param::VBar)),
-                               static_cast<QWidget*>(panel->spinBox(fd::Param::Step)),
-                               static_cast<QWidget*>(panel->avoidanceBox()), static_cast<QWidget*>(panel->horizonBox())}) {
+        for (QWidget* field :
+             {static_cast<QWidget*>(panel->spinBox(fd::Param::VBar)),
+              static_cast<QWidget*>(panel->spinBox(fd::Param::Step)), static_cast<QWidget*>(panel->avoidanceBox()),
+              static_cast<QWidget*>(panel->horizonBox())}) {
             const QRect r(field->mapTo(scroll->viewport(), QPoint(0, 0)), field->size());
             QVERIFY2(field->isVisible() && scroll->viewport()->rect().contains(r),
                      qPrintable(QString("%1 at y = %2, viewport height %3")
-                                    .arg(field->toolTip().left(20)).arg(r.bottom()).arg(scroll->viewport()->height())));
+                                    .arg(field->toolTip().left(20))
+                                    .arg(r.bottom())
+                                    .arg(scroll->viewport()->height())));
         }
     }
 
@@ -253,7 +257,8 @@ private slots:
         const QRectF fitted = t.w.view()->mapToScene(t.w.view()->viewport()->rect()).boundingRect();
         const formation::History& h = *m->result()->history;
         for (int i = 0; i < s.robotCount(); ++i)
-            QVERIFY2(fitted.contains(cv::toScene(h.position(h.steps(), i))), qPrintable(QString("robot %1").arg(i + 1)));
+            QVERIFY2(fitted.contains(cv::toScene(h.position(h.steps(), i))),
+                     qPrintable(QString("robot %1").arg(i + 1)));
     }
 
     void contextMenusOnRobotsEdgesAndCanvas() {
@@ -291,7 +296,8 @@ private slots:
         QTest::mouseClick(t.vp(), Qt::LeftButton, {}, t.at(s0.robots[2].x, s0.robots[2].y));
         QVERIFY((t.doc()->scenario().edges.back() == formation::Edge{3, 2}));
         // An edge: reverse 2 -> 4 (edge index 2) into 4 -> 2.
-        const QPointF mid = (cv::toScene(s0.robots[1].x, s0.robots[1].y) + cv::toScene(s0.robots[3].x, s0.robots[3].y)) / 2;
+        const QPointF mid =
+            (cv::toScene(s0.robots[1].x, s0.robots[1].y) + cv::toScene(s0.robots[3].x, s0.robots[3].y)) / 2;
         QMenu* edge = menuAt(t.w.view()->mapFromScene(mid));
         QVERIFY(edge);
         QVERIFY(trigger(edge, "Reverse to 4 \u2192 2"));

@@ -14,9 +14,9 @@
 #include <QTest>
 #include <QUndoStack>
 
-using formation::Scenario;
 using fd::Document;
 using fd::Param;
+using formation::Scenario;
 
 class DocumentTest : public QObject {
     Q_OBJECT

@@ -7,11 +7,11 @@
 #include "document.h"
 #include "filecontroller.h"
 #include "mainwindow.h"
+#include "playback/simexport.h"
 #include "plots/plotpanel.h"
 #include "recovery/autosaver.h"
-#include "playback/simexport.h"
-#include "simdocks.h"
 #include "sim/simmodel.h"
+#include "simdocks.h"
 
 #include "formation/scenario.h"
 
@@ -68,7 +68,7 @@ QByteArray contents(const QString& path) {
 /// No temporary file of QSaveFile is left in the folder.
 bool onlyFiles(const QTemporaryDir& dir, int count) { return QDir(dir.path()).entryList(QDir::Files).size() == count; }
 
-} // namespace
+}  // namespace
 
 class FaultsTest : public QObject {
     Q_OBJECT
@@ -91,8 +91,8 @@ private slots:
         const QByteArray savedBytes = contents(saved);
         doc->addRobot({1.0, 1.0});
         QVERIFY(doc->isModified());
-        for (int k = 0; k < 400 && (sim->model()->isStale() || !sim->model()->result() ||
-                                   !sim->model()->result()->complete); ++k)
+        for (int k = 0;
+             k < 400 && (sim->model()->isStale() || !sim->model()->result() || !sim->model()->result()->complete); ++k)
             QTest::qWait(50);
         QVERIFY(sim->model()->result());
 

@@ -49,7 +49,7 @@ QList<QAction*> allActions(QWidget* w) {
     return out;
 }
 
-} // namespace
+}  // namespace
 
 class ShortcutsTest : public QObject {
     Q_OBJECT
@@ -96,7 +96,8 @@ private slots:
         // Ctrl+Shift+F from inside a spin box: formation from current positions.
         QDoubleSpinBox* kappa = panel->spinBox(fd::Param::Kappa);
         kappa->setFocus(Qt::TabFocusReason);
-        QTRY_VERIFY(QApplication::focusWidget() == kappa || QApplication::focusWidget() == kappa->findChild<QLineEdit*>());
+        QTRY_VERIFY(QApplication::focusWidget() == kappa ||
+                    QApplication::focusWidget() == kappa->findChild<QLineEdit*>());
         QTest::keyClick(QApplication::focusWidget(), Qt::Key_F, Qt::ControlModifier | Qt::ShiftModifier);
         QCOMPARE(t.doc()->scenario().formation[1].x, 0.5);
         // Ctrl+Z undoes the document when the field has nothing of its own to undo.
@@ -120,9 +121,9 @@ private slots:
             for (const QKeySequence& k : a->shortcuts()) {
                 if (k.isEmpty()) continue;
                 const QString name = a->text().remove('&');
-                QVERIFY2(!owner.contains(k) || owner.value(k) == name,
-                         qPrintable(QString("%1 is bound to \"%2\" and \"%3\"")
-                                        .arg(k.toString(), owner.value(k), name)));
+                QVERIFY2(
+                    !owner.contains(k) || owner.value(k) == name,
+                    qPrintable(QString("%1 is bound to \"%2\" and \"%3\"").arg(k.toString(), owner.value(k), name)));
                 owner.insert(k, name);
             }
             // One action listing the same key twice is ambiguous too.

@@ -28,7 +28,8 @@ bool AddRobotTool::mousePress(QMouseEvent* e) {
     view_->message(tr("Added robot %1%2 at (%3, %4) m.")
                        .arg(robot_ + 1)
                        .arg(robot_ == 0 ? tr(" (the leader)") : QString())
-                       .arg(p.x()).arg(p.y()));
+                       .arg(p.x())
+                       .arg(p.y()));
     return true;
 }
 
@@ -50,4 +51,4 @@ bool AddRobotTool::mouseRelease(QMouseEvent* e) {
     return true;
 }
 
-} // namespace fd::canvas
+}  // namespace fd::canvas

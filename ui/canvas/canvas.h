@@ -52,4 +52,4 @@ inline QPointF snappedModel(QPointF scene, double stepCm) {
 
 inline double radToDeg(double a) { return a * 180.0 / M_PI; }
 
-} // namespace fd::canvas
+}  // namespace fd::canvas

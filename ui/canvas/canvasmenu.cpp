@@ -49,7 +49,7 @@ int setLeader(Document* doc, int robot) {
     return dropped;
 }
 
-} // namespace
+}  // namespace
 
 QMenu* createCanvasMenu(CanvasView* view, QPoint at) {
     auto* menu = new QMenu(view);
@@ -67,12 +67,13 @@ QMenu* createCanvasMenu(CanvasView* view, QPoint at) {
             view->message(dropped == 0 ? QObject::tr("Robot %1 is now robot 1, the leader.").arg(i + 1)
                                        : QObject::tr("Robot %1 is now robot 1, the leader; %2 edge(s) into it were "
                                                      "removed (the leader follows d\u2081(t)).")
-                                             .arg(i + 1).arg(dropped),
+                                             .arg(i + 1)
+                                             .arg(dropped),
                           6000);
         });
         leader->setEnabled(i != 0);
-        leader->setStatusTip(QObject::tr("Robots 1 and %1 swap numbers; edges into the new leader are removed.")
-                                 .arg(i + 1));
+        leader->setStatusTip(
+            QObject::tr("Robots 1 and %1 swap numbers; edges into the new leader are removed.").arg(i + 1));
         menu->addAction(QObject::tr("&Connect from robot %1\u2026").arg(i + 1), view,
                         [view, i] { emit view->connectFromRequested(i); });
         return menu;
@@ -90,11 +91,11 @@ QMenu* createCanvasMenu(CanvasView* view, QPoint at) {
                             });
             return menu;
         }
-    const QPointF model = view->snapStep() > 0 ? snappedModel(view->mapToScene(at), view->snapStep())
-                                               : toModel(view->mapToScene(at));
+    const QPointF model =
+        view->snapStep() > 0 ? snappedModel(view->mapToScene(at), view->snapStep()) : toModel(view->mapToScene(at));
     menu->addAction(QObject::tr("&Add robot here"), view, [doc, model] { doc->addRobot(model); });
     menu->addAction(QObject::tr("&Fit to view"), view, &CanvasView::fitDesign);
     return menu;
 }
 
-} // namespace fd::canvas
+}  // namespace fd::canvas

@@ -13,4 +13,4 @@ class CanvasView;
 /// A menu for a right click at viewport position `at` (the caller owns it).
 QMenu* createCanvasMenu(CanvasView* view, QPoint at);
 
-} // namespace fd::canvas
+}  // namespace fd::canvas

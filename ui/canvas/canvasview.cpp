@@ -188,7 +188,7 @@ void CanvasView::drawBackground(QPainter* p, const QRectF& rect) {
 namespace {
 /// A grid label: shortest form (2.5 stays 2.5; the grid step may be 2.5 m), no "-0".
 QString metres(double v) { return QString::number(std::fabs(v) < 1e-9 ? 0.0 : v, 'g', 6); }
-} // namespace
+}  // namespace
 
 void CanvasView::drawForeground(QPainter* p, const QRectF&) {
     // Metric labels of the major grid lines along the top and left edges.
@@ -225,9 +225,8 @@ void CanvasView::drawForeground(QPainter* p, const QRectF&) {
     const int y0 = viewport()->height() - 14;
     p->setPen(QPen(QColor(0x3a, 0x44, 0x52), 2));
     p->drawLine(QPointF(12, y0), QPointF(12 + barPx, y0));
-    p->drawText(QPointF(16 + barPx, y0 + 4),
-                QString::number(gridStepMetres() * 100, 'g', 4) + " cm grid");
+    p->drawText(QPointF(16 + barPx, y0 + 4), QString::number(gridStepMetres() * 100, 'g', 4) + " cm grid");
     p->restore();
 }
 
-} // namespace fd::canvas
+}  // namespace fd::canvas

@@ -3,8 +3,8 @@
 // scroll bars), fit to the design, a metric grid with labels, and dispatch of
 // mouse events to the current Tool. Ctrl+wheel over a robot rotates it.
 
-#include <QGraphicsView>
 #include <QElapsedTimer>
+#include <QGraphicsView>
 
 namespace fd::canvas {
 
@@ -67,4 +67,4 @@ private:
     QElapsedTimer wheelTimer_;
 };
 
-} // namespace fd::canvas
+}  // namespace fd::canvas

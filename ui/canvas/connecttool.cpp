@@ -85,4 +85,4 @@ void ConnectTool::cancel() {
     clickMode_ = false;
 }
 
-} // namespace fd::canvas
+}  // namespace fd::canvas

@@ -9,7 +9,7 @@ namespace fd::canvas {
 namespace {
 constexpr double kHeadLength = 10.0;
 constexpr double kHeadWidth = 5.0;
-}
+}  // namespace
 
 EdgeItem::EdgeItem(int edgeIndex, int from, int to) : edgeIndex_(edgeIndex), from_(from), to_(to) {
     setFlag(ItemIsSelectable);
@@ -88,4 +88,4 @@ void EdgeItem::paint(QPainter* p, const QStyleOptionGraphicsItem*, QWidget*) {
     p->drawPolygon(arrowHead());
 }
 
-} // namespace fd::canvas
+}  // namespace fd::canvas

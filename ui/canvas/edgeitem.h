@@ -35,4 +35,4 @@ private:
     mutable bool cached_ = false;
 };
 
-} // namespace fd::canvas
+}  // namespace fd::canvas

@@ -10,7 +10,7 @@ namespace fd::canvas {
 
 FormationScene::FormationScene(Document* doc, QObject* parent) : QGraphicsScene(parent), doc_(doc) {
     setItemIndexMethod(QGraphicsScene::NoIndex);  // items move constantly while dragging
-    setSceneRect(-5000, -5000, 10000, 10000);     // +-50 m; grows with the items
+    setSceneRect(-5000, -5000, 10000, 10000);  // +-50 m; grows with the items
     connect(doc_, &Document::changed, this, &FormationScene::syncWithModel);
     syncWithModel();
 }
@@ -129,7 +129,9 @@ QRectF FormationScene::designRect() const {
     for (std::size_t k = 0; k < robots_.size(); ++k) {
         // The bounds of the body rotated by the heading, as fit-to-view always used.
         const double theta = k < robots.size() ? robots[k].theta : 0.0;
-        r = r.united(QTransform().translate(robots_[k]->x(), robots_[k]->y()).rotate(-radToDeg(theta))
+        r = r.united(QTransform()
+                         .translate(robots_[k]->x(), robots_[k]->y())
+                         .rotate(-radToDeg(theta))
                          .mapRect(robots_[k]->boundingRect()));
     }
     for (TargetItem* t : targets_) r = r.united(t->mapRectToScene(QRectF(-14, -14, 28, 28)));
@@ -145,4 +147,4 @@ QRectF FormationScene::contentRect() const {
     return r;
 }
 
-} // namespace fd::canvas
+}  // namespace fd::canvas

@@ -50,4 +50,4 @@ private:
     std::vector<EdgeItem*> edges_;
 };
 
-} // namespace fd::canvas
+}  // namespace fd::canvas

@@ -31,7 +31,7 @@ const QPainterPath& bodyPath() {
     static const QPainterPath p = makeBodyPath();
     return p;
 }
-} // namespace
+}  // namespace
 
 RotateHandle::RotateHandle(QGraphicsItem* parent) : QGraphicsItem(parent) {
     setPos(kDistance, 0);
@@ -102,8 +102,10 @@ void RobotItem::updateToolTip() {
                            "Drag to move, drag the handle or Ctrl+wheel to rotate, Delete removes.")
                    .arg(index_ + 1)
                    .arg(index_ == 0 ? QObject::tr(" \u2014 leader (follows d<sub>1</sub>(t))") : QString())
-                   .arg(x_, 0, 'g', 6).arg(y_, 0, 'g', 6)
-                   .arg(theta_, 0, 'f', 3).arg(radToDeg(theta_), 0, 'f', 1));
+                   .arg(x_, 0, 'g', 6)
+                   .arg(y_, 0, 'g', 6)
+                   .arg(theta_, 0, 'f', 3)
+                   .arg(radToDeg(theta_), 0, 'f', 1));
 }
 
 QRectF RobotItem::boundingRect() const { return {-18, -18, 36, 36}; }
@@ -161,4 +163,4 @@ QVariant RobotItem::itemChange(GraphicsItemChange change, const QVariant& value)
     return QGraphicsItem::itemChange(change, value);
 }
 
-} // namespace fd::canvas
+}  // namespace fd::canvas

@@ -44,4 +44,4 @@ private:
     RotateHandle* handle_;
 };
 
-} // namespace fd::canvas
+}  // namespace fd::canvas

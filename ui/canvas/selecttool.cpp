@@ -78,7 +78,9 @@ bool SelectTool::mouseMove(QMouseEvent* e) {
         if (e->modifiers() & Qt::ShiftModifier) theta = std::round(theta / (M_PI / 12)) * (M_PI / 12);
         if (theta <= -M_PI) theta += 2 * M_PI;
         doc->rotateRobot(i, theta, dragId_);
-        view_->message(tr("Robot %1: \u03b8 = %2 rad (%3\u00b0)").arg(i + 1).arg(theta, 0, 'f', 3).arg(radToDeg(theta), 0, 'f', 1), 2000);
+        view_->message(
+            tr("Robot %1: \u03b8 = %2 rad (%3\u00b0)").arg(i + 1).arg(theta, 0, 'f', 3).arg(radToDeg(theta), 0, 'f', 1),
+            2000);
         return true;
     }
     const QPointF delta = here - pressScene_;
@@ -86,11 +88,11 @@ bool SelectTool::mouseMove(QMouseEvent* e) {
     const QPointF grabbedModel = snappedModel(startScene_[grabbed_] + delta, snap);
     const QPointF shift = grabbedModel - toModel(startScene_[grabbed_]);
     QList<QPointF> out;
-    for (int k = 0; k < ids_.size(); ++k)
-        out.push_back(k == grabbed_ ? grabbedModel : toModel(startScene_[k]) + shift);
+    for (int k = 0; k < ids_.size(); ++k) out.push_back(k == grabbed_ ? grabbedModel : toModel(startScene_[k]) + shift);
     if (mode_ == Mode::MoveRobots) {
         doc->moveRobots(ids_, out, dragId_);
-        view_->message(tr("Robot %1 at (%2, %3) m").arg(ids_[grabbed_] + 1).arg(grabbedModel.x()).arg(grabbedModel.y()), 2000);
+        view_->message(tr("Robot %1 at (%2, %3) m").arg(ids_[grabbed_] + 1).arg(grabbedModel.x()).arg(grabbedModel.y()),
+                       2000);
     } else {
         // The ghost is drawn at x_1 + p_i - p_1, so p_i = p_1 + (ghost - x_1).
         const auto& s = doc->scenario();
@@ -98,7 +100,9 @@ bool SelectTool::mouseMove(QMouseEvent* e) {
         for (QPointF& p : out) p += base;
         doc->moveTargets(ids_, out, dragId_);
         const QPointF r = out[grabbed_] - QPointF(s.formation[0].x, s.formation[0].y);
-        view_->message(tr("Target of robot %1: r = (%2, %3) m from the leader").arg(ids_[grabbed_] + 1).arg(r.x()).arg(r.y()), 2000);
+        view_->message(
+            tr("Target of robot %1: r = (%2, %3) m from the leader").arg(ids_[grabbed_] + 1).arg(r.x()).arg(r.y()),
+            2000);
     }
     return true;
 }
@@ -109,4 +113,4 @@ bool SelectTool::mouseRelease(QMouseEvent* e) {
     return true;
 }
 
-} // namespace fd::canvas
+}  // namespace fd::canvas

@@ -99,4 +99,4 @@ void TargetItem::paint(QPainter* p, const QStyleOptionGraphicsItem*, QWidget*) {
     p->drawText(QRectF(-10, -8, 20, 16), Qt::AlignCenter, QString::number(index_ + 1));
 }
 
-} // namespace fd::canvas
+}  // namespace fd::canvas

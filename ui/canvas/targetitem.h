@@ -37,4 +37,4 @@ private:
     bool covered_ = false;
 };
 
-} // namespace fd::canvas
+}  // namespace fd::canvas

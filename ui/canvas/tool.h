@@ -4,9 +4,9 @@
 // the event (selection clicks, rubber band).
 
 #include <QCursor>
+#include <QList>
 #include <QObject>
 #include <QPointF>
-#include <QList>
 
 class QMouseEvent;
 class QGraphicsLineItem;
@@ -56,7 +56,7 @@ private:
     bool started_ = false;
     QList<int> ids_;
     QList<QPointF> startScene_;  ///< scene positions of the dragged items at press
-    int grabbed_ = 0;             ///< index into ids_ of the item under the cursor
+    int grabbed_ = 0;  ///< index into ids_ of the item under the cursor
     int dragId_ = -1;
 };
 
@@ -101,4 +101,4 @@ private:
     RobotItem* candidate_ = nullptr;
 };
 
-} // namespace fd::canvas
+}  // namespace fd::canvas

@@ -21,4 +21,4 @@ void AddRobot::undo() {
     doc_->notify(Document::RobotSet | Document::RobotPoses | Document::Formation);
 }
 
-} // namespace fd
+}  // namespace fd

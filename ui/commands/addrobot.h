@@ -16,4 +16,4 @@ private:
     formation::Vec2 target_;
 };
 
-} // namespace fd
+}  // namespace fd

@@ -5,10 +5,8 @@
 namespace fd {
 
 ChangeExpression::ChangeExpression(Document* doc, int axis, std::string text)
-    : Command(doc, QObject::tr("Set d_1%1(t) = %2").arg(axis + 1).arg(QString::fromStdString(text))),
-      axis_(axis),
-      old_(axis == 0 ? doc->scenario().leaderVelocity.x : doc->scenario().leaderVelocity.y),
-      new_(std::move(text)) {}
+    : Command(doc, QObject::tr("Set d_1%1(t) = %2").arg(axis + 1).arg(QString::fromStdString(text))), axis_(axis),
+      old_(axis == 0 ? doc->scenario().leaderVelocity.x : doc->scenario().leaderVelocity.y), new_(std::move(text)) {}
 
 void ChangeExpression::apply(const std::string& text) {
     auto& v = doc_->mutableScenario().leaderVelocity;
@@ -19,4 +17,4 @@ void ChangeExpression::apply(const std::string& text) {
 void ChangeExpression::redo() { apply(new_); }
 void ChangeExpression::undo() { apply(old_); }
 
-} // namespace fd
+}  // namespace fd

@@ -18,4 +18,4 @@ private:
     std::string old_, new_;
 };
 
-} // namespace fd
+}  // namespace fd

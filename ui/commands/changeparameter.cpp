@@ -7,11 +7,11 @@ QString paramName(Param p) {
     const formation::ParameterSpec* spec = Document::spec(p);
     return spec ? QString::fromUtf8(spec->symbol) : QObject::tr("horizon");
 }
-} // namespace
+}  // namespace
 
 ChangeParameter::ChangeParameter(Document* doc, Param param, double value)
-    : Command(doc, QObject::tr("Set %1 = %2").arg(paramName(param)).arg(value)),
-      param_(param), old_(Document::parameter(doc->scenario(), param)), new_(value) {}
+    : Command(doc, QObject::tr("Set %1 = %2").arg(paramName(param)).arg(value)), param_(param),
+      old_(Document::parameter(doc->scenario(), param)), new_(value) {}
 
 void ChangeParameter::redo() {
     Document::setParameter(doc_->mutableScenario(), param_, new_);
@@ -23,4 +23,4 @@ void ChangeParameter::undo() {
     doc_->notify(Document::Parameters);
 }
 
-} // namespace fd
+}  // namespace fd

@@ -16,4 +16,4 @@ private:
     double old_, new_;
 };
 
-} // namespace fd
+}  // namespace fd

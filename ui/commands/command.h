@@ -41,8 +41,7 @@ public:
     }
 
 protected:
-    DragCommand(Document* doc, const QString& text, MergeId merge, Key key, Value oldValue, Value newValue,
-                int dragId)
+    DragCommand(Document* doc, const QString& text, MergeId merge, Key key, Value oldValue, Value newValue, int dragId)
         : Command(doc, text), key_(std::move(key)), old_(std::move(oldValue)), new_(std::move(newValue)),
           dragId_(dragId), merge_(merge) {}
     virtual void apply(const Value& v) = 0;
@@ -55,4 +54,4 @@ private:
     MergeId merge_;
 };
 
-} // namespace fd
+}  // namespace fd

@@ -17,4 +17,4 @@ void ConnectRobots::undo() {
     doc_->notify(Document::Edges);
 }
 
-} // namespace fd
+}  // namespace fd

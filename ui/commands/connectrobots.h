@@ -16,4 +16,4 @@ private:
     formation::Edge edge_;
 };
 
-} // namespace fd
+}  // namespace fd

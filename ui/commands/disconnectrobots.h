@@ -18,4 +18,4 @@ private:
     std::vector<formation::Edge> old_, new_;
 };
 
-} // namespace fd
+}  // namespace fd

@@ -20,4 +20,4 @@ void FormationFromPositions::undo() {
     doc_->notify(Document::Formation);
 }
 
-} // namespace fd
+}  // namespace fd

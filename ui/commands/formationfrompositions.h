@@ -17,4 +17,4 @@ private:
     std::vector<formation::Vec2> old_, new_;
 };
 
-} // namespace fd
+}  // namespace fd

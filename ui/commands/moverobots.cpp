@@ -10,10 +10,9 @@ QList<formation::Vec2> positionsOf(const Document* doc, const QList<int>& robots
     for (int i : robots) p.push_back({doc->scenario().robots[i].x, doc->scenario().robots[i].y});
     return p;
 }
-} // namespace
+}  // namespace
 
-MoveRobots::MoveRobots(Document* doc, const QList<int>& robots, const QList<formation::Vec2>& positions,
-                       int dragId)
+MoveRobots::MoveRobots(Document* doc, const QList<int>& robots, const QList<formation::Vec2>& positions, int dragId)
     : DragCommand(doc,
                   robots.size() == 1 ? QObject::tr("Move robot %1").arg(robots.front() + 1)
                                      : QObject::tr("Move %1 robots").arg(robots.size()),
@@ -28,4 +27,4 @@ void MoveRobots::apply(const QList<formation::Vec2>& p) {
     doc_->notify(Document::RobotPoses);
 }
 
-} // namespace fd
+}  // namespace fd

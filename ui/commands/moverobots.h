@@ -16,4 +16,4 @@ private:
     void apply(const QList<formation::Vec2>& p) override;
 };
 
-} // namespace fd
+}  // namespace fd

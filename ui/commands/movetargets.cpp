@@ -10,10 +10,9 @@ QList<formation::Vec2> targetsOf(const Document* doc, const QList<int>& robots) 
     for (int i : robots) p.push_back(doc->scenario().formation[i]);
     return p;
 }
-} // namespace
+}  // namespace
 
-MoveTargets::MoveTargets(Document* doc, const QList<int>& robots, const QList<formation::Vec2>& targets,
-                         int dragId)
+MoveTargets::MoveTargets(Document* doc, const QList<int>& robots, const QList<formation::Vec2>& targets, int dragId)
     : DragCommand(doc,
                   robots.size() == 1 ? QObject::tr("Move target of robot %1").arg(robots.front() + 1)
                                      : QObject::tr("Move %1 targets").arg(robots.size()),
@@ -25,4 +24,4 @@ void MoveTargets::apply(const QList<formation::Vec2>& p) {
     doc_->notify(Document::Formation);
 }
 
-} // namespace fd
+}  // namespace fd

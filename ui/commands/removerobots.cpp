@@ -18,7 +18,7 @@ QString deleteText(QList<int> robots, int edges) {
     if (robots.size() > 6) list += QObject::tr(" \u2026 (%1 robots)").arg(robots.size());
     return robots.size() == 1 ? QObject::tr("Delete robot %1").arg(list) : QObject::tr("Delete robots %1").arg(list);
 }
-} // namespace
+}  // namespace
 
 RemoveRobots::RemoveRobots(Document* doc, const QList<int>& robots, const QList<int>& edges)
     : Command(doc, deleteText(robots, static_cast<int>(edges.size()))) {
@@ -57,4 +57,4 @@ void RemoveRobots::apply(const std::vector<formation::RobotPose>& r, const std::
 void RemoveRobots::redo() { apply(newRobots_, newFormation_, newEdges_); }
 void RemoveRobots::undo() { apply(oldRobots_, oldFormation_, oldEdges_); }
 
-} // namespace fd
+}  // namespace fd

@@ -23,4 +23,4 @@ private:
     std::vector<formation::Edge> oldEdges_, newEdges_;
 };
 
-} // namespace fd
+}  // namespace fd

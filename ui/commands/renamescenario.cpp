@@ -17,4 +17,4 @@ void RenameScenario::undo() {
     doc_->notify(Document::Name);
 }
 
-} // namespace fd
+}  // namespace fd

@@ -16,4 +16,4 @@ private:
     std::string old_, new_;
 };
 
-} // namespace fd
+}  // namespace fd

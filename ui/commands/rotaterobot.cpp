@@ -13,4 +13,4 @@ void RotateRobot::apply(const double& theta) {
     doc_->notify(Document::RobotPoses);
 }
 
-} // namespace fd
+}  // namespace fd

@@ -12,4 +12,4 @@ private:
     void apply(const double& theta) override;
 };
 
-} // namespace fd
+}  // namespace fd

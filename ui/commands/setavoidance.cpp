@@ -16,4 +16,4 @@ void SetAvoidance::apply(bool on) {
 void SetAvoidance::redo() { apply(new_); }
 void SetAvoidance::undo() { apply(old_); }
 
-} // namespace fd
+}  // namespace fd

@@ -16,4 +16,4 @@ private:
     bool new_;
 };
 
-} // namespace fd
+}  // namespace fd

@@ -20,4 +20,4 @@ void SetLaw::undo() {
     doc_->notify(Document::Parameters);
 }
 
-} // namespace fd
+}  // namespace fd

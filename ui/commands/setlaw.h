@@ -15,4 +15,4 @@ private:
     formation::Law old_, new_;
 };
 
-} // namespace fd
+}  // namespace fd

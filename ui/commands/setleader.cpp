@@ -14,8 +14,10 @@ SetLeader::SetLeader(Document* doc, int robot)
     new_.edges.clear();
     for (const formation::Edge& e : old_.edges) {
         const formation::Edge s{swapped(e.from), swapped(e.to)};
-        if (s.to == 0) ++dropped_;
-        else new_.edges.push_back(s);
+        if (s.to == 0)
+            ++dropped_;
+        else
+            new_.edges.push_back(s);
     }
 }
 
@@ -30,4 +32,4 @@ void SetLeader::apply(const formation::Scenario& from) {
 void SetLeader::redo() { apply(new_); }
 void SetLeader::undo() { apply(old_); }
 
-} // namespace fd
+}  // namespace fd

@@ -20,4 +20,4 @@ private:
     int dropped_ = 0;
 };
 
-} // namespace fd
+}  // namespace fd

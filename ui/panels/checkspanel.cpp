@@ -61,10 +61,13 @@ void ChecksPanel::showStatus() {
         status_->setText(tr("Computing…"));
     } else if (r && !r->complete) {
         status_->setText(tr("%1 robots, N = %2: simulated; computing the bounds…")
-                             .arg(r->scenario.robotCount()).arg(r->report.steps));
+                             .arg(r->scenario.robotCount())
+                             .arg(r->report.steps));
     } else if (r) {
         status_->setText(tr("%1 robots, N = %2, computed in %3 ms")
-                             .arg(r->scenario.robotCount()).arg(r->report.steps).arg(r->elapsedMs, 0, 'f', 0));
+                             .arg(r->scenario.robotCount())
+                             .arg(r->report.steps)
+                             .arg(r->elapsedMs, 0, 'f', 0));
     }
 }
 
@@ -109,4 +112,4 @@ void ChecksPanel::showResult(const SimResultPtr& result) {
     emit highlightRobots(highlight);
 }
 
-} // namespace fd
+}  // namespace fd

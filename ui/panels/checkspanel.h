@@ -42,4 +42,4 @@ private:
     QVBoxLayout* rowsLayout_;
 };
 
-} // namespace fd
+}  // namespace fd

@@ -54,4 +54,4 @@ void ExpressionField::validate() {
     emit previewChanged(text());  // also when invalid: the preview drops the text it showed before
 }
 
-} // namespace fd
+}  // namespace fd

@@ -39,4 +39,4 @@ private:
     int steps_ = 120;
 };
 
-} // namespace fd
+}  // namespace fd

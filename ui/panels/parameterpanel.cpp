@@ -46,8 +46,9 @@ ParameterPanel::ParameterPanel(Document* doc, QWidget* parent) : QWidget(parent)
     vf->addRow(tr("d\u2081\u2082(t) ="), exprY_);
     plot_ = new QCustomPlot(vel);
     plot_->setMinimumHeight(130);
-    plot_->setToolTip(tr("Preview of d\u2081(t) for t = 0 \u2026 N\u22121 (blue: d\u2081\u2081, red: d\u2081\u2082) as the "
-                         "scenario holds it; dashed: a valid text typed but not applied yet (Enter applies it)."));
+    plot_->setToolTip(
+        tr("Preview of d\u2081(t) for t = 0 \u2026 N\u22121 (blue: d\u2081\u2081, red: d\u2081\u2082) as the "
+           "scenario holds it; dashed: a valid text typed but not applied yet (Enter applies it)."));
     plot_->addGraph();
     plot_->addGraph();
     plot_->graph(0)->setPen(QPen(QColor(0x2f, 0x6f, 0xb5), 1.6));
@@ -95,9 +96,8 @@ ParameterPanel::ParameterPanel(Document* doc, QWidget* parent) : QWidget(parent)
         lawTips += QStringLiteral("\n\u2022 ") + QString::fromUtf8(l->title());
     }
     law_->setToolTip(tr("Followers' position law:") + lawTips);
-    connect(law_, &QComboBox::activated, this, [this](int i) {
-        doc_->setLaw(static_cast<formation::Law>(law_->itemData(i).toInt()));
-    });
+    connect(law_, &QComboBox::activated, this,
+            [this](int i) { doc_->setLaw(static_cast<formation::Law>(law_->itemData(i).toInt())); });
     cf->addRow(tr("Law"), law_);
     outer->addWidget(ctl);
 
@@ -167,8 +167,8 @@ void ParameterPanel::syncWithModel(Document::Changes what) {
         const auto own = formation::lawOf(s.controller).parameters();
         for (auto it = spins_.begin(); it != spins_.end(); ++it) {
             const formation::ParameterSpec* spec = Document::spec(it.key());
-            bool enabled = std::string_view(spec->path).starts_with("collision_avoidance.") ? s.avoidance.enabled
-                                                                                           : true;
+            bool enabled =
+                std::string_view(spec->path).starts_with("collision_avoidance.") ? s.avoidance.enabled : true;
             bool lawSpecific = false;
             for (const formation::ControlLaw* l : formation::allLaws())
                 for (const formation::ParameterSpec* q : l->parameters()) lawSpecific |= q == spec;
@@ -190,8 +190,7 @@ void ParameterPanel::updatePreview() {
     // (Enter applies it); an invalid text shows nothing but the scenario's curve.
     const auto& s = doc_->scenario();
     const int n = std::clamp(s.steps, 1, 20000);
-    auto sample = [n](const formation::LeaderVelocity& v, QVector<double>* t, QVector<double>* a,
-                      QVector<double>* b) {
+    auto sample = [n](const formation::LeaderVelocity& v, QVector<double>* t, QVector<double>* a, QVector<double>* b) {
         try {
             const std::vector<formation::Vec2> d = formation::sampleLeaderVelocity(v, n);
             for (int i = 0; i < n; ++i) {
@@ -200,7 +199,9 @@ void ParameterPanel::updatePreview() {
                 b->push_back(d[i].y);
             }
         } catch (const std::exception&) {
-            t->clear(); a->clear(); b->clear();
+            t->clear();
+            a->clear();
+            b->clear();
         }
     };
     QVector<double> t, a, b;
@@ -225,4 +226,4 @@ void ParameterPanel::updatePreview() {
     plot_->replot();
 }
 
-} // namespace fd
+}  // namespace fd

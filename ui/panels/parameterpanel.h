@@ -50,4 +50,4 @@ private:
     QMap<Param, QDoubleSpinBox*> spins_;
 };
 
-} // namespace fd
+}  // namespace fd

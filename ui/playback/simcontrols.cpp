@@ -70,4 +70,4 @@ void SimControls::sync() {
     for (QAction* a : {play_, step_, back_, reset_}) a->setEnabled(has);
 }
 
-} // namespace fd
+}  // namespace fd

@@ -36,4 +36,4 @@ private:
     QDoubleSpinBox* speed_;
 };
 
-} // namespace fd
+}  // namespace fd

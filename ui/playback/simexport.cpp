@@ -87,4 +87,4 @@ int exportFrameSequence(SimModel* model, QGraphicsScene* scene, const QString& d
     return written;
 }
 
-} // namespace fd
+}  // namespace fd

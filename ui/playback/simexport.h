@@ -25,8 +25,7 @@ bool exportFramePng(QGraphicsScene* scene, const QString& path, QString* error, 
 
 /// Sets t = 0..N on the model and writes dir/prefix0000.png …; restores t.
 /// `progress(t, N)` may return false to stop. Returns the number of frames written.
-int exportFrameSequence(SimModel* model, QGraphicsScene* scene, const QString& dir,
-                        const QString& prefix, QString* error,
-                        const std::function<bool(int, int)>& progress = {});
+int exportFrameSequence(SimModel* model, QGraphicsScene* scene, const QString& dir, const QString& prefix,
+                        QString* error, const std::function<bool(int, int)>& progress = {});
 
-} // namespace fd
+}  // namespace fd

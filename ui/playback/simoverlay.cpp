@@ -120,4 +120,4 @@ void SimOverlay::setHighlightedRobots(const QVector<int>& robots) {
     marks_->setHighlighted(points);
 }
 
-} // namespace fd
+}  // namespace fd

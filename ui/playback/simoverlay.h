@@ -73,4 +73,4 @@ private:
     bool trails_ = true, twin_ = false, desired_ = true, desiredPositions_ = true;
 };
 
-} // namespace fd
+}  // namespace fd

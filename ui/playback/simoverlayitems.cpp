@@ -31,7 +31,7 @@ void setUp(QGraphicsItem* item, int z) {
     item->setZValue(z);
 }
 
-} // namespace
+}  // namespace
 
 QRectF trajectoryBounds(const SimResult& r, double margin) {
     if (!r.history || r.history->robotCount() == 0) return {};
@@ -39,17 +39,23 @@ QRectF trajectoryBounds(const SimResult& r, double margin) {
     double x0 = h.x(0, 0), x1 = x0, y0 = h.y(0, 0), y1 = y0;
     for (int t = 0; t <= h.steps(); ++t)
         for (int i = 0; i < h.robotCount(); ++i) {
-            x0 = std::min(x0, h.x(t, i)); x1 = std::max(x1, h.x(t, i));
-            y0 = std::min(y0, h.y(t, i)); y1 = std::max(y1, h.y(t, i));
+            x0 = std::min(x0, h.x(t, i));
+            x1 = std::max(x1, h.x(t, i));
+            y0 = std::min(y0, h.y(t, i));
+            y1 = std::max(y1, h.y(t, i));
             if (h.hasTwin()) {
                 const formation::Vec2 q = h.twinPosition(t, i);
-                x0 = std::min(x0, q.x); x1 = std::max(x1, q.x);
-                y0 = std::min(y0, q.y); y1 = std::max(y1, q.y);
+                x0 = std::min(x0, q.x);
+                x1 = std::max(x1, q.x);
+                y0 = std::min(y0, q.y);
+                y1 = std::max(y1, q.y);
             }
         }
     for (const formation::Vec2& p : r.series.desiredLeader) {
-        x0 = std::min(x0, p.x); x1 = std::max(x1, p.x);
-        y0 = std::min(y0, p.y); y1 = std::max(y1, p.y);
+        x0 = std::min(x0, p.x);
+        x1 = std::max(x1, p.x);
+        y0 = std::min(y0, p.y);
+        y1 = std::max(y1, p.y);
     }
     return QRectF(toScene(x0, y1), toScene(x1, y0)).adjusted(-margin, -margin, margin, margin);
 }
@@ -109,7 +115,7 @@ void SimTrailsItem::setTime(int t) {
 
 namespace {
 bool manyTrails(int n) { return n > 100; }
-} // namespace
+}  // namespace
 
 /// The trails from step `from` to `to` (from = 0: the whole paths).
 void SimTrailsItem::drawPaths(QPainter* p, int from, int to) const {
@@ -139,8 +145,7 @@ bool SimTrailsItem::paintCached(QPainter* p, QWidget* widget) {
     const QSize size = widget->size() * dpr;
     if (size.isEmpty()) return false;
     const QTransform xf = p->worldTransform();
-    if (cachedT_ < 0 || cachedT_ > built_ || widget != cacheWidget_ || xf != cacheTransform_ ||
-        cache_.size() != size) {
+    if (cachedT_ < 0 || cachedT_ > built_ || widget != cacheWidget_ || xf != cacheTransform_ || cache_.size() != size) {
         cache_ = QImage(size, QImage::Format_ARGB32_Premultiplied);
         cache_.setDevicePixelRatio(dpr);
         cacheWidget_ = widget;
@@ -245,7 +250,8 @@ void SimRobotsItem::paint(QPainter* p, const QStyleOptionGraphicsItem* o, QWidge
             // Rotate the body by -theta (scene y points down) without a painter transform.
             const double c = std::cos(h.theta(t, i)), s = std::sin(h.theta(t, i));
             for (int k = 0; k < body.size(); ++k)
-                poly[k] = QPointF(at.x() + c * body[k].x() + s * body[k].y(), at.y() - s * body[k].x() + c * body[k].y());
+                poly[k] =
+                    QPointF(at.x() + c * body[k].x() + s * body[k].y(), at.y() - s * body[k].x() + c * body[k].y());
             if (i <= 1) p->setBrush(i == 0 ? leaderFill : followerFill);  // one brush change per item
             p->drawPolygon(poly);
             if (!snapshot && n <= 60 && lod > 0.6) {
@@ -272,10 +278,16 @@ void SimMarksItem::setResult(const SimResultPtr& r) {
         const formation::History& h = *r->history;
         int last = -2;
         for (int t : r->series.collisionTimes) {
-            if (t == last + 1) { last = t; continue; }  // mark where a contact starts
+            if (t == last + 1) {
+                last = t;
+                continue;
+            }  // mark where a contact starts
             last = t;
             std::vector<double> xs(h.robotCount()), ys(h.robotCount());
-            for (int i = 0; i < h.robotCount(); ++i) { xs[i] = h.x(t, i); ys[i] = h.y(t, i); }
+            for (int i = 0; i < h.robotCount(); ++i) {
+                xs[i] = h.x(t, i);
+                ys[i] = h.y(t, i);
+            }
             int a = 0, b = 0;
             formation::closestPair(xs.data(), ys.data(), h.robotCount(), &a, &b);
             collisions_.push_back({t, (toScene(h.position(t, a)) + toScene(h.position(t, b))) / 2.0});
@@ -320,4 +332,4 @@ void SimMarksItem::paint(QPainter* p, const QStyleOptionGraphicsItem*, QWidget*)
     }
 }
 
-} // namespace fd
+}  // namespace fd

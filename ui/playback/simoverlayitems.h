@@ -86,7 +86,10 @@ public:
 
 private:
     void updateBounds();
-    struct Mark { int t; QPointF at; };
+    struct Mark {
+        int t;
+        QPointF at;
+    };
     QVector<Mark> collisions_;
     QVector<QPointF> rings_;
     int t_ = 0;
@@ -96,4 +99,4 @@ private:
 /// Bounding rectangle (scene units) of all states of a result, with a margin.
 QRectF trajectoryBounds(const SimResult& r, double margin = 20.0);
 
-} // namespace fd
+}  // namespace fd

@@ -44,4 +44,4 @@ QVector<double> HistorySeries::finiteOrEmpty(const std::vector<double>& v) {
     return QVector<double>(v.begin(), v.end());
 }
 
-} // namespace fd
+}  // namespace fd

@@ -37,4 +37,4 @@ private:
     const SimResult& r_;
 };
 
-} // namespace fd
+}  // namespace fd

@@ -20,9 +20,9 @@ QString sub(int n) {
 }
 
 QColor paletteColor(int k) {
-    static const QColor c[] = {QColor(31, 119, 180), QColor(255, 127, 14), QColor(44, 160, 44), QColor(148, 103, 189),
-                               QColor(140, 86, 75),  QColor(227, 119, 194), QColor(127, 127, 127), QColor(188, 189, 34),
-                               QColor(23, 190, 207)};
+    static const QColor c[] = {QColor(31, 119, 180),  QColor(255, 127, 14), QColor(44, 160, 44),
+                               QColor(148, 103, 189), QColor(140, 86, 75),  QColor(227, 119, 194),
+                               QColor(127, 127, 127), QColor(188, 189, 34), QColor(23, 190, 207)};
     return c[k % 9];
 }
 
@@ -121,8 +121,10 @@ PlotContent formationError(const SimResult& r, const HistorySeries& hs, int) {
     }
     const formation::Report* rep = hs.valid() && r.hasReport ? &r.report : nullptr;
     if (rep && rep->lemma1Bound && r.complete) {
-        c.curves << level("lemma1", tr("Lemma 1 bound (13) on the twin = %1 (d̄_1 over t = 0..%2)")
-                                        .arg(formatNumber(*rep->lemma1Bound)).arg(rep->d1Horizon - 1),
+        c.curves << level("lemma1",
+                          tr("Lemma 1 bound (13) on the twin = %1 (d̄_1 over t = 0..%2)")
+                              .arg(formatNumber(*rep->lemma1Bound))
+                              .arg(rep->d1Horizon - 1),
                           *rep->lemma1Bound, hs.steps(), QPen(QColor(200, 0, 0), 1.5, Qt::DashLine));
         top = std::max(top, *rep->lemma1Bound);
     }
@@ -154,7 +156,7 @@ PlotContent twinDeviation(const SimResult& r, const HistorySeries& hs, int) {
             top = std::max(top, *rep->theorem1Bound);
         } else {
             const bool notComputed = rep->theorem1.reason.rfind("not computed", 0) == 0;
-            c.note = !r.complete ? tr("Theorem 1 bound: being computed…")
+            c.note = !r.complete   ? tr("Theorem 1 bound: being computed…")
                      : notComputed ? tr("Theorem 1 bound %1").arg(QString::fromStdString(rep->theorem1.reason))
                                    : tr("Theorem 1 bound not finite (see Checks)");
             c.noteColor = notComputed || !r.complete ? QColor(120, 120, 120) : QColor(200, 0, 0);
@@ -196,22 +198,20 @@ PlotContent minDistance(const SimResult& r, const HistorySeries& hs, int) {
     return c;
 }
 
-} // namespace
+}  // namespace
 
 const PlotDef& plotDef(PlotKind kind) {
     static const PlotDef defs[] = {
         {PlotKind::Inputs, tr("Inputs"), tr("Inputs u\u1d62(t) of robot i (Fig. 8)"), 3, false, true, &inputs},
-        {PlotKind::FormationError, tr("Formation error"), tr("Formation error with the Lemma 1 bound"), 1, true,
-         false, &formationError},
+        {PlotKind::FormationError, tr("Formation error"), tr("Formation error with the Lemma 1 bound"), 1, true, false,
+         &formationError},
         {PlotKind::TwinDeviation, tr("‖x − x*‖ and Theorem 1"),
-         tr("Quantization effect ‖x(t) − x*(t)‖∞ with the Theorem 1 bound"), 1, true, false,
-         &twinDeviation},
-        {PlotKind::MinDistance, tr("Min distance"), tr("Minimum inter-robot distance"), 1, true, false,
-         &minDistance},
+         tr("Quantization effect ‖x(t) − x*(t)‖∞ with the Theorem 1 bound"), 1, true, false, &twinDeviation},
+        {PlotKind::MinDistance, tr("Min distance"), tr("Minimum inter-robot distance"), 1, true, false, &minDistance},
     };
     for (const PlotDef& d : defs)
         if (d.kind == kind) return d;
     return defs[0];
 }
 
-} // namespace fd
+}  // namespace fd

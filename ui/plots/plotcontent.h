@@ -18,30 +18,30 @@ enum class PlotKind { Inputs, FormationError, TwinDeviation, MinDistance };
 
 struct Curve {
     enum class Style { Line, Step, Level, Points };
-    QString id;       ///< object name of the graph (tests, CSV)
-    QString name;     ///< legend text; empty: not in the legend
+    QString id;  ///< object name of the graph (tests, CSV)
+    QString name;  ///< legend text; empty: not in the legend
     QVector<double> t, v;
     QPen pen;
     Style style = Style::Line;
-    int row = 0;      ///< stacked axis rect
+    int row = 0;  ///< stacked axis rect
 };
 
 struct PlotContent {
     QString heading;
-    QStringList yLabels;               ///< one per row
+    QStringList yLabels;  ///< one per row
     QVector<Curve> curves;
-    QString note;                      ///< shown in the top-left corner when not empty
-    QString noteId;                    ///< object name of the note item
+    QString note;  ///< shown in the top-left corner when not empty
+    QString noteId;  ///< object name of the note item
     QColor noteColor = QColor(200, 0, 0);
     QVector<QPair<double, double>> yRanges;  ///< linear-scale y range per row (lower, upper)
 };
 
 struct PlotDef {
     PlotKind kind;
-    QString tab;    ///< tab name in a PlotPanel
+    QString tab;  ///< tab name in a PlotPanel
     QString title;  ///< heading before a result
-    int rows;       ///< stacked axis rects sharing the time axis
-    bool legend;    ///< show a legend (the Inputs plot names its curves on the axes)
+    int rows;  ///< stacked axis rects sharing the time axis
+    bool legend;  ///< show a legend (the Inputs plot names its curves on the axes)
     bool perRobot;  ///< shows one robot, chosen in the panel
     PlotContent (*build)(const SimResult& result, const HistorySeries& series, int robot);
 };
@@ -52,4 +52,4 @@ const PlotDef& plotDef(PlotKind kind);
 /// Legend entries of the formation-error plot at most (the worst robots, then the summary).
 inline constexpr int kMaxLegendRobots = 5;
 
-} // namespace fd
+}  // namespace fd

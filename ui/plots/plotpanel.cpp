@@ -24,8 +24,10 @@ PlotPanel::PlotPanel(SimModel* model, const QList<SimPlot::Kind>& kinds, QWidget
         auto* p = new SimPlot(k, this);
         p->setToolTip(tr("Wheel: zoom, drag: pan, click: go to t, double-click: full range, right click: "
                          "log scale, export, copy data"));
-        if (tabs_) tabs_->addTab(p, plotDef(k).tab);
-        else layout->addWidget(p, 1);
+        if (tabs_)
+            tabs_->addTab(p, plotDef(k).tab);
+        else
+            layout->addWidget(p, 1);
         plots_ << p;
         connect(p, &SimPlot::timeClicked, model_, &SimModel::setTime);
         connect(model_, &SimModel::timeChanged, p, &SimPlot::setTime);
@@ -115,4 +117,4 @@ void PlotPanel::exportPlot() {
     if (!p->exportTo(file, &error)) QMessageBox::warning(this, tr("Export plot"), error);
 }
 
-} // namespace fd
+}  // namespace fd

@@ -42,4 +42,4 @@ private:
     QToolButton* log_ = nullptr;
 };
 
-} // namespace fd
+}  // namespace fd

@@ -3,6 +3,7 @@
 #include "atomicwrite.h"
 #include "plots/historyseries.h"
 
+#include <QBuffer>
 #include <QClipboard>
 #include <QContextMenuEvent>
 #include <QFileDialog>
@@ -11,7 +12,6 @@
 #include <QMenu>
 #include <QMessageBox>
 #include <QPdfWriter>
-#include <QBuffer>
 #include <QSvgGenerator>
 #include <algorithm>
 #include <cmath>
@@ -272,15 +272,14 @@ bool SimPlot::exportTo(const QString& fileName, QString* error) {
     buffer.close();
     QString why = tr("cannot render");
     if (ok) ok = writeFileAtomically(fileName, bytes, &why);
-    if (!ok && error)
-        *error = tr("%1: cannot write the plot: %2 (the previous file is unchanged)")
-                     .arg(fileName, why);
+    if (!ok && error) *error = tr("%1: cannot write the plot: %2 (the previous file is unchanged)").arg(fileName, why);
     return ok;
 }
 
 void SimPlot::exportDialog(const QString& suffix) {
-    const QString filter = suffix == "svg" ? tr("SVG drawing (*.svg)") : suffix == "pdf" ? tr("PDF (*.pdf)")
-                                                                                          : tr("PNG image (*.png)");
+    const QString filter = suffix == "svg"   ? tr("SVG drawing (*.svg)")
+                           : suffix == "pdf" ? tr("PDF (*.pdf)")
+                                             : tr("PNG image (*.png)");
     QString file = QFileDialog::getSaveFileName(this, tr("Export plot"), QStringLiteral("plot.") + suffix, filter);
     if (file.isEmpty()) return;
     if (QFileInfo(file).suffix().isEmpty()) file += '.' + suffix;
@@ -333,4 +332,4 @@ void SimPlot::mouseDoubleClickEvent(QMouseEvent* e) {
     resetRange();
 }
 
-} // namespace fd
+}  // namespace fd

@@ -80,4 +80,4 @@ private:
     QCPTextElement* heading_ = nullptr;
 };
 
-} // namespace fd
+}  // namespace fd

@@ -111,4 +111,4 @@ void AutoSaver::closeCleanly() {
     removeRecoveryFile();
 }
 
-} // namespace fd
+}  // namespace fd

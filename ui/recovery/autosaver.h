@@ -76,4 +76,4 @@ private:
     bool closed_ = false;
 };
 
-} // namespace fd
+}  // namespace fd

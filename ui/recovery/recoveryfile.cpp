@@ -17,7 +17,8 @@ bool writeEnvelope(const QString& path, const Envelope& env, QString* error) {
         return false;
     };
     QJsonParseError pe;
-    const QJsonDocument scenario = QJsonDocument::fromJson(QByteArray::fromStdString(formation::toJson(env.scenario)), &pe);
+    const QJsonDocument scenario =
+        QJsonDocument::fromJson(QByteArray::fromStdString(formation::toJson(env.scenario)), &pe);
     if (!scenario.isObject()) return fail(QStringLiteral("cannot serialise the scenario: %1").arg(pe.errorString()));
     QJsonObject root;
     root["format"] = kFormatTag;
@@ -75,4 +76,4 @@ QString lockPathFor(const QString& recoveryPath) {
     return base + QLatin1String(kLockSuffix);
 }
 
-} // namespace fd::recovery
+}  // namespace fd::recovery

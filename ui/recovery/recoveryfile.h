@@ -27,7 +27,7 @@ inline constexpr qint64 kMaxFileBytes = 16 * 1024 * 1024;
 struct Envelope {
     formation::Scenario scenario;
     QString originalFile;  ///< absolute path, empty for a never-saved document
-    QDateTime savedAt;     ///< UTC
+    QDateTime savedAt;  ///< UTC
 };
 
 /// Writes `env` to `path` through QSaveFile. On failure returns false and
@@ -41,4 +41,4 @@ bool readEnvelope(const QString& path, Envelope* env, QString* error);
 /// "<dir>/<id>.lock" for "<dir>/<id>.recovery.json".
 QString lockPathFor(const QString& recoveryPath);
 
-} // namespace fd::recovery
+}  // namespace fd::recovery

@@ -41,7 +41,7 @@ private:
     formation::Scenario old_, new_;
 };
 
-} // namespace
+}  // namespace
 
 QString RecoveryCandidate::displayName() const {
     return originalFile.isEmpty() ? QObject::tr("an untitled scenario") : QFileInfo(originalFile).fileName();
@@ -89,8 +89,7 @@ bool restoreRecovery(const RecoveryCandidate& c, Document* doc, AutoSaver* saver
     if (!c.originalFile.isEmpty()) {
         try {
             base = formation::loadScenarioFile(QFile::encodeName(c.originalFile).toStdString()).scenario;
-        } catch (const std::exception&) {
-        }
+        } catch (const std::exception&) {}
     }
     doc->reset(base, c.originalFile);
     doc->undoStack()->push(new RestoreRecoveredChanges(doc, *c.scenario));
@@ -123,8 +122,10 @@ RecoveryOutcome offerRecovery(Document* doc, AutoSaver* saver, const QString& di
         switch (ask(c)) {
         case RecoveryChoice::Restore: {
             QString error;
-            if (restoreRecovery(c, doc, saver, &error)) ++out.restored;
-            else if (report) report(error);
+            if (restoreRecovery(c, doc, saver, &error))
+                ++out.restored;
+            else if (report)
+                report(error);
             break;
         }
         case RecoveryChoice::Discard:
@@ -160,10 +161,8 @@ RecoveryOutcome promptForRecovery(QWidget* parent, Document* doc, AutoSaver* sav
         if (box.clickedButton() == discard) return RecoveryChoice::Discard;
         return RecoveryChoice::Later;
     };
-    const auto report = [parent](const QString& text) {
-        QMessageBox::warning(parent, QObject::tr("Recovery"), text);
-    };
+    const auto report = [parent](const QString& text) { QMessageBox::warning(parent, QObject::tr("Recovery"), text); };
     return offerRecovery(doc, saver, dir, ask, report);
 }
 
-} // namespace fd
+}  // namespace fd

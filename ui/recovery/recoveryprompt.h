@@ -29,11 +29,11 @@ class AutoSaver;
 class Document;
 
 struct RecoveryCandidate {
-    QString path;          ///< the recovery file
+    QString path;  ///< the recovery file
     QString originalFile;  ///< where the document came from ("" = never saved)
-    QDateTime savedAt;     ///< UTC, from the file (its mtime when damaged)
+    QDateTime savedAt;  ///< UTC, from the file (its mtime when damaged)
     std::optional<formation::Scenario> scenario;  ///< empty when damaged
-    QString error;         ///< why it is damaged ("" when fine)
+    QString error;  ///< why it is damaged ("" when fine)
     std::shared_ptr<QLockFile> lock;  ///< held while the candidate is considered
 
     bool isDamaged() const { return !scenario.has_value(); }
@@ -64,4 +64,4 @@ RecoveryOutcome offerRecovery(Document* doc, AutoSaver* saver, const QString& di
 /// offerRecovery() with message boxes parented to `parent`.
 RecoveryOutcome promptForRecovery(QWidget* parent, Document* doc, AutoSaver* saver, const QString& dir);
 
-} // namespace fd
+}  // namespace fd

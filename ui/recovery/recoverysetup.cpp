@@ -22,7 +22,8 @@ AutoSaver* installRecovery(MainWindow* window) {
     saver->setDirectory(recoveryDirectory());
     QObject::connect(saver, &AutoSaver::message, window->statusBar(), &QStatusBar::showMessage);
     QObject::connect(qApp, &QCoreApplication::aboutToQuit, saver, &AutoSaver::closeCleanly);
-    const bool prompt = qEnvironmentVariableIsEmpty("FD_NO_RECOVERY") && QSettings().value("recovery/prompt", true).toBool();
+    const bool prompt =
+        qEnvironmentVariableIsEmpty("FD_NO_RECOVERY") && QSettings().value("recovery/prompt", true).toBool();
     if (prompt) {
         QPointer<MainWindow> w(window);
         QTimer::singleShot(0, window, [w, saver] {
@@ -32,4 +33,4 @@ AutoSaver* installRecovery(MainWindow* window) {
     return saver;
 }
 
-} // namespace fd
+}  // namespace fd

@@ -19,4 +19,4 @@ QString recoveryDirectory();
 /// unless disabled, schedules the recovery prompt once the event loop runs.
 AutoSaver* installRecovery(MainWindow* window);
 
-} // namespace fd
+}  // namespace fd

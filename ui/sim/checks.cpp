@@ -13,13 +13,17 @@ QString formatNumber(double v, int precision) {
 
 QString checkMark(CheckItem::State s) {
     using S = CheckItem::State;
-    return s == S::Pass ? QStringLiteral("✔") : s == S::Fail ? QStringLiteral("✖")
-           : s == S::NotApplicable ? QStringLiteral("–") : QStringLiteral("…");
+    return s == S::Pass            ? QStringLiteral("✔")
+           : s == S::Fail          ? QStringLiteral("✖")
+           : s == S::NotApplicable ? QStringLiteral("–")
+                                   : QStringLiteral("…");
 }
 
 QString checkMarkColor(CheckItem::State s) {
     using S = CheckItem::State;
-    return s == S::Pass ? QStringLiteral("#1a9641") : s == S::Fail ? QStringLiteral("#d7191c") : QStringLiteral("#999999");
+    return s == S::Pass   ? QStringLiteral("#1a9641")
+           : s == S::Fail ? QStringLiteral("#d7191c")
+                          : QStringLiteral("#999999");
 }
 
 QString checkMarkHtml(CheckItem::State s) {
@@ -39,8 +43,8 @@ QString robotList(const std::vector<int>& robots) {
 
 QString complexText(std::complex<double> l) {
     if (std::abs(l.imag()) < 1e-12) return formatNumber(l.real(), 5);
-    return QStringLiteral("%1 %2 %3i").arg(formatNumber(l.real(), 5), l.imag() < 0 ? "−" : "+",
-                                            formatNumber(std::abs(l.imag()), 5));
+    return QStringLiteral("%1 %2 %3i")
+        .arg(formatNumber(l.real(), 5), l.imag() < 0 ? "−" : "+", formatNumber(std::abs(l.imag()), 5));
 }
 
 CheckItem c1Item(const formation::Report& r) {
@@ -109,7 +113,8 @@ CheckItem lemma1Item(const SimResult& res) {
     it.tooltip = QStringLiteral("Lemma 1, eqs. (12)–(13): for the unquantized system (the twin x*), under (C1), (C2),\n"
                                 "sat never acting and ‖d_1(t)‖ ≤ d̄_1 for all t ≥ 0,\n"
                                 "‖x*_i(t) − x*_1(t) − r_i1‖ ≤ 2 d̄_1 ‖(I_{2(n−1)} − M)^{-1}‖ as t → ∞, M of eq. (12).\n"
-                                "d̄_1 is the max over t = 0..%1 (10 N samples).").arg(r.d1Horizon - 1);
+                                "d̄_1 is the max over t = 0..%1 (10 N samples).")
+                     .arg(r.d1Horizon - 1);
     if (!res.complete) {
         it.text = QStringLiteral("being computed…");
         return it;
@@ -121,13 +126,13 @@ CheckItem lemma1Item(const SimResult& res) {
         return it;
     }
     it.state = State::Pass;
-    QString text = QStringLiteral("twin ‖x*_i − x*_1 − r_i1‖ → ≤ %1 (%2)")
-                       .arg(formatNumber(*r.lemma1Bound), horizonText(r));
+    QString text =
+        QStringLiteral("twin ‖x*_i − x*_1 − r_i1‖ → ≤ %1 (%2)").arg(formatNumber(*r.lemma1Bound), horizonText(r));
     if (!res.series.maxTwinFormationError.empty())
-        text += QStringLiteral("; twin at t = %1: %2, quantized: %3")
-                    .arg(r.steps)
-                    .arg(formatNumber(res.series.maxTwinFormationError.back()),
-                         formatNumber(r.run.finalFormationError));
+        text +=
+            QStringLiteral("; twin at t = %1: %2, quantized: %3")
+                .arg(r.steps)
+                .arg(formatNumber(res.series.maxTwinFormationError.back()), formatNumber(r.run.finalFormationError));
     it.text = text;
     return it;
 }
@@ -179,7 +184,8 @@ CheckItem theorem1Item(const SimResult& res) {
                        .arg(r.theorem1.terms);
     if (r.simulated)
         text += QStringLiteral("; measured sup ‖x − x*‖ = %1 at t = %2")
-                    .arg(formatNumber(r.run.performanceIndex)).arg(r.run.performanceIndexTime);
+                    .arg(formatNumber(r.run.performanceIndex))
+                    .arg(r.run.performanceIndexTime);
     if (!r.theorem1Guaranteed) {  // never green without its premises
         it.state = State::NotApplicable;
         it.text = note + QStringLiteral("; ") + text;
@@ -202,9 +208,11 @@ CheckItem saturationItem(const SimResult& res) {
     it.state = r.run.saturated ? State::Fail : State::Pass;
     it.text = r.run.saturated
                   ? QStringLiteral("sat_v̄ acted first at t = %1 (v̄ = %2): the bounds assume it does not")
-                        .arg(r.run.firstSaturationTime).arg(formatNumber(res.scenario.controller.vbar))
+                        .arg(r.run.firstSaturationTime)
+                        .arg(formatNumber(res.scenario.controller.vbar))
                   : QStringLiteral("sat_v̄ never acted (v̄ = %1)").arg(formatNumber(res.scenario.controller.vbar));
-    if (res.scenario.avoidance.enabled) it.text += QStringLiteral("; avoidance (11) is on, the analysis assumes it off");
+    if (res.scenario.avoidance.enabled)
+        it.text += QStringLiteral("; avoidance (11) is on, the analysis assumes it off");
     return it;
 }
 
@@ -243,24 +251,32 @@ CheckItem collisionItem(const SimResult& res) {
     return it;
 }
 
-} // namespace
+}  // namespace
 
 QVector<CheckItem> buildChecks(const SimResult& res) {
     QVector<CheckItem> items;
     if (!res.ok() || !res.hasReport) {
-        items.push_back({CheckId::Input, State::Fail, QStringLiteral("Scenario"),
+        items.push_back({CheckId::Input,
+                         State::Fail,
+                         QStringLiteral("Scenario"),
                          res.error.isEmpty() ? QStringLiteral("not analysed") : res.error,
-                         QStringLiteral("The scenario must be valid before it can be analysed."), {}, {}});
+                         QStringLiteral("The scenario must be valid before it can be analysed."),
+                         {},
+                         {}});
         return items;
     }
     const formation::Report& r = res.report;
     items << c1Item(r) << c2Item(res.scenario, r) << lemma1Item(res) << lemma2Item(res) << theorem1Item(res)
           << saturationItem(res) << collisionItem(res);
     if (!res.simError.isEmpty())
-        items.push_front({CheckId::Input, State::Fail, QStringLiteral("Simulation"), res.simError,
+        items.push_front({CheckId::Input,
+                          State::Fail,
+                          QStringLiteral("Simulation"),
+                          res.simError,
                           QStringLiteral("The simulation stopped: a state became non-finite or the input is bad."),
-                          {}, {}});
+                          {},
+                          {}});
     return items;
 }
 
-} // namespace fd
+}  // namespace fd

@@ -19,8 +19,8 @@ struct CheckItem {
     enum class State { Pass, Fail, NotApplicable, Unknown };
     CheckId id = CheckId::Input;
     State state = State::Unknown;
-    QString title;    ///< e.g. "(C2) gain"
-    QString text;     ///< one-line explanation with the numbers
+    QString title;  ///< e.g. "(C2) gain"
+    QString text;  ///< one-line explanation with the numbers
     QString tooltip;  ///< the formula with its equation number
     QString details;  ///< optional multi-line details (eigenvalues, eps_i)
     QVector<int> robots;  ///< 0-based robots the item is about (e.g. unreachable followers)
@@ -38,4 +38,4 @@ QString checkMarkHtml(CheckItem::State state);
 /// Number formatting the checks and plots share (finite numbers only; "—" otherwise).
 QString formatNumber(double v, int precision = 4);
 
-} // namespace fd
+}  // namespace fd

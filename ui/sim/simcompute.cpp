@@ -89,7 +89,7 @@ QString oneLine(const char* what) {
     return s.isEmpty() ? QStringLiteral("unknown error") : s;
 }
 
-} // namespace
+}  // namespace
 
 SimResultPtr computeSimulation(const Scenario& sc, std::uint64_t generation, const std::atomic<bool>* cancel,
                                const SimProgress& progress, const std::function<void(SimResultPtr)>& early) {
@@ -157,4 +157,4 @@ SimResultPtr computeSimulation(const Scenario& sc, std::uint64_t generation, con
     return r;
 }
 
-} // namespace fd
+}  // namespace fd

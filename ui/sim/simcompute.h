@@ -20,8 +20,7 @@ using SimProgress = std::function<void(int, const QString&)>;
 /// as the simulation, (C1) and (C2) are done, before the bounds of Lemma 1 and
 /// Theorem 1 are computed.
 SimResultPtr computeSimulation(const formation::Scenario& scenario, std::uint64_t generation,
-                               const std::atomic<bool>* cancel = nullptr,
-                               const SimProgress& progress = {},
+                               const std::atomic<bool>* cancel = nullptr, const SimProgress& progress = {},
                                const std::function<void(SimResultPtr)>& early = {});
 
-} // namespace fd
+}  // namespace fd

@@ -9,8 +9,10 @@ SimModel::SimModel(QObject* parent) : QObject(parent) {
     timer_.setTimerType(Qt::PreciseTimer);
     timer_.setInterval(static_cast<int>(std::lround(1000.0 / speed_)));
     connect(&timer_, &QTimer::timeout, this, [this] {
-        if (t_ >= steps()) pause();
-        else setTime(t_ + 1);
+        if (t_ >= steps())
+            pause();
+        else
+            setTime(t_ + 1);
         if (t_ >= steps()) pause();
     });
     connect(&worker_, &SimWorker::resultReady, this, &SimModel::onFinished);
@@ -81,4 +83,4 @@ void SimModel::setSpeed(double sps) {
     emit speedChanged(speed_);
 }
 
-} // namespace fd
+}  // namespace fd

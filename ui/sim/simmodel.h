@@ -60,4 +60,4 @@ private:
     bool stale_ = false;
 };
 
-} // namespace fd
+}  // namespace fd

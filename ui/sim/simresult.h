@@ -22,7 +22,7 @@ inline constexpr double kRobotBodyWidth = formation::kRobotWidth;
 /// Per-t series derived from the history once, in the worker.
 struct SimSeries {
     std::vector<double> twinDeviation;  ///< ||x(t) - x*(t)||_inf, t = 0..N (empty without twin)
-    std::vector<double> minDistance;    ///< min_{i != j} ||x_i(t) - x_j(t)||_2, t = 0..N
+    std::vector<double> minDistance;  ///< min_{i != j} ||x_i(t) - x_j(t)||_2, t = 0..N
     /// ||x_i(t) - x_1(t) - (p_i - p_1)||_inf for the first kMaxFormationSeries
     /// followers: formationError[k] is robot k + 2 (1-based), t = 0..N.
     std::vector<std::vector<double>> formationError;
@@ -66,4 +66,4 @@ struct SimResult {
 
 using SimResultPtr = std::shared_ptr<const SimResult>;
 
-} // namespace fd
+}  // namespace fd

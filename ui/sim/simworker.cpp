@@ -47,14 +47,20 @@ std::uint64_t SimWorker::request(const formation::Scenario& scenario) {
             if (pct < 100 && now - last < std::chrono::milliseconds(50)) return;
             last = now;
             // Queued to the worker's thread; the destructor waits for the pool, so self stays valid.
-            QMetaObject::invokeMethod(self.data(), [self, gen, pct, what] {
-                if (self && self->generation_ == gen) emit self->progress(gen, pct, what);
-            }, Qt::QueuedConnection);
+            QMetaObject::invokeMethod(
+                self.data(),
+                [self, gen, pct, what] {
+                    if (self && self->generation_ == gen) emit self->progress(gen, pct, what);
+                },
+                Qt::QueuedConnection);
         };
         auto early = [&](SimResultPtr first) {
-            QMetaObject::invokeMethod(self.data(), [self, first] {
-                if (self && self->current_ && self->generation_ == first->generation) emit self->resultReady(first);
-            }, Qt::QueuedConnection);
+            QMetaObject::invokeMethod(
+                self.data(),
+                [self, first] {
+                    if (self && self->current_ && self->generation_ == first->generation) emit self->resultReady(first);
+                },
+                Qt::QueuedConnection);
         };
         try {
             return computeSimulation(scenario, gen, cancelFlag.get(), progress, early);
@@ -97,4 +103,4 @@ void SimWorker::onJobDone(Job* job) {
     emit finished(result);
 }
 
-} // namespace fd
+}  // namespace fd

@@ -12,7 +12,8 @@
 #include <atomic>
 #include <memory>
 
-template <typename T> class QFutureWatcher;
+template <typename T>
+class QFutureWatcher;
 
 namespace fd {
 
@@ -53,6 +54,6 @@ private:
     int running_ = 0;
 };
 
-} // namespace fd
+}  // namespace fd
 
 Q_DECLARE_METATYPE(fd::SimResultPtr)

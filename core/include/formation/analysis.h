@@ -35,11 +35,11 @@ inline constexpr int kMaxEigenBlockSize = 2000;
 /// Existing law (5) (not in the paper's Sect. 4): the fixed-formation
 /// analogue, eigenvalues of I - k L_ff with (C2) when all |lambda| < 1.
 struct C2Result {
-    bool computed = true;          ///< false when a block is too large (see note)
+    bool computed = true;  ///< false when a block is too large (see note)
     bool holds = false;
     std::optional<double> kappaMax;  ///< proposed law only
     std::vector<std::complex<double>> eigenvalues;  ///< sorted by real, then imaginary part, descending
-    std::vector<double> epsilon;   ///< eps_i in the order of eigenvalues (proposed law)
+    std::vector<double> epsilon;  ///< eps_i in the order of eigenvalues (proposed law)
     /// Closed groups: strongly connected groups of >= 2 followers with no edge
     /// into them from outside (nor from the leader), 0-based. Each gives D_f A_f
     /// (and I - k L_ff) the eigenvalue 1 exactly: eps = 0, kappa_max = 0, (C2) fails.
@@ -57,10 +57,10 @@ double leaderVelocityBound(const std::vector<Vec2>& d1);
 /// d-bar_1 over the longer horizon Lemma 1 needs (it assumes ||d_1(t)|| <= d-bar_1
 /// for every t >= 0): t = 0..horizon-1 with horizon = leaderVelocityHorizon().
 struct LeaderVelocityBound {
-    double bar = 0.0;     ///< max ||d_1(t)||_inf over the finite samples
-    int horizon = 0;      ///< samples t = 0..horizon-1
+    double bar = 0.0;  ///< max ||d_1(t)||_inf over the finite samples
+    int horizon = 0;  ///< samples t = 0..horizon-1
     bool bounded = true;  ///< false: d_1 is not finite somewhere, or still grows at the end
-    std::string note;     ///< why not bounded
+    std::string note;  ///< why not bounded
 };
 /// 10 N samples, capped at kMaxLeaderVelocityHorizon and by the expression work
 /// limit, never fewer than N (docs/analysis.md).
@@ -95,11 +95,11 @@ struct Theorem1Options {
 
 struct Theorem1Result {
     bool finite = false;
-    double sum = 0.0;        ///< partial sum + certified tail bound of sum_l ||F*^{l+1} - F*^l||_inf
+    double sum = 0.0;  ///< partial sum + certified tail bound of sum_l ||F*^{l+1} - F*^l||_inf
     double partialSum = 0.0;
     double tailBound = 0.0;
     int terms = 0;
-    std::string reason;      ///< why not finite
+    std::string reason;  ///< why not finite
 };
 
 /// The automatic term limit: a budget of kTheorem1Work multiply-adds of the
@@ -120,8 +120,8 @@ inline constexpr double kTheorem1MaxStateBytes = 2e9;
 Theorem1Result theorem1Sum(const Scenario& scenario, const Theorem1Options& options = {});
 
 struct AnalysisOptions {
-    int steps = -1;                  ///< horizon override (-1: scenario.steps)
-    bool simulate = true;            ///< run the simulation for the measured figures
+    int steps = -1;  ///< horizon override (-1: scenario.steps)
+    bool simulate = true;  ///< run the simulation for the measured figures
     Theorem1Options theorem1;
     const std::atomic<bool>* cancel = nullptr;
 };
@@ -131,8 +131,8 @@ struct Report {
     C1Result c1;
     C2Result c2;
     double d1Bar = 0.0;
-    int d1Horizon = 0;        ///< d1Bar is the max over t = 0..d1Horizon-1
-    std::string d1Note;       ///< non-empty when d_1 is not bounded over that horizon
+    int d1Horizon = 0;  ///< d1Bar is the max over t = 0..d1Horizon-1
+    std::string d1Note;  ///< non-empty when d_1 is not bounded over that horizon
     std::optional<double> lemma1Bound;  ///< null when a premise of Lemma 1 fails (lemma1Note says which)
     std::string lemma1Note;
     double quantizationErrorBound = 0.0;
@@ -165,4 +165,4 @@ std::string reportToJson(const Report& report);
 /// attribute of `formation-cli simulate --h5`, keys in docs/cli.md).
 std::string runFiguresToJson(const RunFigures& figures);
 
-} // namespace formation
+}  // namespace formation

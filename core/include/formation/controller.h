@@ -16,21 +16,19 @@ namespace formation {
 /// In-neighbour sets N_i (deduplicated, sorted) in compressed rows.
 struct Topology {
     int n = 0;
-    std::vector<int> offset;      ///< size n + 1
+    std::vector<int> offset;  ///< size n + 1
     std::vector<int> neighbours;  ///< N_i = neighbours[offset[i] .. offset[i+1])
 
     static Topology fromEdges(int n, const std::vector<Edge>& edges);
-    std::span<const int> in(int i) const {
-        return {neighbours.data() + offset[i], neighbours.data() + offset[i + 1]};
-    }
+    std::span<const int> in(int i) const { return {neighbours.data() + offset[i], neighbours.data() + offset[i + 1]}; }
     int degree(int i) const { return offset[i + 1] - offset[i]; }
 };
 
 /// State of the closed loop at time t. Controller states start at zero.
 struct LoopState {
     std::vector<double> x, y, theta;  ///< robot (1): x_i(t), theta_i(t)
-    std::vector<double> yx, yy;       ///< xi_i0(t) = y_i(t) of (9)
-    std::vector<double> ex, ey;       ///< xi_i1(t) of (6)
+    std::vector<double> yx, yy;  ///< xi_i0(t) = y_i(t) of (9)
+    std::vector<double> ex, ey;  ///< xi_i1(t) of (6)
 
     explicit LoopState(const std::vector<RobotPose>& start = {});
     int size() const { return static_cast<int>(x.size()); }
@@ -41,7 +39,7 @@ struct StepInputs {
     std::vector<double> ux, uy;  ///< u-tilde_i(t): output of K_i0 / K'_i0 (+ (11))
     std::vector<double> vx, vy;  ///< v_i(t) of (6)
     std::vector<double> u1, u2;  ///< u_i1(t), u_i2(t) of (8)
-    std::vector<std::int8_t> u3; ///< u_i3(t) of (8)
+    std::vector<std::int8_t> u3;  ///< u_i3(t) of (8)
     std::vector<std::uint8_t> sat;  ///< 1 when sat_vbar clipped v_i(t)
     std::vector<double> gx, gy;  ///< g(theta_i(t), u_i(t)): the displacement applied
 
@@ -82,4 +80,4 @@ private:
     const ControlLaw* law_;
 };
 
-} // namespace formation
+}  // namespace formation

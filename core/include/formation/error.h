@@ -30,8 +30,8 @@ inline std::string escapeControlCharacters(const std::string& text, const char* 
 class InputError : public std::runtime_error {
 public:
     InputError(std::string path, std::string message)
-        : std::runtime_error(path.empty() ? message : path + ": " + message),
-          path_(std::move(path)), message_(std::move(message)) {}
+        : std::runtime_error(path.empty() ? message : path + ": " + message), path_(std::move(path)),
+          message_(std::move(message)) {}
 
     const std::string& path() const { return path_; }
     const std::string& message() const { return message_; }
@@ -44,8 +44,7 @@ private:
 /// A numerical fault found while running (a state that became non-finite).
 class NumericalError : public std::runtime_error {
 public:
-    NumericalError(int t, std::string message)
-        : std::runtime_error(message), t_(t) {}
+    NumericalError(int t, std::string message) : std::runtime_error(message), t_(t) {}
     int time() const { return t_; }
 
 private:
@@ -58,4 +57,4 @@ public:
     Cancelled() : std::runtime_error("cancelled") {}
 };
 
-} // namespace formation
+}  // namespace formation

@@ -37,4 +37,4 @@ std::string checkExpression(const std::string& name, const std::string& text, in
 /// ("leader_velocity.x") and the first t where it is not finite.
 std::vector<Vec2> sampleLeaderVelocity(const LeaderVelocity& velocity, int count);
 
-} // namespace formation
+}  // namespace formation

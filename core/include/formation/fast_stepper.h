@@ -53,28 +53,28 @@ private:
     void loadTrig(int i, double theta);
 
     int n_ = 0;
-    FastKernel kernel_;                ///< the law's u-tilde_i: (9) or (5)
+    FastKernel kernel_;  ///< the law's u-tilde_i: (9) or (5)
     double vbar_ = 0.0, step_ = 0.0, invStep_ = 0.0;
     bool avoid_ = false;
     double kappaPhi_ = 0.0, radius_ = 0.0;
-    std::vector<int> offset_, nbr_;    ///< CSR of N_i (nbr_ padded by two zeros)
-    std::vector<double> rx_, ry_;      ///< r_ij = p_i - p_j per CSR entry (padded)
-    std::vector<int> heavy_;           ///< followers with more than two in-neighbours
-    std::vector<double> degree_;       ///< max(1, |N_i|) as double
+    std::vector<int> offset_, nbr_;  ///< CSR of N_i (nbr_ padded by two zeros)
+    std::vector<double> rx_, ry_;  ///< r_ij = p_i - p_j per CSR entry (padded)
+    std::vector<int> heavy_;  ///< followers with more than two in-neighbours
+    std::vector<double> degree_;  ///< max(1, |N_i|) as double
     /// 8 slots per robot for the values theta_i takes, 8 doubles each: theta
     /// (NaN: empty), cos, sin of theta + 0 and of theta + pi/4 (the u2 of (8));
     /// robot i's block starts at trigStart_ + 64 i (64-byte aligned).
     std::vector<double> trig_;
     std::size_t trigStart_ = 0;
-    std::vector<std::int64_t> slot_;   ///< the slot where theta_i is expected at the next step
-    std::vector<std::int64_t> code_;   ///< scratch: sat, u_i3 and "slow" bits per robot
-    std::vector<double> cur_;          ///< scratch: the trig values of theta_i, 4 per robot
+    std::vector<std::int64_t> slot_;  ///< the slot where theta_i is expected at the next step
+    std::vector<std::int64_t> code_;  ///< scratch: sat, u_i3 and "slow" bits per robot
+    std::vector<double> cur_;  ///< scratch: the trig values of theta_i, 4 per robot
     NeighbourGrid grid_;
-    std::vector<int> close_;           ///< scratch: N'_i(x) of one robot
+    std::vector<int> close_;  ///< scratch: N'_i(x) of one robot
 };
 
 /// Row of eq. (8) for v and heading theta, given cos/sin of theta: equal to
 /// sectorOfK3(wrapAngle(atan2(v.y, v.x) - theta)) for every input (exposed for tests).
 int sectorFast(double vx, double vy, double theta, double cosTheta, double sinTheta);
 
-} // namespace formation
+}  // namespace formation

@@ -10,7 +10,7 @@ namespace formation {
 struct GenerateOptions {
     int robots = 10;
     std::uint64_t seed = 1;
-    int degree = 2;    ///< each follower observes up to this many earlier robots
+    int degree = 2;  ///< each follower observes up to this many earlier robots
     int steps = 1000;
     double spacing = 0.5;  ///< grid spacing of the desired formation
 };
@@ -23,4 +23,4 @@ struct GenerateOptions {
 /// options give the same scenario on every platform (own RNG arithmetic).
 Scenario generateScenario(const GenerateOptions& options);
 
-} // namespace formation
+}  // namespace formation

@@ -18,7 +18,7 @@ public:
     bool needsTwinNorms() const override { return false; }  ///< keeps the twin's positions and v only
 
     int robotCount() const { return n_; }
-    int steps() const { return steps_; }   ///< N: states exist for t = 0..N
+    int steps() const { return steps_; }  ///< N: states exist for t = 0..N
     bool hasTwin() const { return !tx_.empty(); }
 
     double x(int t, int i) const { return x_[idx(t, i)]; }
@@ -49,11 +49,11 @@ private:
 
 /// The figures of a run the analysis reports, computed while it streams.
 struct RunFigures {
-    double performanceIndex = 0.0;   ///< max_tau ||x(tau) - x*(tau)||_inf (19)
+    double performanceIndex = 0.0;  ///< max_tau ||x(tau) - x*(tau)||_inf (19)
     int performanceIndexTime = 0;
-    bool saturated = false;          ///< sat_vbar acted at some t (Sect. 4 assumption)
+    bool saturated = false;  ///< sat_vbar acted at some t (Sect. 4 assumption)
     int firstSaturationTime = -1;
-    double minDistance = 0.0;        ///< min over t, i != j of ||x_i - x_j||_2
+    double minDistance = 0.0;  ///< min over t, i != j of ||x_i - x_j||_2
     int minDistanceTime = 0;
     int minDistancePair[2] = {0, 0};
     double finalFormationError = 0.0;  ///< max_i ||x_i(N) - x_1(N) - (p_i - p_1)||_inf
@@ -74,7 +74,6 @@ private:
 
 /// Smallest pairwise distance among the points, with the pair (i < j; ties to
 /// the lexicographically smallest). Uniform grid, O(n) expected. +inf for n < 2.
-double closestPair(const double* x, const double* y, int n, int* first = nullptr,
-                   int* second = nullptr);
+double closestPair(const double* x, const double* y, int n, int* first = nullptr, int* second = nullptr);
 
-} // namespace formation
+}  // namespace formation

@@ -30,17 +30,17 @@ struct Diagnostic;
 /// The law in force for the followers (the leader always follows d_1(t)).
 enum class Law {
     Proposed,  ///< K'_i0, eq. (9)
-    Existing   ///< K_i0, eq. (5)
+    Existing  ///< K_i0, eq. (5)
 };
 
 /// A numeric scenario parameter edited by name. Valid values are finite,
 /// > 0 and at most Limits::kMaxMagnitude (validate() checks them).
 struct ParameterSpec {
-    const char* key;       ///< name inside its file object and for the CLI / sweeps: "kappa"
-    const char* path;      ///< JSON path in the file and in errors: "controller.kappa"
-    const char* symbol;    ///< label (UTF-8): "κ"
-    const char* unit;      ///< spin-box suffix: " m" or ""
-    const char* tooltip;   ///< with the equation it appears in
+    const char* key;  ///< name inside its file object and for the CLI / sweeps: "kappa"
+    const char* path;  ///< JSON path in the file and in errors: "controller.kappa"
+    const char* symbol;  ///< label (UTF-8): "κ"
+    const char* unit;  ///< spin-box suffix: " m" or ""
+    const char* tooltip;  ///< with the equation it appears in
     double uiMin, uiMax, uiStep;  ///< the spin box's range and step
     int decimals;
     double (*get)(const Scenario&);
@@ -72,7 +72,7 @@ struct SeriesRow {
 struct FastKernel {
     enum class Form {
         NeighbourMean,  ///< (1/|N_i|) sum_j (xi_j0 - gain (x_i - x_j - r_ij)), as (9)
-        NeighbourSum    ///< -gain sum_j (x_i - x_j - r_ij), as (5)
+        NeighbourSum  ///< -gain sum_j (x_i - x_j - r_ij), as (5)
     };
     Form form = Form::NeighbourMean;
     double gain = 0.0;
@@ -135,6 +135,6 @@ const ParameterSpec* findParameter(std::string_view key);
 namespace laws {
 const ControlLaw& proposed();  ///< law (9), core/src/law_proposed.cpp
 const ControlLaw& existing();  ///< law (5), core/src/law_existing.cpp
-} // namespace laws
+}  // namespace laws
 
-} // namespace formation
+}  // namespace formation

@@ -35,7 +35,7 @@ public:
         const int y0 = clampY(cellY(py - radius)), y1 = clampY(cellY(py + radius));
         for (int cy = y0; cy <= y1; ++cy)
             for (int cx = x0; cx <= x1; ++cx)
-                for (const int* p = cellBegin(cx, cy), *e = cellEnd(cx, cy); p != e; ++p) f(*p);
+                for (const int *p = cellBegin(cx, cy), *e = cellEnd(cx, cy); p != e; ++p) f(*p);
     }
 
 private:
@@ -47,8 +47,8 @@ private:
 
     double minX_ = 0.0, minY_ = 0.0, side_ = 1.0, inv_ = 1.0;
     int cols_ = 0, rows_ = 0;
-    std::vector<int> start_;   ///< size cells + 1
-    std::vector<int> items_;   ///< point indices grouped by cell
+    std::vector<int> start_;  ///< size cells + 1
+    std::vector<int> items_;  ///< point indices grouped by cell
     std::vector<int> cellOf_;  ///< cell of each point, -1 for outliers
     std::vector<int> outliers_;
 };
@@ -59,4 +59,4 @@ private:
 double closestPair(const double* x, const double* y, int n, NeighbourGrid& grid, int* first = nullptr,
                    int* second = nullptr);
 
-} // namespace formation
+}  // namespace formation

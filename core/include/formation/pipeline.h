@@ -23,8 +23,8 @@ enum class Stage { Quick, Run, Dense };
 /// What a stage has done so far.
 struct StageProgress {
     Stage stage = Stage::Quick;
-    int done = 0;       ///< run: the frame t; dense: Theorem 1 terms summed
-    int total = 0;      ///< run: N; dense: Theorem1Options::maxTerms
+    int done = 0;  ///< run: the frame t; dense: Theorem 1 terms summed
+    int total = 0;  ///< run: N; dense: Theorem1Options::maxTerms
     double tail = 0.0;  ///< dense: the current tail estimate of the series
 };
 
@@ -55,4 +55,4 @@ void runStage(const Scenario& scenario, Report& report, const PipelineHooks& hoo
 void denseStage(const Scenario& scenario, Report& report, const PipelineHooks& hooks = {},
                 const Theorem1Options& theorem1 = {});
 
-} // namespace formation
+}  // namespace formation

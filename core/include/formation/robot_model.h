@@ -21,15 +21,13 @@ double wrapAngle(double a);
 inline double quantize(double a, double s) { return s * std::floor(a / s + 0.5); }
 
 /// sat_c(v): each element of v clamped to [-c, c] (K_i1, eq. (6)).
-inline Vec2 saturate(Vec2 v, double c) {
-    return {std::fmin(std::fmax(v.x, -c), c), std::fmin(std::fmax(v.y, -c), c)};
-}
+inline Vec2 saturate(Vec2 v, double c) { return {std::fmin(std::fmax(v.x, -c), c), std::fmin(std::fmax(v.y, -c), c)}; }
 
 /// The discrete-valued input u_i = (u_i1, u_i2, u_i3) of robot i.
 struct Input {
-    double u1 = 0.0;   ///< translational step, a multiple of s
-    double u2 = 0.0;   ///< rotation, 0 or pi/4 (the values (8) produces)
-    int u3 = 0;        ///< movement type: 0 straight, 1 lateral
+    double u1 = 0.0;  ///< translational step, a multiple of s
+    double u2 = 0.0;  ///< rotation, 0 or pi/4 (the values (8) produces)
+    int u3 = 0;  ///< movement type: 0 straight, 1 lateral
 };
 
 /// g(theta, u) of eq. (1): the displacement x_i(t+1) - x_i(t) =
@@ -46,9 +44,7 @@ struct Polar {
     double w1 = 0.0;
     double w2 = 0.0;
 };
-inline Polar subcontrollerK2(Vec2 v, double theta) {
-    return {norm2(v), wrapAngle(std::atan2(v.y, v.x) - theta)};
-}
+inline Polar subcontrollerK2(Vec2 v, double theta) { return {norm2(v), wrapAngle(std::atan2(v.y, v.x) - theta)}; }
 
 /// Row (0..7) of eq. (8) that applies to w2 in (-pi, pi], in the order the
 /// paper lists the rows (row 7 is "otherwise").
@@ -81,4 +77,4 @@ inline Input subcontrollerK3(Polar w, double s, int m) {
     return m == kPaperRotationDivisions ? subcontrollerK3(w, s) : subcontrollerK3General(w, s, m);
 }
 
-} // namespace formation
+}  // namespace formation

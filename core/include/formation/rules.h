@@ -28,4 +28,4 @@ std::string coordinate(double v);
 /// A gain or length: finite, > 0, <= Limits::kMaxMagnitude.
 std::string positive(double v);
 
-} // namespace formation::rules
+}  // namespace formation::rules

@@ -20,11 +20,11 @@ struct Limits {
     static constexpr long long kMaxRobotSteps = 200000000LL;  ///< n * steps
     /// n^2 * steps when collision avoidance (11) is on (it looks at all pairs).
     static constexpr long long kMaxAvoidancePairSteps = 100000000000LL;
-    static constexpr double kMaxMagnitude = 1e9;              ///< |coordinates|, gains
-    static constexpr long long kMaxFileBytes = 64LL << 20;   ///< scenario file size
-    static constexpr int kMaxJsonDepth = 64;                  ///< nesting of arrays/objects
-    static constexpr long long kMaxJsonValues = 10000000;     ///< values in one file
-    static constexpr int kMaxExpressionLength = 1000;         ///< characters
+    static constexpr double kMaxMagnitude = 1e9;  ///< |coordinates|, gains
+    static constexpr long long kMaxFileBytes = 64LL << 20;  ///< scenario file size
+    static constexpr int kMaxJsonDepth = 64;  ///< nesting of arrays/objects
+    static constexpr long long kMaxJsonValues = 10000000;  ///< values in one file
+    static constexpr int kMaxExpressionLength = 1000;  ///< characters
     /// characters * evaluations of one leader-velocity expression over the horizon
     static constexpr long long kMaxExpressionWork = 100000000LL;
 };
@@ -46,9 +46,9 @@ struct Edge {
 struct ControllerParams {
     Law law = Law::Proposed;  ///< the followers' law (formation/laws.h)
     double kappa = 0.05;  ///< kappa of (9)
-    double k = 0.05;      ///< k of (5)
-    double vbar = 0.15;   ///< v-bar of sat in (6)
-    double step = 0.05;   ///< s, the step of q in (8)
+    double k = 0.05;  ///< k of (5)
+    double vbar = 0.15;  ///< v-bar of sat in (6)
+    double step = 0.05;  ///< s, the step of q in (8)
     /// m: the rotation step is pi/m (u_i2 in {j pi/m}); 4 is the paper's (8).
     int rotationDivisions = 4;
     friend bool operator==(const ControllerParams&, const ControllerParams&) = default;
@@ -57,7 +57,7 @@ struct ControllerParams {
 struct AvoidanceParams {
     bool enabled = false;
     double kappaPhi = 0.01;  ///< kappa_phi of (10)
-    double radius = 0.3;     ///< r of N'_i(x) in (10)
+    double radius = 0.3;  ///< r of N'_i(x) in (10)
     friend bool operator==(const AvoidanceParams&, const AvoidanceParams&) = default;
 };
 
@@ -70,8 +70,8 @@ struct LeaderVelocity {
 struct Scenario {
     std::string name;
     std::vector<RobotPose> robots;  ///< robots[0] is robot 1, the leader
-    std::vector<Vec2> formation;    ///< desired positions p_i; r_ij = p_i - p_j
-    std::vector<Edge> edges;        ///< 0-based (from = j, to = i)
+    std::vector<Vec2> formation;  ///< desired positions p_i; r_ij = p_i - p_j
+    std::vector<Edge> edges;  ///< 0-based (from = j, to = i)
     LeaderVelocity leaderVelocity;
     ControllerParams controller;
     AvoidanceParams avoidance;
@@ -121,4 +121,4 @@ void requireHorizonWithinLimits(const Scenario& scenario, int steps);
 /// 3->5, 5->4, kappa = 0.05, s = 0.05, v-bar = 0.15, 120 steps).
 Scenario paperExample();
 
-} // namespace formation
+}  // namespace formation

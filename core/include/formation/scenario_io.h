@@ -30,4 +30,4 @@ LoadedScenario loadScenarioFile(const std::string& fileName);
 /// Serialises to scenario format v1 (pretty-printed, exactly the v1 keys).
 std::string toJson(const Scenario& scenario);
 
-} // namespace formation
+}  // namespace formation

@@ -18,7 +18,7 @@ struct Frame {
     int steps = 0;
     const LoopState* state = nullptr;
     const StepInputs* inputs = nullptr;
-    const LoopState* twin = nullptr;         ///< null when the twin is off
+    const LoopState* twin = nullptr;  ///< null when the twin is off
     const StepInputs* twinInputs = nullptr;
 };
 
@@ -34,8 +34,8 @@ public:
 };
 
 struct SimulationOptions {
-    int steps = -1;            ///< N; -1 means scenario.steps
-    bool twin = true;          ///< also run the unquantized twin
+    int steps = -1;  ///< N; -1 means scenario.steps
+    bool twin = true;  ///< also run the unquantized twin
     const std::atomic<bool>* cancel = nullptr;  ///< raise to stop (throws Cancelled)
     /// Use the straightforward FormationController instead of FastStepper
     /// (same results; for tests and benchmarks). simulate() also uses it for
@@ -51,7 +51,6 @@ struct SimulationOptions {
 /// Runs the scenario for t = 0..N. Throws InputError for an invalid scenario
 /// or expression (before any frame), NumericalError at the first t whose
 /// state is not finite, Cancelled when cancelled.
-void simulate(const Scenario& scenario, const SimulationOptions& options,
-              std::vector<SimulationObserver*> observers);
+void simulate(const Scenario& scenario, const SimulationOptions& options, std::vector<SimulationObserver*> observers);
 
-} // namespace formation
+}  // namespace formation

@@ -12,4 +12,4 @@ Theorem1Result theorem1SumReference(const Scenario& scenario, const Theorem1Opti
 /// before it worked on rows: the baseline of the scale benchmarks.
 Theorem1Result theorem1SumColumns(const Scenario& scenario, const Theorem1Options& options = {});
 
-} // namespace formation
+}  // namespace formation

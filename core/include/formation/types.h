@@ -13,8 +13,16 @@ struct Vec2 {
     friend Vec2 operator+(Vec2 a, Vec2 b) { return {a.x + b.x, a.y + b.y}; }
     friend Vec2 operator-(Vec2 a, Vec2 b) { return {a.x - b.x, a.y - b.y}; }
     friend Vec2 operator*(double c, Vec2 a) { return {c * a.x, c * a.y}; }
-    Vec2& operator+=(Vec2 b) { x += b.x; y += b.y; return *this; }
-    Vec2& operator-=(Vec2 b) { x -= b.x; y -= b.y; return *this; }
+    Vec2& operator+=(Vec2 b) {
+        x += b.x;
+        y += b.y;
+        return *this;
+    }
+    Vec2& operator-=(Vec2 b) {
+        x -= b.x;
+        y -= b.y;
+        return *this;
+    }
     friend bool operator==(Vec2 a, Vec2 b) { return a.x == b.x && a.y == b.y; }
 };
 
@@ -23,4 +31,4 @@ inline double norm2(Vec2 v) { return std::hypot(v.x, v.y); }
 /// Infinity norm ||v|| = max(|v_1|, |v_2|) (the paper's ||.||).
 inline double normInf(Vec2 v) { return std::fmax(std::fabs(v.x), std::fabs(v.y)); }
 
-} // namespace formation
+}  // namespace formation
