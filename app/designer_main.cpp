@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
     parser.addOption(shot);
     QCommandLineOption timeOpt("time", "With --screenshot: show the simulation at step T.", "T");
     parser.addOption(timeOpt);
-    parser.addPositionalArgument("FILE", "Scenario file to open (format v1).", "[FILE]");
+    parser.addPositionalArgument("FILE", "Scenario file to open (format v1 or v2).", "[FILE]");
     parser.process(app);
     const QStringList args = parser.positionalArguments();
     if (args.size() > 1) {

@@ -170,8 +170,11 @@ void Document::setParameter(Param p, double value) {
     if (parameter(scenario_, p) == value) return;
     // The scenario's rules (formation/rules.h): an edit never makes the document invalid.
     const formation::ParameterSpec* sp = spec(p);
-    if (!(sp ? formation::rules::positive(value) : formation::rules::steps(static_cast<long long>(value))).empty())
-        return;
+    const auto whole = static_cast<long long>(value);
+    const std::string refused = sp                              ? formation::rules::positive(value)
+                                : p == Param::RotationDivisions ? formation::rules::rotationDivisions(whole)
+                                                                : formation::rules::steps(whole);
+    if (!refused.empty() || (!sp && static_cast<double>(whole) != value)) return;
     undoStack_->push(new ChangeParameter(this, p, value));
 }
 
@@ -219,12 +222,15 @@ std::optional<Param> Document::param(const formation::ParameterSpec& spec) {
 
 double Document::parameter(const Scenario& s, Param p) {
     if (p == Param::Steps) return s.steps;
+    if (p == Param::RotationDivisions) return s.controller.rotationDivisions;
     return spec(p)->get(s);
 }
 
 void Document::setParameter(Scenario& s, Param p, double value) {
     if (p == Param::Steps)
         s.steps = static_cast<int>(value);
+    else if (p == Param::RotationDivisions)
+        s.controller.rotationDivisions = static_cast<int>(value);
     else
         spec(p)->set(s, value);
 }

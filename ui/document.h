@@ -20,7 +20,7 @@ namespace fd {
 /// Controller/avoidance/horizon parameters editable from the parameter panel.
 /// Each but Steps is a formation::ParameterSpec (Document::spec): its range,
 /// symbol and tooltip come from the law unit (formation/laws.h).
-enum class Param { Kappa, K, VBar, Step, KappaPhi, Radius, Steps };
+enum class Param { Kappa, K, VBar, Step, KappaPhi, Radius, Steps, RotationDivisions };
 
 class Document : public QObject {
     Q_OBJECT

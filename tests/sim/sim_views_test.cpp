@@ -8,6 +8,7 @@
 #include "canvas/canvas.h"
 #include "formation/generate.h"
 #include "formation/history.h"
+#include "formation/robot_model.h"
 #include "formation/scenario_io.h"
 
 #include <QAction>
@@ -67,7 +68,22 @@ private slots:
             QCOMPARE(v.size(), sc.steps + 1);
             for (int t = 0; t < sc.steps; ++t) {
                 const formation::Input u = ref.input(t, 1);
-                QCOMPARE(v[t], c == 1 ? u.u1 : c == 2 ? u.u2 : double(u.u3));
+                // u_i2 is shown in multiples of the rotation step pi/m (here pi/4).
+                QCOMPARE(v[t], c == 1 ? u.u1 : c == 2 ? u.u2 / (formation::kPi / 4) : double(u.u3));
+                if (c == 2) QVERIFY(v[t] == 0.0 || v[t] == 1.0);
+            }
+        }
+        {  // m = 8: u_i2 in multiples of pi/8, whole numbers 0..3
+            SimModel m8;
+            PlotPanel panel8(&m8, {SimPlot::Kind::Inputs});
+            formation::Scenario sc8 = sc;
+            sc8.controller.rotationDivisions = 8;
+            QVERIFY(computeAndWait(m8, sc8));
+            const formation::History ref8 = coreHistory(sc8);
+            const QVector<double> v = values(panel8.plot(SimPlot::Kind::Inputs)->graphNamed("u_22"));
+            for (int t = 0; t < sc8.steps; ++t) {
+                QVERIFY(std::abs(v[t] * (formation::kPi / 8) - ref8.input(t, 1).u2) < 1e-12);
+                QVERIFY(std::abs(v[t] - std::round(v[t])) < 1e-12 && v[t] >= 0 && v[t] <= 3);
             }
         }
         panel.setRobot(3);

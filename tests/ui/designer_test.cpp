@@ -33,6 +33,7 @@
 #include <QPainter>
 #include <QScrollArea>
 #include <QSignalSpy>
+#include <QSpinBox>
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QTableWidget>
@@ -209,6 +210,29 @@ private slots:
         QVERIFY(on != off);
     }
 
+    void rotationStepIsOneUndoStepAndRefusesOddValues() {
+        Window t;
+        QSpinBox* m = t.w.parameterPanel()->rotationBox();
+        QCOMPARE(m->value(), 4);
+        QVERIFY(!m->toolTip().isEmpty());
+        const int before = t.doc()->undoStack()->count();
+        m->setFocus();
+        m->selectAll();
+        QTest::keyClicks(m, "8");
+        QTest::keyClick(m, Qt::Key_Return);
+        QCOMPARE(t.doc()->scenario().controller.rotationDivisions, 8);
+        QCOMPARE(t.doc()->undoStack()->count(), before + 1);
+        m->selectAll();
+        QTest::keyClicks(m, "5");  // odd: refused, the box shows what the scenario holds
+        QTest::keyClick(m, Qt::Key_Return);
+        QCOMPARE(t.doc()->scenario().controller.rotationDivisions, 8);
+        QCOMPARE(m->value(), 8);
+        QCOMPARE(t.doc()->undoStack()->count(), before + 1);
+        t.doc()->undoStack()->undo();
+        QCOMPARE(t.doc()->scenario().controller.rotationDivisions, 4);
+        QCOMPARE(m->value(), 4);
+    }
+
     void parametersNeedNoScrollingAt1600x1000() {
         Window t;
         t.w.resize(1600, 1000);
@@ -220,7 +244,7 @@ private slots:
         for (QWidget* field :
              {static_cast<QWidget*>(panel->spinBox(fd::Param::VBar)),
               static_cast<QWidget*>(panel->spinBox(fd::Param::Step)), static_cast<QWidget*>(panel->avoidanceBox()),
-              static_cast<QWidget*>(panel->horizonBox())}) {
+              static_cast<QWidget*>(panel->horizonBox()), static_cast<QWidget*>(panel->rotationBox())}) {
             const QRect r(field->mapTo(scroll->viewport(), QPoint(0, 0)), field->size());
             QVERIFY2(field->isVisible() && scroll->viewport()->rect().contains(r),
                      qPrintable(QString("%1 at y = %2, viewport height %3")

@@ -141,8 +141,8 @@ QRectF FormationScene::designRect() const {
 QRectF FormationScene::contentRect() const {
     QRectF r = designRect();
     for (QGraphicsItem* it : items())
-        if (it->isVisible() && it->topLevelItem()->zValue() < ZToolFeedback && it->type() != RotateHandleType &&
-            !it->boundingRect().isEmpty())
+        if (it->isVisible() && it->topLevelItem()->zValue() < static_cast<qreal>(ZToolFeedback) &&
+            it->type() != RotateHandleType && !it->boundingRect().isEmpty())
             r = r.united(it->sceneBoundingRect());
     return r;
 }

@@ -5,7 +5,8 @@ namespace fd {
 namespace {
 QString paramName(Param p) {
     const formation::ParameterSpec* spec = Document::spec(p);
-    return spec ? QString::fromUtf8(spec->symbol) : QObject::tr("horizon");
+    if (spec) return QString::fromUtf8(spec->symbol);
+    return p == Param::RotationDivisions ? QObject::tr("rotation divisions m") : QObject::tr("horizon");
 }
 }  // namespace
 

@@ -4,6 +4,7 @@
 
 #include "formation/expression.h"
 #include "formation/laws.h"
+#include "formation/robot_model.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -116,6 +117,23 @@ ParameterPanel::ParameterPanel(Document* doc, QWidget* parent) : QWidget(parent)
         (avoidance ? af : cf)->addRow(QString::fromUtf8(spec->symbol), addSpin(*p, *spec));
     }
 
+    rotation_ = new QSpinBox(ctl);
+    rotation_->setRange(2, formation::kMaxRotationDivisions);
+    rotation_->setSingleStep(2);
+    rotation_->setPrefix(tr("\u03c0/"));
+    rotation_->setKeyboardTracking(false);
+    rotation_->setToolTip(tr("Rotation step \u03c0/m of K_i3: u_i2 takes the values j\u03c0/m (j < m/2) and the robot "
+                             "moves along 2m directions. m = 4 is the paper's (8); an even m from 2 to %1. "
+                             "Lemma 2's \u0113 and so the Theorem 1 bound shrink with m.")
+                              .arg(formation::kMaxRotationDivisions));
+    connect(rotation_, &QSpinBox::valueChanged, this, [this](int v) {
+        doc_->setParameter(Param::RotationDivisions, v);
+        // An odd m is refused by the document: show what the scenario holds.
+        const QSignalBlocker block(rotation_);
+        rotation_->setValue(doc_->scenario().controller.rotationDivisions);
+    });
+    cf->addRow(tr("Rotation step"), rotation_);
+
     auto* sim = new QGroupBox(tr("Simulation"), this);
     auto* sf = new QFormLayout(sim);
     steps_ = new QSpinBox(sim);
@@ -159,8 +177,9 @@ void ParameterPanel::syncWithModel(Document::Changes what) {
             const QSignalBlocker block(it.value());
             it.value()->setValue(Document::parameter(s, it.key()));
         }
-        const QSignalBlocker b1(steps_), b2(law_), b3(avoidance_);
+        const QSignalBlocker b1(steps_), b2(law_), b3(avoidance_), b4(rotation_);
         steps_->setValue(s.steps);
+        rotation_->setValue(s.controller.rotationDivisions);
         law_->setCurrentIndex(law_->findData(static_cast<int>(s.controller.law)));
         avoidance_->setChecked(s.avoidance.enabled);
         // A law's own parameters are editable while it is in force; the avoidance ones while (11) is on.

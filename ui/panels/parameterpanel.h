@@ -29,6 +29,7 @@ public:
     ExpressionField* expressionField(int axis) const { return axis == 0 ? exprX_ : exprY_; }
     QDoubleSpinBox* spinBox(Param p) const { return spins_.value(p, nullptr); }
     QSpinBox* horizonBox() const { return steps_; }
+    QSpinBox* rotationBox() const { return rotation_; }
     QComboBox* lawBox() const { return law_; }
     QCheckBox* avoidanceBox() const { return avoidance_; }
     QCustomPlot* previewPlot() const { return plot_; }
@@ -47,6 +48,7 @@ private:
     QComboBox* law_;
     QCheckBox* avoidance_;
     QSpinBox* steps_;
+    QSpinBox* rotation_;  ///< m of the rotation step pi/m (docs/rotation-step.md)
     QMap<Param, QDoubleSpinBox*> spins_;
 };
 

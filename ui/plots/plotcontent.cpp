@@ -2,6 +2,8 @@
 
 #include "sim/checks.h"
 
+#include "formation/robot_model.h"
+
 #include <QCoreApplication>
 #include <algorithm>
 #include <numeric>
@@ -45,11 +47,15 @@ PlotContent inputs(const SimResult& r, const HistorySeries& hs, int robot) {
     const QString u = QStringLiteral("u") + sub(i);  // no placeholder next to a subscript digit (QString::arg)
     c.heading = tr("Inputs of robot %1: %2, %3, %4 of eq. (8) (Fig. 8)")
                     .arg(QString::number(i), u + sub(1), u + sub(2), u + sub(3));
-    const QString units[3] = {tr("(m)"), tr("(rad)"), QString()};
-    const double lo[3] = {0, -0.1, -0.15}, hi[3] = {0, 0.9, 1.15};
+    // u_i2 in multiples of the rotation step pi/m (docs/rotation-step.md): 0 .. m/2 - 1.
+    const int m = r.scenario.controller.rotationDivisions;
+    const QString units[3] = {tr("(m)"), tr("(\u00d7 \u03c0/%1)").arg(m), QString()};
+    const double lo[3] = {0, -0.15, -0.15}, hi[3] = {0, m / 2 - 1 + 0.15, 1.15};
     const QVector<double> t = hs.valid() ? hs.times() : QVector<double>{};
     for (int k = 0; k < 3; ++k) {
-        const QVector<double> u = hs.valid() ? hs.input(robot, k) : QVector<double>{};
+        QVector<double> u = hs.valid() ? hs.input(robot, k) : QVector<double>{};
+        if (k == 1)
+            for (double& v : u) v /= formation::kPi / m;
         const QString name = QStringLiteral("u%1%2").arg(sub(i), sub(k + 1));
         Curve g = line(QStringLiteral("u_%1%2").arg(i).arg(k + 1), name, t, u, QPen(paletteColor(k), 1.6));
         g.style = Curve::Style::Step;
@@ -63,7 +69,6 @@ PlotContent inputs(const SimResult& r, const HistorySeries& hs, int robot) {
             c.yRanges << qMakePair(lo[k], hi[k]);
         }
     }
-    (void)r;
     return c;
 }
 
