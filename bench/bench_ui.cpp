@@ -24,6 +24,11 @@
 // (e.g. when the user pauses during a drag): the overlay, plots, Checks dock
 // and toolbar take the new result, then the repaint. Counter: ms/result.
 //
+// BM_ExportCanvas/F: File > Export Canvas of the paper's Fig. 7 example
+// (formation::paperExample()) with its result at t = 60 (trails, desired
+// path): F = 0 PNG, 1 SVG, 2 PDF, written through QSaveFile into a temporary
+// folder. Counter: bytes of the file.
+//
 // Times: wall ("Time") and the UI thread's CPU ("CPU"); the worker threads
 // are not in CPU. Run: QT_QPA_PLATFORM=offscreen (set here when unset)
 //   build/bench/bench_ui --benchmark_repetitions=3
@@ -32,6 +37,7 @@
 #include "canvas/formationscene.h"
 #include "canvas/robotitem.h"
 #include "document.h"
+#include "filecontroller.h"
 #include "formation/generate.h"
 #include "mainwindow.h"
 #include "sim/simmodel.h"
@@ -39,8 +45,10 @@
 
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QFileInfo>
 #include <QMouseEvent>
 #include <QStyleFactory>
+#include <QTemporaryDir>
 #include <QUndoStack>
 #include <qcustomplot.h>
 
@@ -68,18 +76,22 @@ struct Designer {
     fd::SimDocks* docks = nullptr;
     PaintCounter counter;
 
-    explicit Designer(int n) : window(std::make_unique<fd::MainWindow>(false)) {
+    explicit Designer(int n) : Designer(generated(n)) {}
+    explicit Designer(const formation::Scenario& scenario) : window(std::make_unique<fd::MainWindow>(false)) {
         docks = new fd::SimDocks(window.get());
-        formation::GenerateOptions g;
-        g.robots = n;
-        g.seed = 42;
-        g.degree = 2;
-        window->document()->reset(formation::generateScenario(g));
+        window->document()->reset(scenario);
         window->resize(1280, 800);
         window->show();
         QApplication::processEvents();
         window->view()->fitDesign();
         window->view()->viewport()->installEventFilter(&counter);
+    }
+    static formation::Scenario generated(int n) {
+        formation::GenerateOptions g;
+        g.robots = n;
+        g.seed = 42;
+        g.degree = 2;
+        return formation::generateScenario(g);
     }
     fd::SimModel* model() const { return docks->model(); }
     fd::canvas::CanvasView* view() const { return window->view(); }
@@ -178,8 +190,21 @@ void BM_ShowResult(benchmark::State& st) {
         benchmark::Counter(double(st.iterations()) * 1e-3, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
+void BM_ExportCanvas(benchmark::State& st) {
+    Designer d(formation::paperExample());
+    if (!d.settle(60)) return st.SkipWithError("the simulation did not finish");
+    d.flush();
+    QTemporaryDir dir;
+    const char* suffix[] = {"png", "svg", "pdf"};
+    const QString path = dir.filePath(QStringLiteral("fig07.") + suffix[st.range(0)]);
+    for (auto _ : st)
+        if (!d.window->files()->exportCanvas(path)) return st.SkipWithError("the export failed");
+    st.counters["bytes"] = double(QFileInfo(path).size());
+}
+
 }  // namespace
 
+BENCHMARK(BM_ExportCanvas)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_PlayFrame)
     ->Args({5, 0})
     ->Args({200, 0})
