@@ -5,22 +5,15 @@
 #include "formation/analysis.h"
 
 #include "formation/controller.h"
+#include "formation/error.h"
 #include "formation/expression.h"
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 namespace formation {
 
 namespace {
-
-std::string number(double v) {
-    std::ostringstream s;
-    s.precision(6);
-    s << v;
-    return s.str();
-}
 
 std::string robotList(const std::vector<int>& robots) {
     std::string s;
@@ -50,7 +43,8 @@ std::string graphAndGain(const Scenario& sc, const Report& r) {
     if (!r.c2.computed) return "(C2) not computed: " + r.c2.note;
     if (!r.c2.holds) {
         if (r.c2.kappaMax)
-            return "(C2) fails: kappa = " + number(sc.controller.kappa) + " >= kappa_max = " + number(*r.c2.kappaMax);
+            return "(C2) fails: kappa = " + formatValue(sc.controller.kappa) +
+                   " >= kappa_max = " + formatValue(*r.c2.kappaMax);
         return "(C2) fails: " + r.c2.note;
     }
     return {};
@@ -94,8 +88,8 @@ LeaderVelocityBound leaderVelocityBoundOver(const LeaderVelocity& v, int steps) 
     b.bar = std::max(before, after);
     if (after > before * (1.0 + 1e-9) && after > 0.0 && b.horizon > 1) {
         b.bounded = false;
-        b.note = "||d_1(t)|| still grows at t = " + std::to_string(b.horizon - 1) + " (max " + number(after) +
-                 " over the last tenth of t = 0.." + std::to_string(b.horizon - 1) + " against " + number(before) +
+        b.note = "||d_1(t)|| still grows at t = " + std::to_string(b.horizon - 1) + " (max " + formatValue(after) +
+                 " over the last tenth of t = 0.." + std::to_string(b.horizon - 1) + " against " + formatValue(before) +
                  " before): no d-bar_1 bounds it for all t";
     }
     return b;

@@ -4,13 +4,13 @@
 
 #include "formation/analysis.h"
 #include "formation/controller.h"
+#include "formation/error.h"
 #include "formation/laws.h"
 #include "formation/scenario.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <sstream>
 
 namespace formation {
 
@@ -82,11 +82,8 @@ public:
     void diagnose(const Scenario& sc, std::vector<Diagnostic>& out) const override {
         const double kappa = sc.controller.kappa;
         if (std::isfinite(kappa) && kappa >= 1.0 && sc.robotCount() > 1) {
-            std::ostringstream v;
-            v.precision(6);
-            v << kappa;
             out.push_back({Diagnostic::Severity::Warning, "controller.kappa",
-                           v.str() + " >= 1: (C2) cannot hold (kappa_max = min{1, eps_i} <= 1, eq. (15))"});
+                           formatValue(kappa) + " >= 1: (C2) cannot hold (kappa_max = min{1, eps_i} <= 1, eq. (15))"});
         }
     }
 

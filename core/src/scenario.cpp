@@ -8,18 +8,10 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
-#include <sstream>
 
 namespace formation {
 
 namespace {
-
-std::string num(double v) {
-    std::ostringstream s;
-    s.precision(6);
-    s << v;
-    return s.str();
-}
 
 struct Collector {
     std::vector<Diagnostic> out;
@@ -77,15 +69,16 @@ std::string rotationDivisions(long long m) {
 }
 
 std::string coordinate(double v) {
-    if (!std::isfinite(v)) return "must be a finite number, got " + num(v);
+    if (!std::isfinite(v)) return "must be a finite number, got " + formatValue(v);
     if (std::fabs(v) > Limits::kMaxMagnitude)
-        return "magnitude " + num(v) + " exceeds the limit " + num(Limits::kMaxMagnitude);
+        return "magnitude " + formatValue(v) + " exceeds the limit " + formatValue(Limits::kMaxMagnitude);
     return {};
 }
 
 std::string positive(double v) {
-    if (!std::isfinite(v) || v <= 0.0) return "must be a finite number > 0, got " + num(v);
-    if (v > Limits::kMaxMagnitude) return "value " + num(v) + " exceeds the limit " + num(Limits::kMaxMagnitude);
+    if (!std::isfinite(v) || v <= 0.0) return "must be a finite number > 0, got " + formatValue(v);
+    if (v > Limits::kMaxMagnitude)
+        return "value " + formatValue(v) + " exceeds the limit " + formatValue(Limits::kMaxMagnitude);
     return {};
 }
 
@@ -163,7 +156,7 @@ std::vector<Diagnostic> validate(const Scenario& sc, ValidationScope scope) {
             if (key(order[k]) == key(order[k - 1])) {
                 const std::size_t a = std::min(order[k], order[k - 1]), b = std::max(order[k], order[k - 1]);
                 c.error(idx("robots", b), "starts at the same point as robot " + std::to_string(a + 1) + " (" +
-                                              num(sc.robots[b].x) + ", " + num(sc.robots[b].y) +
+                                              formatValue(sc.robots[b].x) + ", " + formatValue(sc.robots[b].y) +
                                               "); collision avoidance (11) is undefined at distance 0");
                 break;
             }

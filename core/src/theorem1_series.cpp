@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <sstream>
 
 namespace formation::detail {
 
@@ -118,11 +117,9 @@ void SeriesStopRule::giveUp(int maxTerms, Theorem1Result& res) const {
         res.sum = res.partialSum + res.tailBound;
         return;
     }
-    std::ostringstream s;
-    s.precision(6);
-    s << eNorm_.back();
     res.reason = "F*^l did not converge to its leader-following limit within " + std::to_string(maxTerms) +
-                 " terms (||F*^l - Pi|| = " + s.str() + "); the bound is not finite or not certified";
+                 " terms (||F*^l - Pi|| = " + formatValue(eNorm_.back()) +
+                 "); the bound is not finite or not certified";
 }
 
 }  // namespace formation::detail

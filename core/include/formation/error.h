@@ -3,6 +3,7 @@
 // problem is (a JSON path such as "robots[3].theta", or an expression name)
 // and what is wrong; what() is "path: message".
 
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -25,6 +26,14 @@ inline std::string escapeControlCharacters(const std::string& text, const char* 
         out += hex[c & 15];
     }
     return out;
+}
+
+/// A value as messages print it: 6 significant digits (e.g. "-0.5", "1e+200").
+inline std::string formatValue(double v) {
+    std::ostringstream s;
+    s.precision(6);
+    s << v;
+    return s.str();
 }
 
 class InputError : public std::runtime_error {
