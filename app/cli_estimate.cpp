@@ -6,6 +6,7 @@
 // 1 when an output cannot be written or there is no valid start to write.
 
 #include "cli_estimate.h"
+#include "cli_common.h"
 
 #include "formation/error.h"
 #include "formation/estimate.h"
@@ -26,25 +27,11 @@ namespace {
 
 using namespace formation;
 
-struct BadArgument : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
-
-std::string oneLine(const std::string& s) { return escapeControlCharacters(s, "\\x"); }
-
-template <class T>
-T parseNumber(const std::string& flag, const std::string& text, T lo, T hi) {
-    T v{};
-    const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
-    if (r.ec != std::errc() || r.ptr != text.data() + text.size() || text.empty())
-        throw BadArgument(flag + ": expected a number, got '" + text + "'");
-    if (!(v >= lo && v <= hi)) {
-        std::ostringstream range;
-        range << lo << ".." << hi;
-        throw BadArgument(flag + ": must be in " + range.str() + ", got " + text);
-    }
-    return v;
-}
+using cli::BadArgument;
+using cli::oneLine;
+using cli::parseNumber;
+using cli::readFile;
+using cli::writeAtomically;
 
 struct Args {
     std::string file;
@@ -79,13 +66,7 @@ Args parse(int argc, char** argv) {
         else if (arg == "--write-start")
             a.writeStart = value();
         else if (arg == "--shard") {
-            const std::string v = value();
-            const auto slash = v.find('/');
-            if (slash == std::string::npos) throw BadArgument("--shard: expected I/K, got '" + v + "'");
-            const int k = parseNumber<int>("--shard K", v.substr(slash + 1), 1, 1000000);
-            const int index = parseNumber<int>("--shard I", v.substr(0, slash), 1, k);
-            a.options.shardIndex = index - 1;
-            a.options.shardCount = k;
+            cli::parseShard(value(), a.options.shardIndex, a.options.shardCount);
         } else if (!arg.empty() && arg[0] == '-' && arg != "-")
             throw BadArgument("unknown option '" + arg + "'");
         else if (a.merging)
@@ -105,37 +86,6 @@ Args parse(int argc, char** argv) {
     if (a.file.empty()) throw BadArgument("missing scenario FILE");
     if (!a.samplesGiven) throw BadArgument("estimate needs --samples N");
     return a;
-}
-
-std::string readFile(const std::string& name) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(name, ec)) throw InputError(name, "not a readable regular file");
-    if (std::filesystem::file_size(name, ec) > static_cast<std::uintmax_t>(Limits::kMaxFileBytes))
-        throw InputError(name, "larger than the file size limit");
-    std::ifstream in(name, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    if (!in && !in.eof()) throw InputError(name, "cannot be read");
-    return s.str();
-}
-
-/// Writes `text` to `name` through a temporary file in the same directory and a rename.
-bool writeAtomically(const std::string& name, const std::string& text) {
-    const std::string tmp = name + ".tmp" + std::to_string(::getpid());
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out) return false;
-        out << text;
-        out.close();
-        if (!out) {
-            std::remove(tmp.c_str());
-            return false;
-        }
-    }
-    std::error_code ec;
-    std::filesystem::rename(tmp, name, ec);
-    if (ec) std::remove(tmp.c_str());
-    return !ec;
 }
 
 int report(const EstimateResult& r, const Args& a, const Scenario& sc) {

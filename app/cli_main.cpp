@@ -3,9 +3,11 @@
 //   formation-cli analyze  FILE [--steps N]
 //   formation-cli generate --robots N [--seed S] [--degree D]
 //   formation-cli estimate ... (cli_estimate.cpp)
+//   formation-cli sweep ... / suggest ... (cli_sweep.cpp, cli_suggest.cpp)
 // Exit 0 on success, 2 with one line on stderr for any invalid input or
 // numerical fault, 1 when an output cannot be written.
 
+#include "cli_design.h"
 #include "cli_estimate.h"
 
 #include "formation/analysis.h"
@@ -37,7 +39,12 @@ constexpr const char* kUsage =
     "       formation-cli generate --robots N [--seed S] [--degree D]\n"
     "       formation-cli estimate FILE --samples N [--seed S] [--spread R] [--threads K] [--shard I/K]\n"
     "                              [--bound B] [--write-start OUT.json]\n"
-    "       formation-cli estimate --merge A.json B.json ... [--threads K] [--write-start OUT.json]\n";
+    "       formation-cli estimate --merge A.json B.json ... [--threads K] [--write-start OUT.json]\n"
+    "       formation-cli sweep FILE --param NAME (--values a,b,c | --from A --to B --count N [--log])\n"
+    "                           [--param NAME2 ...] [--no-run] [--steps N] [--threads K] [--max-settling T]\n"
+    "                           [--shard I/K] [--csv OUT]\n"
+    "       formation-cli sweep --merge A.json B.json ...\n"
+    "       formation-cli suggest FILE [--top K] [--max-settling T | --max-bound X] [--threads K]\n";
 
 struct UsageError : std::runtime_error {
     using std::runtime_error::runtime_error;
@@ -242,6 +249,8 @@ int runAnalyze(const Args& a, const Scenario& sc) {
 
 int run(int argc, char** argv) {
     if (argc >= 2 && std::string(argv[1]) == "estimate") return runEstimate(argc, argv);
+    if (argc >= 2 && std::string(argv[1]) == "sweep") return runSweep(argc, argv);
+    if (argc >= 2 && std::string(argv[1]) == "suggest") return runSuggest(argc, argv);
     Args a;
     try {
         a = parseArgs(argc, argv);

@@ -26,6 +26,12 @@ add_library(formation_core STATIC
   src/analysis.cpp
   src/pipeline.cpp
   src/analysis_premises.cpp
+  src/settling.cpp
+  src/sweep.cpp
+  src/sweep_json.cpp
+  src/suggest_graph.cpp
+  src/suggest_kappa.cpp
+  src/suggest_json.cpp
   src/theorem1.cpp
   src/theorem1_rows.cpp
   src/theorem1_reference.cpp

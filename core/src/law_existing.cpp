@@ -56,6 +56,10 @@ public:
 
     // (C2) analogue: the eigenvalues of I - k L_ff.
     FollowerRow c2Row(int degree, const ControllerParams& p) const override { return {1.0 - p.k * degree, p.k}; }
+    // The twin's tracking matrix under (5) is I - k L_ff itself, the (C2) matrix.
+    double trackingRadius(std::complex<double> lambda, const ControllerParams&) const override {
+        return std::abs(lambda);
+    }
     void c2Verdict(const ControllerParams&, C2Result& r) const override {
         double rho = 0.0;
         for (auto l : r.eigenvalues) rho = std::max(rho, std::abs(l));

@@ -79,6 +79,18 @@ public:
     }
     bool theorem1HasMemory() const override { return true; }
 
+    // M of (12) is G of (22) on the followers: [[(1 - kappa) I + (1 + kappa) D_f A_f, -D_f A_f], [I, 0]].
+    // Its blocks commute, so each eigenvalue lambda of D_f A_f gives the two roots of
+    // mu^2 - (1 - kappa + (1 + kappa) lambda) mu + lambda = 0 (docs/analysis.md, "Settling").
+    double trackingRadius(std::complex<double> lambda, const ControllerParams& p) const override {
+        const std::complex<double> beta = (1.0 - p.kappa) + (1.0 + p.kappa) * lambda;
+        if (lambda == 0.0) return std::abs(beta);  // roots beta and 0, exactly
+        // The root of larger modulus without cancellation, the other from mu1 mu2 = lambda.
+        const std::complex<double> root = std::sqrt(beta * beta - 4.0 * lambda);
+        const std::complex<double> mu1 = 0.5 * (std::real(std::conj(beta) * root) >= 0.0 ? beta + root : beta - root);
+        return std::max(std::abs(mu1), std::abs(lambda) / std::abs(mu1));
+    }
+
     void diagnose(const Scenario& sc, std::vector<Diagnostic>& out) const override {
         const double kappa = sc.controller.kappa;
         if (std::isfinite(kappa) && kappa >= 1.0 && sc.robotCount() > 1) {

@@ -28,6 +28,8 @@ void quickStage(const Scenario& sc, int steps, Report& r) {
         throw InputError("steps", "must be in 1.." + std::to_string(Limits::kMaxSteps));
     r.c1 = checkC1(sc);
     r.c2 = checkC2(sc);
+    r.rhoM = trackingSpectralRadius(sc, r.c2);
+    r.settlingSteps = settlingStepsOf(r.rhoM);
     sampleLeaderVelocity(sc.leaderVelocity, r.steps);  // the simulated horizon must be finite (throws)
     const LeaderVelocityBound d1 = leaderVelocityBoundOver(sc.leaderVelocity, r.steps);
     r.d1Bar = d1.bar;

@@ -1,6 +1,6 @@
-#include "formation/analysis.h"
+#include "report_json.h"
 
-#include <nlohmann/json.hpp>
+#include "formation/analysis.h"
 
 #include <cmath>
 
@@ -14,7 +14,7 @@ nlohmann::ordered_json numberOrNull(std::optional<double> v) {
 nlohmann::ordered_json finiteOrNull(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nullptr; }
 }  // namespace
 
-std::string reportToJson(const Report& r) {
+nlohmann::ordered_json reportObject(const Report& r) {
     nlohmann::ordered_json j;
     j["c1"] = r.c1.holds;
     auto unreachable = nlohmann::ordered_json::array();
@@ -35,6 +35,8 @@ std::string reportToJson(const Report& r) {
         }
         j["closed_groups"] = groups;
     }
+    j["rho_m"] = numberOrNull(r.rhoM);
+    j["settling_steps"] = r.settlingSteps ? nlohmann::ordered_json(*r.settlingSteps) : nullptr;
     j["d1_bar"] = r.d1Bar;
     j["d1_bar_horizon"] = r.d1Horizon;
     if (!r.d1Note.empty()) j["d1_warning"] = r.d1Note;
@@ -54,8 +56,10 @@ std::string reportToJson(const Report& r) {
         j["min_distance"] = finiteOrNull(r.run.minDistance);
         j["final_formation_error"] = r.run.finalFormationError;
     }
-    return j.dump(1) + "\n";
+    return j;
 }
+
+std::string reportToJson(const Report& r) { return reportObject(r).dump(1) + "\n"; }
 
 std::string runFiguresToJson(const RunFigures& f) {
     nlohmann::ordered_json j;

@@ -64,3 +64,9 @@ set_tests_properties(cli.generate PROPERTIES TIMEOUT 300)
 add_test(NAME cli.full_disk
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/full_disk.sh $<TARGET_FILE:formation-cli>
                  ${CMAKE_CURRENT_SOURCE_DIR}/good.json ${out_dir}/full_disk)
+
+# sweep and suggest against analyze (every key, exactly), shards, bad arguments.
+add_test(NAME cli.design
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/design.py $<TARGET_FILE:formation-cli>
+                 ${PROJECT_SOURCE_DIR}/examples ${out_dir}/design)
+set_tests_properties(cli.design PROPERTIES TIMEOUT 300)

@@ -1,3 +1,4 @@
+find_package(nlohmann_json 3.10 REQUIRED)  # the sweep test reads the JSON it checks
 add_executable(core_tests
   robot_model_test.cpp
   controller_test.cpp
@@ -12,6 +13,9 @@ add_executable(core_tests
   laws_test.cpp
   estimate_test.cpp
   rotation_test.cpp
+  settling_test.cpp
+  sweep_test.cpp
+  suggest_test.cpp
 )
-target_link_libraries(core_tests PRIVATE formation_core GTest::gtest_main)
+target_link_libraries(core_tests PRIVATE formation_core GTest::gtest_main nlohmann_json::nlohmann_json)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)

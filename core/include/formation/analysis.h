@@ -51,6 +51,12 @@ C2Result checkC2(const Scenario& scenario);
 /// eps of eq. (15) for one eigenvalue (0 where |1 - lambda| = 0).
 double epsilonOf(std::complex<double> lambda);
 
+/// rho(M) from (C2)'s eigenvalues and the law (ControlLaw::trackingRadius);
+/// at least 1 when a follower has no in-neighbours; null when c2 is not computed.
+std::optional<double> trackingSpectralRadius(const Scenario& scenario, const C2Result& c2);
+/// ceil(ln 0.01 / ln rho), at least 1 (rho = 0 gives 1); null for rho >= 1 or not finite.
+std::optional<int> settlingStepsOf(std::optional<double> rho);
+
 /// d-bar_1 = max_t ||d_1(t)||_inf over the samples (Lemma 1).
 double leaderVelocityBound(const std::vector<Vec2>& d1);
 
@@ -136,6 +142,12 @@ struct Report {
     std::optional<double> lemma1Bound;  ///< null when a premise of Lemma 1 fails (lemma1Note says which)
     std::string lemma1Note;
     double quantizationErrorBound = 0.0;
+    /// rho(M): the spectral radius of the twin's tracking matrix, M of (12) for
+    /// (9), I - k L_ff for (5); null when (C2)'s eigenvalues were not computed.
+    std::optional<double> rhoM;
+    /// ceil(ln 0.01 / ln rho(M)) (at least 1): steps for the twin's tracking error
+    /// to shrink 100-fold asymptotically; null when rho(M) >= 1 or unknown.
+    std::optional<int> settlingSteps;
     Theorem1Result theorem1;
     std::optional<double> theorem1Bound;  ///< (1 + sum) * e-bar, when finite
     /// The premises of Theorem 1 hold: (C1), (C2), sat never acted in the run,

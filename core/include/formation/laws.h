@@ -14,6 +14,7 @@
 
 #include "formation/types.h"
 
+#include <complex>
 #include <optional>
 #include <span>
 #include <string_view>
@@ -106,6 +107,11 @@ public:
     virtual SeriesRow theorem1Row(int degree, const ControllerParams& p) const = 0;
     /// True when C != 0 (G of (22) is 2n x 2n; else F is n x n).
     virtual bool theorem1HasMemory() const = 0;
+    /// The largest |mu| among the eigenvalues mu of the twin's tracking matrix
+    /// (M of (12) for (9)) that belong to the eigenvalue `lambda` of the (C2)
+    /// matrix (docs/analysis.md, "Settling"). Followers without in-neighbours
+    /// are not covered (their ũ is 0: radius 1 for every law).
+    virtual double trackingRadius(std::complex<double> lambda, const ControllerParams& p) const = 0;
 
     virtual Applicability c2() const { return {}; }
     virtual Applicability lemma1() const { return {}; }

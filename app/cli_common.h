@@ -1,0 +1,45 @@
+#pragma once
+// What the formation-cli verbs share: argument parsing, one-line messages,
+// reading inputs and writing outputs atomically.
+
+#include <charconv>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace cli {
+
+/// A bad command line: printed as "error: VERB: message", exit 2.
+struct BadArgument : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+/// `s` on one line: control characters escaped as \xNN.
+std::string oneLine(const std::string& s);
+
+/// `text` as a number of type T in [lo, hi]; BadArgument naming `flag` otherwise.
+template <class T>
+T parseNumber(const std::string& flag, const std::string& text, T lo, T hi) {
+    T v{};
+    const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+    if (r.ec != std::errc() || r.ptr != text.data() + text.size() || text.empty())
+        throw BadArgument(flag + ": expected a number, got '" + text + "'");
+    if (!(v >= lo && v <= hi)) {
+        std::ostringstream range;
+        range << lo << ".." << hi;
+        throw BadArgument(flag + ": must be in " + range.str() + ", got " + text);
+    }
+    return v;
+}
+
+/// "I/K" with 1 <= I <= K: sets index (0-based) and count.
+void parseShard(const std::string& text, int& index, int& count);
+
+/// The whole file (a regular file within Limits::kMaxFileBytes); InputError naming it.
+std::string readFile(const std::string& name);
+
+/// Writes `text` to `name` through a temporary file in the same directory and
+/// a rename: false (and the previous file untouched) when that fails.
+bool writeAtomically(const std::string& name, const std::string& text);
+
+}  // namespace cli

@@ -1,0 +1,208 @@
+// formation-cli sweep: the analysis at every point of a grid of parameters.
+//   formation-cli sweep FILE --param NAME (--values a,b,c | --from A --to B --count N [--log])
+//                       [--param NAME2 ...] [--no-run] [--steps N] [--threads K] [--max-settling T]
+//                       [--shard I/K] [--csv OUT]
+//   formation-cli sweep --merge A.json B.json ...
+// JSON on stdout (docs/cli.md); exit 2 with one line for bad arguments or input,
+// 1 when an output cannot be written.
+
+#include "cli_common.h"
+#include "cli_design.h"
+
+#include "formation/error.h"
+#include "formation/scenario_io.h"
+#include "formation/sweep.h"
+
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace formation;
+using cli::BadArgument;
+using cli::oneLine;
+using cli::parseNumber;
+
+struct AxisArgs {
+    const SweepParameter* parameter = nullptr;
+    std::vector<double> values;
+    std::optional<double> from, to;
+    std::optional<int> count;
+    bool log = false;
+};
+
+struct Args {
+    std::string file;
+    bool merging = false;
+    std::vector<std::string> merge;
+    std::vector<AxisArgs> axes;
+    SweepOptions options;
+    std::optional<std::string> csv;
+};
+
+std::string parameterNames() {
+    std::string names;
+    for (const SweepParameter& p : sweepParameters()) names += (names.empty() ? "" : ", ") + std::string(p.key);
+    return names;
+}
+
+std::vector<double> parseList(const std::string& flag, const std::string& text) {
+    std::vector<double> out;
+    std::size_t start = 0;
+    while (true) {
+        const std::size_t comma = text.find(',', start);
+        out.push_back(parseNumber<double>(flag, text.substr(start, comma - start), -1e300, 1e300));
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+    }
+    return out;
+}
+
+std::vector<SweepAxis> makeAxes(std::vector<AxisArgs>& in) {
+    std::vector<SweepAxis> out;
+    for (AxisArgs& a : in) {
+        const std::string name = std::string("--param ") + a.parameter->key;
+        const bool range = a.from || a.to || a.count || a.log;
+        if (range && !a.values.empty()) throw BadArgument(name + ": give --values or --from/--to/--count, not both");
+        if (!range && a.values.empty()) throw BadArgument(name + ": needs --values a,b,c or --from A --to B --count N");
+        if (range) {
+            if (!a.from || !a.to || !a.count) throw BadArgument(name + ": a range needs --from, --to and --count");
+            try {
+                a.values = sweepRange(*a.from, *a.to, *a.count, a.log);
+            } catch (const InputError& e) {
+                throw BadArgument(name + ": " + e.what());
+            }
+        }
+        for (double v : a.values) {
+            const std::string bad = checkSweepValue(*a.parameter, v);
+            if (!bad.empty()) throw BadArgument(name + ": " + a.parameter->path + ": " + bad);
+        }
+        out.push_back({a.parameter, a.values});
+    }
+    return out;
+}
+
+Args parse(int argc, char** argv) {
+    Args a;
+    for (int i = 2; i < argc; ++i) {
+        const std::string arg = argv[i];
+        auto value = [&]() -> std::string {
+            if (i + 1 >= argc) throw BadArgument(arg + " needs a value");
+            return argv[++i];
+        };
+        auto axis = [&]() -> AxisArgs& {
+            if (a.axes.empty()) throw BadArgument(arg + " must follow --param NAME");
+            return a.axes.back();
+        };
+        if (arg == "--merge")
+            a.merging = true;
+        else if (arg == "--param") {
+            const std::string name = value();
+            const SweepParameter* p = findSweepParameter(name);
+            if (!p) throw BadArgument("--param: unknown parameter '" + name + "' (one of " + parameterNames() + ")");
+            a.axes.push_back({p, {}, {}, {}, {}, false});
+        } else if (arg == "--values")
+            axis().values = parseList(arg, value());
+        else if (arg == "--from")
+            axis().from = parseNumber<double>(arg, value(), -1e300, 1e300);
+        else if (arg == "--to")
+            axis().to = parseNumber<double>(arg, value(), -1e300, 1e300);
+        else if (arg == "--count")
+            axis().count = parseNumber<int>(arg, value(), 1, kMaxSweepPoints);
+        else if (arg == "--log")
+            axis().log = true;
+        else if (arg == "--no-run")
+            a.options.run = false;
+        else if (arg == "--steps")
+            a.options.steps = parseNumber<int>(arg, value(), 1, Limits::kMaxSteps);
+        else if (arg == "--threads")
+            a.options.threads = parseNumber<int>(arg, value(), 1, 1024);
+        else if (arg == "--max-settling")
+            a.options.maxSettling = parseNumber<int>(arg, value(), 1, 2000000000);
+        else if (arg == "--shard")
+            cli::parseShard(value(), a.options.shardIndex, a.options.shardCount);
+        else if (arg == "--csv")
+            a.csv = value();
+        else if (!arg.empty() && arg[0] == '-' && arg != "-")
+            throw BadArgument("unknown option '" + arg + "'");
+        else if (a.merging)
+            a.merge.push_back(arg);
+        else if (a.file.empty())
+            a.file = arg;
+        else
+            throw BadArgument("unexpected argument '" + arg + "'");
+    }
+    if (a.merging) {
+        if (!a.file.empty() || !a.axes.empty() || a.csv)
+            throw BadArgument("--merge takes shard files only (the grid and options come from them; no --csv)");
+        if (a.merge.empty()) throw BadArgument("--merge needs shard files");
+        return a;
+    }
+    if (a.file.empty()) throw BadArgument("missing scenario FILE");
+    if (a.axes.empty()) throw BadArgument("needs --param NAME with --values or --from/--to/--count");
+    for (std::size_t k = 0; k < a.axes.size(); ++k)
+        for (std::size_t m = 0; m < k; ++m)
+            if (a.axes[k].parameter == a.axes[m].parameter)
+                throw BadArgument(std::string("--param ") + a.axes[k].parameter->key + " given twice");
+    if (a.csv && a.options.shardCount > 1) throw BadArgument("--csv writes a whole sweep: not with --shard");
+    return a;
+}
+
+/// The parameters the scenario's law (or avoidance setting) does not read: every point is the same.
+void warnUnread(const Scenario& sc, const std::vector<SweepAxis>& axes) {
+    for (const SweepAxis& a : axes) {
+        const std::string key = a.parameter->key;
+        bool read = key == "vbar" || key == "step" || key == "rotation_divisions";
+        for (const ParameterSpec* p : lawOf(sc.controller).parameters()) read = read || key == p->key;
+        if ((key == "kappa_phi" || key == "radius") && sc.avoidance.enabled) read = true;
+        if (!read)
+            std::cerr << "warning: sweep: " << key << " is not read by this scenario ("
+                      << ((key == "kappa_phi" || key == "radius") ? std::string("collision avoidance is off")
+                                                                   : std::string("the ") + lawOf(sc.controller).key() +
+                                                                         " law " + lawOf(sc.controller).equation())
+                      << "): every point is the same\n";
+    }
+}
+
+}  // namespace
+
+int runSweep(int argc, char** argv) {
+    Args a;
+    std::vector<SweepAxis> axes;
+    try {
+        a = parse(argc, argv);
+        if (!a.merging) axes = makeAxes(a.axes);
+    } catch (const BadArgument& e) {
+        std::cerr << "error: sweep: " << oneLine(e.what()) << "\n";
+        return 2;
+    }
+    std::string current = a.merging ? std::string("--merge") : a.file;
+    try {
+        if (a.merging) {
+            std::vector<std::pair<std::string, std::string>> shards;
+            for (const std::string& name : a.merge) shards.emplace_back(name, cli::readFile(name));
+            std::cout << mergeSweepShards(shards) << std::flush;
+            return std::cout ? 0 : 1;
+        }
+        const LoadedScenario loaded = loadScenarioFile(a.file);
+        for (const std::string& w : loaded.warnings) std::cerr << "warning: " << oneLine(w) << "\n";
+        if (a.options.steps > 0) requireHorizonWithinLimits(loaded.scenario, a.options.steps);
+        warnUnread(loaded.scenario, axes);
+        const SweepResult result = sweep(loaded.scenario, axes, a.options);
+        if (a.csv && !cli::writeAtomically(*a.csv, sweepToCsv(result))) {
+            std::cerr << "error: " << oneLine(*a.csv) << ": cannot write (the previous file is unchanged)\n";
+            return 1;
+        }
+        std::cout << sweepToJson(result) << std::flush;
+        return std::cout ? 0 : 1;
+    } catch (const InputError& e) {
+        const std::string what = e.what();
+        const bool named = a.merging || what.rfind(current, 0) == 0;
+        std::cerr << "error: " << oneLine(named ? what : current + ": " + what) << "\n";
+    } catch (const NumericalError& e) {
+        std::cerr << "error: " << oneLine(current + ": " + e.what()) << "\n";
+    }
+    return 2;
+}

@@ -1,0 +1,84 @@
+#pragma once
+// The design assistant's suggestions (docs/analysis.md, "Suggestions"):
+// the fewest edges that make (C1) hold, the edges whose addition (or removal)
+// changes the Theorem 1 bound most, and the kappa for a stated target
+// (settle within T steps, or E <= X), found by a bracketing search.
+
+#include "formation/analysis.h"
+#include "formation/scenario.h"
+
+#include <atomic>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace formation {
+
+/// (C1) repair: one edge into each source component of the unreachable
+/// followers (a strongly connected group no other unreachable follower
+/// reaches), from the reachable robot nearest to it in the desired formation
+/// (ties: the smaller indices). Empty when (C1) holds. Edges are 0-based.
+std::vector<Edge> c1Repair(const Scenario& scenario);
+
+/// The figures of one graph change, each equal to `analyze` of the changed file.
+struct EdgeEffect {
+    Edge edge;  ///< 0-based
+    std::optional<double> theorem1Bound;
+    std::optional<double> kappaMax;
+    std::optional<int> settlingSteps;
+    bool c1 = false, c2 = false;
+};
+
+struct EdgeRanking {
+    std::optional<double> theorem1Bound;  ///< of the scenario as it is
+    std::vector<EdgeEffect> additions;  ///< best first (smallest finite bound; then by kappa_max); only those below theorem1Bound
+    std::vector<EdgeEffect> removals;  ///< the removals that hurt least, first
+    int candidates = 0;  ///< additions tried
+};
+
+/// Above this many robots, the candidate additions are the kImproveNearest
+/// robots nearest to each follower in the desired formation, not every pair.
+inline constexpr int kImproveAllPairsRobots = 60;
+inline constexpr int kImproveNearest = 6;
+
+/// Ranks every candidate edge into a follower (edges into the leader do
+/// nothing) by the Theorem 1 bound after adding it (keeping those that lower
+/// it, with (C1) and (C2) holding), and every present edge by
+/// the bound after removing it; keeps the `top` best of each. Quick and dense
+/// stages only (the bound does not need the run). oneTBB over the candidates;
+/// the order does not depend on the threads. Throws InputError, Cancelled.
+EdgeRanking rankEdges(const Scenario& scenario, int top, int threads = 0,
+                      const std::atomic<bool>* cancel = nullptr);
+
+/// A target for kappa: exactly one of the two.
+struct KappaTarget {
+    std::optional<int> maxSettling;  ///< settle within T steps: smallest bound among those
+    std::optional<double> maxBound;  ///< E <= X: fastest settling among those
+};
+
+struct KappaAdvice {
+    bool applicable = true;  ///< false: the law has no kappa (note says why)
+    std::string note;
+    std::optional<double> kappaMax;  ///< of (C2), the range searched is (0, kappa_max)
+    std::optional<double> best;  ///< null when no kappa meets the target
+    std::optional<double> theorem1Bound;  ///< at best
+    std::optional<int> settlingSteps;  ///< at best
+    std::optional<double> rho;  ///< rho(M) at best
+    /// The scenario's own kappa, for "now 90 steps, E <= 1.266".
+    double current = 0.0;
+    std::optional<double> currentBound;
+    std::optional<int> currentSettling;
+    int evaluations = 0;  ///< Theorem 1 sums computed
+};
+
+/// The kappa of (9) that meets `target`, to 1e-4 relative (docs/analysis.md).
+/// Throws InputError (bad target, invalid scenario), Cancelled.
+KappaAdvice adviseKappa(const Scenario& scenario, const KappaTarget& target,
+                        const std::atomic<bool>* cancel = nullptr);
+
+/// The JSON of `formation-cli suggest` (docs/cli.md): c1_repair, improve,
+/// remove, kappa (null without a target).
+std::string suggestionsToJson(const Scenario& scenario, const std::vector<Edge>& repair, const EdgeRanking& ranking,
+                              const std::optional<KappaAdvice>& kappa);
+
+}  // namespace formation

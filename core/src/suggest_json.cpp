@@ -1,0 +1,62 @@
+// The JSON of `formation-cli suggest` (docs/cli.md): robots 1-based as in files.
+
+#include "formation/suggest.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+
+namespace formation {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Json orNull(std::optional<double> v) { return v && std::isfinite(*v) ? Json(*v) : Json(nullptr); }
+Json orNull(std::optional<int> v) { return v ? Json(*v) : Json(nullptr); }
+Json edgeJson(const Edge& e) { return Json::array({e.from + 1, e.to + 1}); }
+
+Json effects(const std::vector<EdgeEffect>& list) {
+    Json out = Json::array();
+    for (const EdgeEffect& e : list) {
+        Json j;
+        j["edge"] = edgeJson(e.edge);
+        j["theorem1_bound"] = orNull(e.theorem1Bound);
+        j["kappa_max"] = orNull(e.kappaMax);
+        j["settling_steps"] = orNull(e.settlingSteps);
+        out.push_back(std::move(j));
+    }
+    return out;
+}
+
+}  // namespace
+
+std::string suggestionsToJson(const Scenario&, const std::vector<Edge>& repair, const EdgeRanking& ranking,
+                              const std::optional<KappaAdvice>& kappa) {
+    Json j;
+    Json rep = Json::array();
+    for (const Edge& e : repair) rep.push_back(edgeJson(e));
+    j["c1_repair"] = rep;
+    j["theorem1_bound"] = orNull(ranking.theorem1Bound);
+    j["improve"] = effects(ranking.additions);
+    j["remove"] = effects(ranking.removals);
+    j["candidates"] = ranking.candidates;
+    if (!kappa || !kappa->best) {
+        j["kappa"] = nullptr;
+        if (kappa && !kappa->note.empty()) j["kappa_note"] = kappa->note;
+    } else {
+        Json k;
+        k["best"] = *kappa->best;
+        k["theorem1_bound"] = orNull(kappa->theorem1Bound);
+        k["settling_steps"] = orNull(kappa->settlingSteps);
+        k["rho_m"] = orNull(kappa->rho);
+        k["kappa_max"] = orNull(kappa->kappaMax);
+        k["current"] = kappa->current;
+        k["current_theorem1_bound"] = orNull(kappa->currentBound);
+        k["current_settling_steps"] = orNull(kappa->currentSettling);
+        j["kappa"] = std::move(k);
+    }
+    return j.dump(1) + "\n";
+}
+
+}  // namespace formation

@@ -1,0 +1,122 @@
+// Suggestions (formation/suggest.h): the (C1) repair, the edge ranking (each
+// figure equal to analyze() of the changed graph) and the kappa advice
+// against the closed form of a graph without follower cycles.
+
+#include "formation/error.h"
+#include "formation/suggest.h"
+#include "test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace formation;
+using formation::testing::fiveRobots;
+
+namespace {
+
+Report quick(const Scenario& sc) {
+    AnalysisOptions o;
+    o.simulate = false;
+    return analyze(sc, o);
+}
+
+}  // namespace
+
+TEST(C1Repair, OneEdgeIntoEachSourceGroupFromTheNearestReachableRobot) {
+    // Reachable: 1, 2. Unreachable: {3, 4} (a cycle) and 5, which 4 feeds: one source group.
+    Scenario sc = fiveRobots({{1, 2}, {3, 4}, {4, 3}, {4, 5}});
+    auto edges = c1Repair(sc);
+    ASSERT_EQ(edges.size(), 1u);
+    // Paper formation: the nearest reachable robot to 3 or 4 in p decides the edge.
+    double best = INFINITY;
+    Edge expect{};
+    for (int u : {2, 3})
+        for (int r : {0, 1}) {
+            const double d = std::hypot(sc.formation[u].x - sc.formation[r].x, sc.formation[u].y - sc.formation[r].y);
+            if (d < best) best = d, expect = {r, u};
+        }
+    EXPECT_EQ(edges[0], expect);
+    sc.edges.push_back(edges[0]);
+    EXPECT_TRUE(checkC1(sc).holds);
+}
+
+TEST(C1Repair, TwoUnreachableGroupsTwoEdges) {
+    Scenario sc = fiveRobots({{1, 2}, {4, 3}, {3, 4}});  // {3, 4} and {5}
+    const auto edges = c1Repair(sc);
+    ASSERT_EQ(edges.size(), 2u);
+    for (const Edge& e : edges) sc.edges.push_back(e);
+    EXPECT_TRUE(checkC1(sc).holds);
+    EXPECT_TRUE(c1Repair(sc).empty());
+}
+
+TEST(RankEdges, EveryFigureIsAnalyzeOfTheChangedGraph) {
+    const Scenario sc = paperExample();
+    const EdgeRanking r = rankEdges(sc, 100);
+    EXPECT_EQ(r.candidates, 4 * 4 - 5);  // edges into followers not present
+    ASSERT_FALSE(r.additions.empty());
+    for (const EdgeEffect& e : r.additions) {
+        Scenario changed = sc;
+        changed.edges.push_back(e.edge);
+        const Report a = quick(changed);
+        EXPECT_EQ(e.theorem1Bound, a.theorem1Bound);
+        EXPECT_EQ(e.kappaMax, a.c2.kappaMax);
+        EXPECT_EQ(e.settlingSteps, a.settlingSteps);
+        EXPECT_LT(*e.theorem1Bound, *r.theorem1Bound);  // improvements only
+    }
+    for (std::size_t k = 1; k < r.additions.size(); ++k)
+        EXPECT_LE(*r.additions[k - 1].theorem1Bound, *r.additions[k].theorem1Bound);
+    // 1 -> 4 (robot 4 also observes the leader) is the best: the same ranking as analyze on each.
+    EXPECT_EQ(r.additions.front().edge, (Edge{0, 3}));
+    for (const EdgeEffect& e : r.removals) {
+        Scenario changed = sc;
+        std::erase(changed.edges, e.edge);
+        EXPECT_EQ(e.theorem1Bound, quick(changed).theorem1Bound);
+    }
+    EXPECT_EQ(rankEdges(sc, 2).additions.size(), 2u);
+}
+
+TEST(AdviseKappa, SettleWithinTIsTheClosedFormBoundary) {
+    // No follower cycle: rho(M) = 1 - kappa and the bound grows with kappa, so the
+    // answer is the smallest kappa with (1 - kappa)^60 <= 0.01.
+    const Scenario sc = paperExample();
+    KappaTarget t;
+    t.maxSettling = 60;
+    const KappaAdvice a = adviseKappa(sc, t);
+    ASSERT_TRUE(a.best);
+    const double exact = 1.0 - std::pow(0.01, 1.0 / 60);  // 0.07388
+    EXPECT_NEAR(*a.best, exact, 1e-4 * exact);
+    EXPECT_GE(*a.best, exact * (1 - 1e-12));  // on the feasible side
+    EXPECT_EQ(a.settlingSteps, 60);
+    Scenario at = sc;
+    at.controller.kappa = *a.best;
+    EXPECT_EQ(a.theorem1Bound, quick(at).theorem1Bound);
+    EXPECT_NEAR(*a.theorem1Bound, 1.306, 5e-4);
+    EXPECT_EQ(a.currentSettling, 90);
+    EXPECT_EQ(a.currentBound, quick(sc).theorem1Bound);
+}
+
+TEST(AdviseKappa, BoundTargetIsTheLargestKappaBelowIt) {
+    const Scenario sc = paperExample();
+    KappaTarget t;
+    t.maxBound = 1.3;
+    const KappaAdvice a = adviseKappa(sc, t);
+    ASSERT_TRUE(a.best);
+    EXPECT_LE(*a.theorem1Bound, 1.3);
+    Scenario above = sc;
+    above.controller.kappa = *a.best * (1 + 2e-4);  // just past the answer: the bound exceeds X
+    EXPECT_GT(*quick(above).theorem1Bound, 1.3);
+    t.maxBound = 1.0;  // below the bound's limit as kappa -> 0 (1.183)
+    EXPECT_FALSE(adviseKappa(sc, t).best);
+}
+
+TEST(AdviseKappa, NotForTheExistingLawAndBadTargets) {
+    Scenario sc = paperExample();
+    KappaTarget t;
+    EXPECT_THROW(adviseKappa(sc, t), InputError);
+    t.maxSettling = 60;
+    sc.controller.law = Law::Existing;
+    const KappaAdvice a = adviseKappa(sc, t);
+    EXPECT_FALSE(a.applicable);
+    EXPECT_FALSE(a.best);
+}
