@@ -160,8 +160,8 @@ void warnUnread(const Scenario& sc, const std::vector<SweepAxis>& axes) {
         if (!read)
             std::cerr << "warning: sweep: " << key << " is not read by this scenario ("
                       << ((key == "kappa_phi" || key == "radius") ? std::string("collision avoidance is off")
-                                                                   : std::string("the ") + lawOf(sc.controller).key() +
-                                                                         " law " + lawOf(sc.controller).equation())
+                                                                  : std::string("the ") + lawOf(sc.controller).key() +
+                                                                        " law " + lawOf(sc.controller).equation())
                       << "): every point is the same\n";
     }
 }

@@ -56,7 +56,8 @@ std::vector<Edge> c1Repair(const Scenario& sc) {
     if (c1.holds) return {};
     const int n = sc.robotCount();
     std::vector<int> local(static_cast<std::size_t>(n), -1);  // robot -> index among the unreachable
-    for (std::size_t k = 0; k < c1.unreachable.size(); ++k) local[static_cast<std::size_t>(c1.unreachable[k])] = static_cast<int>(k);
+    for (std::size_t k = 0; k < c1.unreachable.size(); ++k)
+        local[static_cast<std::size_t>(c1.unreachable[k])] = static_cast<int>(k);
     using Digraph = boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS>;
     Digraph g(c1.unreachable.size());
     for (const Edge& e : sc.edges) {
@@ -82,14 +83,16 @@ std::vector<Edge> c1Repair(const Scenario& sc) {
         const auto c = static_cast<std::size_t>(comp[static_cast<std::size_t>(local[static_cast<std::size_t>(u)])]);
         if (fed[c]) continue;
         for (int r : reachable) {
-            const double d = distance(sc.formation[static_cast<std::size_t>(r)], sc.formation[static_cast<std::size_t>(u)]);
+            const double d =
+                distance(sc.formation[static_cast<std::size_t>(r)], sc.formation[static_cast<std::size_t>(u)]);
             if (!pick[c] || d < best[c]) pick[c] = Edge{r, u}, best[c] = d;
         }
     }
     std::vector<Edge> out;
     for (const auto& e : pick)
         if (e) out.push_back(*e);
-    std::sort(out.begin(), out.end(), [](const Edge& a, const Edge& b) { return std::pair(a.to, a.from) < std::pair(b.to, b.from); });
+    std::sort(out.begin(), out.end(),
+              [](const Edge& a, const Edge& b) { return std::pair(a.to, a.from) < std::pair(b.to, b.from); });
     return out;
 }
 
@@ -145,7 +148,8 @@ EdgeRanking rankEdges(const Scenario& sc, int top, int threads, const std::atomi
         });
     });
     if (out.theorem1Bound)  // improvements only: a lower bound than the graph's own
-        std::erase_if(added, [&](const EdgeEffect& e) { return !(e.theorem1Bound && *e.theorem1Bound < *out.theorem1Bound); });
+        std::erase_if(added,
+                      [&](const EdgeEffect& e) { return !(e.theorem1Bound && *e.theorem1Bound < *out.theorem1Bound); });
     out.additions = bestOf(std::move(added), top);
     out.removals = bestOf(std::move(removed), top);
     return out;

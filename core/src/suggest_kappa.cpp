@@ -57,8 +57,10 @@ public:
         const double g = 0.5 * (std::sqrt(5.0) - 1.0);
         double c = b - g * (b - a), d = a + g * (b - a), fc = f(c), fd = f(d);
         while (b - a > kRelative * a) {
-            if (fc <= fd) b = d, d = c, fd = fc, c = b - g * (b - a), fc = f(c);
-            else a = c, c = d, fc = fd, d = a + g * (b - a), fd = f(d);
+            if (fc <= fd)
+                b = d, d = c, fd = fc, c = b - g * (b - a), fc = f(c);
+            else
+                a = c, c = d, fc = fd, d = a + g * (b - a), fd = f(d);
         }
         const double m = fc <= fd ? c : d;
         return ok(m) && f(m) < f(best) ? m : best;
@@ -115,7 +117,8 @@ KappaAdvice adviseKappa(const Scenario& sc, const KappaTarget& target, const std
     const double km = *a.kappaMax;
     std::vector<double> grid(kGrid), bounds(kGrid);
     for (int g = 0; g < kGrid; ++g)  // log-spaced over [1e-4, 1 - 1e-4] * kappa_max
-        grid[static_cast<std::size_t>(g)] = km * std::exp(std::log(1e-4) * (1.0 - static_cast<double>(g) / (kGrid - 1))) *
+        grid[static_cast<std::size_t>(g)] = km *
+                                            std::exp(std::log(1e-4) * (1.0 - static_cast<double>(g) / (kGrid - 1))) *
                                             (g == kGrid - 1 ? 1.0 - 1e-4 : 1.0);
     tbb::parallel_for(0, kGrid, [&](int g) {
         KappaSearch local(sc, r.c2, r.quantizationErrorBound, cancel);
@@ -140,7 +143,9 @@ KappaAdvice adviseKappa(const Scenario& sc, const KappaTarget& target, const std
                 if (search.bound(edge) <= bounds[g]) best = edge;
             } else {
                 const double lo = g > 0 ? grid[g - 1] : grid[g], hi = g + 1 < kGrid ? grid[g + 1] : grid[g];
-                if (hi > lo) best = KappaSearch::golden(lo, hi, *best, [&](double k) { return ok(k) ? search.bound(k) : INFINITY; }, ok);
+                if (hi > lo)
+                    best = KappaSearch::golden(
+                        lo, hi, *best, [&](double k) { return ok(k) ? search.bound(k) : INFINITY; }, ok);
             }
         }
     } else {
@@ -162,7 +167,9 @@ KappaAdvice adviseKappa(const Scenario& sc, const KappaTarget& target, const std
                 best = KappaSearch::boundary(grid[g], grid[g - 1], ok);
             else {
                 const double lo = g > 0 ? grid[g - 1] : grid[g], hi = g + 1 < kGrid ? grid[g + 1] : grid[g];
-                if (hi > lo) best = KappaSearch::golden(lo, hi, *best, [&](double k) { return search.rho(k); }, ok);
+                if (hi > lo)
+                    best = KappaSearch::golden(
+                        lo, hi, *best, [&](double k) { return search.rho(k); }, ok);
             }
         }
     }

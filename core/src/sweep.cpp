@@ -52,8 +52,8 @@ std::string checkSweepValue(const SweepParameter& p, double v) {
 std::vector<double> sweepRange(double from, double to, int count, bool log) {
     if (!std::isfinite(from) || !std::isfinite(to)) throw InputError("--from", "the range must be finite");
     if (count < 1 || count > kMaxSweepPoints)
-        throw InputError("--count", "must be in 1.." + std::to_string(kMaxSweepPoints) + ", got " +
-                                        std::to_string(count));
+        throw InputError("--count",
+                         "must be in 1.." + std::to_string(kMaxSweepPoints) + ", got " + std::to_string(count));
     if (log && !(from > 0.0 && to > 0.0))
         throw InputError("--log", "needs --from and --to > 0, got " + formatValue(from) + " and " + formatValue(to));
     std::vector<double> v(static_cast<std::size_t>(count));
@@ -103,7 +103,8 @@ SweepResult sweep(const Scenario& sc, const std::vector<SweepAxis>& axes, const 
     for (const SweepAxis& a : axes) {
         if (!a.parameter) throw InputError("--param", "unknown parameter");
         for (const SweepAxis* b = axes.data(); b != &a; ++b)
-            if (b->parameter == a.parameter) throw InputError("--param", std::string(a.parameter->key) + " given twice");
+            if (b->parameter == a.parameter)
+                throw InputError("--param", std::string(a.parameter->key) + " given twice");
         if (a.values.empty()) throw InputError(a.parameter->key, "no values");
         for (double v : a.values) {
             const std::string bad = checkSweepValue(*a.parameter, v);

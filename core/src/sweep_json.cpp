@@ -153,7 +153,8 @@ std::string mergeSweepShards(const std::vector<std::pair<std::string, std::strin
             throw InputError(name, "belongs to another sweep (params, --max-settling, --no-run or shard count differ)");
         }
         if (idx < 1 || idx > cnt || !seen.insert(idx).second)
-            throw InputError(name, "shard " + std::to_string(idx) + "/" + std::to_string(cnt) + " given twice or out of range");
+            throw InputError(name, "shard " + std::to_string(idx) + "/" + std::to_string(cnt) +
+                                       " given twice or out of range");
         for (const Json& p : j["points"]) points.push_back(p);
     }
     if (static_cast<long long>(seen.size()) != count)
@@ -162,8 +163,8 @@ std::string mergeSweepShards(const std::vector<std::pair<std::string, std::strin
     std::sort(points.begin(), points.end(),
               [](const Json& a, const Json& b) { return a.value("point", 0LL) < b.value("point", 0LL); });
     if (static_cast<long long>(points.size()) != total)
-        throw InputError("--merge", "the shards hold " + std::to_string(points.size()) + " points, not " +
-                                        std::to_string(total));
+        throw InputError("--merge",
+                         "the shards hold " + std::to_string(points.size()) + " points, not " + std::to_string(total));
     Json all = Json::array();
     for (Json& p : points) {
         p.erase("point");

@@ -31,7 +31,8 @@ struct EdgeEffect {
 
 struct EdgeRanking {
     std::optional<double> theorem1Bound;  ///< of the scenario as it is
-    std::vector<EdgeEffect> additions;  ///< best first (smallest finite bound; then by kappa_max); only those below theorem1Bound
+    std::vector<EdgeEffect>
+        additions;  ///< best first (smallest finite bound; then by kappa_max); only those below theorem1Bound
     std::vector<EdgeEffect> removals;  ///< the removals that hurt least, first
     int candidates = 0;  ///< additions tried
 };
@@ -47,8 +48,7 @@ inline constexpr int kImproveNearest = 6;
 /// the bound after removing it; keeps the `top` best of each. Quick and dense
 /// stages only (the bound does not need the run). oneTBB over the candidates;
 /// the order does not depend on the threads. Throws InputError, Cancelled.
-EdgeRanking rankEdges(const Scenario& scenario, int top, int threads = 0,
-                      const std::atomic<bool>* cancel = nullptr);
+EdgeRanking rankEdges(const Scenario& scenario, int top, int threads = 0, const std::atomic<bool>* cancel = nullptr);
 
 /// A target for kappa: exactly one of the two.
 struct KappaTarget {
@@ -73,8 +73,7 @@ struct KappaAdvice {
 
 /// The kappa of (9) that meets `target`, to 1e-4 relative (docs/analysis.md).
 /// Throws InputError (bad target, invalid scenario), Cancelled.
-KappaAdvice adviseKappa(const Scenario& scenario, const KappaTarget& target,
-                        const std::atomic<bool>* cancel = nullptr);
+KappaAdvice adviseKappa(const Scenario& scenario, const KappaTarget& target, const std::atomic<bool>* cancel = nullptr);
 
 /// The JSON of `formation-cli suggest` (docs/cli.md): c1_repair, improve,
 /// remove, kappa (null without a target).
