@@ -96,7 +96,8 @@ std::vector<Edge> c1Repair(const Scenario& sc) {
     return out;
 }
 
-EdgeRanking rankEdges(const Scenario& sc, int top, int threads, const std::atomic<bool>* cancel) {
+EdgeRanking rankEdges(const Scenario& sc, int top, int threads, const std::atomic<bool>* cancel,
+                      const std::function<void(int, int)>& progress) {
     requireValid(sc);
     const int n = sc.robotCount();
     std::set<std::pair<int, int>> present;
@@ -133,6 +134,8 @@ EdgeRanking rankEdges(const Scenario& sc, int top, int threads, const std::atomi
     std::vector<EdgeEffect> added(additions.size()), removed(removals.size());
     const int t = threads > 0 ? threads : std::max(1, tbb::info::default_concurrency());
     tbb::task_arena arena(std::min(t, std::max(1, tbb::info::default_concurrency())));
+    const int total = static_cast<int>(additions.size() + removals.size());
+    std::atomic<int> done{0};
     arena.execute([&] {
         tbb::parallel_for(std::size_t{0}, additions.size() + removals.size(), [&](std::size_t k) {
             if (cancel && cancel->load()) throw Cancelled();
@@ -145,6 +148,8 @@ EdgeRanking rankEdges(const Scenario& sc, int top, int threads, const std::atomi
                 std::erase_if(changed.edges, [&](const Edge& x) { return x == e; });
                 removed[k - additions.size()] = effectOf(changed, e, cancel);
             }
+            const int d = ++done;
+            if (progress) progress(d, total);
         });
     });
     if (out.theorem1Bound)  // improvements only: a lower bound than the graph's own

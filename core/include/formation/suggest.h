@@ -8,6 +8,7 @@
 #include "formation/scenario.h"
 
 #include <atomic>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -47,8 +48,10 @@ inline constexpr int kImproveNearest = 6;
 /// it, with (C1) and (C2) holding), and every present edge by
 /// the bound after removing it; keeps the `top` best of each. Quick and dense
 /// stages only (the bound does not need the run). oneTBB over the candidates;
+/// `progress(done, total)` after each candidate, from any thread;
 /// the order does not depend on the threads. Throws InputError, Cancelled.
-EdgeRanking rankEdges(const Scenario& scenario, int top, int threads = 0, const std::atomic<bool>* cancel = nullptr);
+EdgeRanking rankEdges(const Scenario& scenario, int top, int threads = 0, const std::atomic<bool>* cancel = nullptr,
+                      const std::function<void(int, int)>& progress = {});
 
 /// A target for kappa: exactly one of the two.
 struct KappaTarget {
