@@ -1,6 +1,7 @@
 // formation-designer [FILE]
 // formation-designer --screenshot OUT.png [FILE]   (render the window offscreen and exit)
 #include "canvas/canvasview.h"
+#include "design/designdock.h"
 #include "filecontroller.h"
 #include "mainwindow.h"
 #include "recovery/recoverysetup.h"
@@ -39,6 +40,7 @@ int main(int argc, char** argv) {
 
     fd::MainWindow window(!screenshot);
     auto* simulation = new fd::SimDocks(&window);
+    fd::installDesignDock(&window);
     if (screenshot) window.files()->setQuiet(true);
     if (!args.isEmpty() && !window.openFile(args.front()) && screenshot) return 2;
     if (screenshot) {

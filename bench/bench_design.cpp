@@ -53,7 +53,13 @@ void BM_AdviseKappa(benchmark::State& st) {
 }  // namespace
 
 BENCHMARK(BM_AnalyzeOnePoint)->Arg(5)->Arg(50)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_KappaSweep100)->Args({5, 1})->Args({5, 2})->Args({50, 1})->Args({50, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_KappaSweep100)
+    ->Args({5, 1})
+    ->Args({5, 2})
+    ->Args({50, 1})
+    ->Args({50, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK(BM_RankEdges)->Arg(5)->Arg(50)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_AdviseKappa)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_MAIN();

@@ -24,6 +24,7 @@ add_subdirectory(sim)       # the simulation model: worker, pipeline call, resul
 add_subdirectory(playback)  # views of a run: canvas overlay, play controls, run export
 add_subdirectory(plots)     # the plots dock
 add_subdirectory(estimate)  # the estimate-of-E dialog
+add_subdirectory(design)    # the Design dock: sweeps and their plots
 add_subdirectory(recovery)  # autosave and the recovery prompt
 
 target_include_directories(formation_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

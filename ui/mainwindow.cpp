@@ -157,7 +157,7 @@ void MainWindow::createMenus() {
     QMenu* tools = menuBar()->addMenu(tr("&Tools"));
     tools->addActions(toolActions_);
 
-    QMenu* analysis = menuBar()->addMenu(tr("&Analysis"));
+    QMenu* analysis = analysisMenu_ = menuBar()->addMenu(tr("&Analysis"));
     QAction* estimate = analysis->addAction(tr("&Estimate E…"), this, [this] {
         auto* dialog = findChild<EstimateDialog*>();
         if (!dialog) dialog = new EstimateDialog(doc_, files_, this);

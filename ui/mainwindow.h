@@ -39,6 +39,8 @@ public:
     FileController* files() const { return files_; }
     ParameterPanel* parameterPanel() const { return params_; }
     QMenu* viewMenu() const { return viewMenu_; }
+    /// Analysis: where the analysis tools (estimate, sweeps) add their entries.
+    QMenu* analysisMenu() const { return analysisMenu_; }
     QMenu* docksMenu() const { return docksMenu_; }
 
     /// Adds a dock and lists it in View > Docks (objectName must be set for the saved layout).
@@ -75,6 +77,7 @@ private:
     QAction *formation_ = nullptr, *zoomIn_ = nullptr, *zoomOut_ = nullptr, *fit_ = nullptr;
     QAction *snap_ = nullptr, *quit_ = nullptr, *about_ = nullptr;
     QMenu* viewMenu_ = nullptr;
+    QMenu* analysisMenu_ = nullptr;
     QMenu* docksMenu_ = nullptr;
     QToolBar* mainBar_ = nullptr;
     QLabel* cursorLabel_ = nullptr;

@@ -1,9 +1,8 @@
 #include "plots/simplot.h"
 
-#include "atomicwrite.h"
 #include "plots/historyseries.h"
+#include "plots/plotexport.h"
 
-#include <QBuffer>
 #include <QClipboard>
 #include <QContextMenuEvent>
 #include <QFileDialog>
@@ -11,8 +10,6 @@
 #include <QGuiApplication>
 #include <QMenu>
 #include <QMessageBox>
-#include <QPdfWriter>
-#include <QSvgGenerator>
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -236,44 +233,7 @@ QString SimPlot::csvText() const {
 }
 
 bool SimPlot::exportTo(const QString& fileName, QString* error) {
-    const QString suffix = QFileInfo(fileName).suffix().toLower();
-    const int w = width() > 50 ? width() : 800, h = height() > 50 ? height() : 500;
-    QByteArray bytes;  // rendered in memory, then written atomically (a full disk keeps the previous file)
-    QBuffer buffer(&bytes);
-    bool ok = buffer.open(QIODevice::WriteOnly);
-    if (ok && (suffix == "svg" || suffix == "pdf")) {
-        std::unique_ptr<QPaintDevice> device;
-        if (suffix == "svg") {
-            auto* gen = new QSvgGenerator;
-            gen->setOutputDevice(&buffer);
-            gen->setSize(QSize(w, h));
-            gen->setViewBox(QRect(0, 0, w, h));
-            gen->setTitle(content_.heading);
-            device.reset(gen);
-        } else {
-            auto* pdf = new QPdfWriter(&buffer);
-            pdf->setResolution(72);  // one device pixel = one point: the page is the plot's size
-            pdf->setPageSize(QPageSize(QSizeF(w, h), QPageSize::Point));
-            pdf->setPageMargins(QMarginsF());
-            pdf->setTitle(content_.heading);
-            device.reset(pdf);
-        }
-        QCPPainter painter(device.get());
-        ok = painter.isActive();
-        if (ok) {
-            painter.setMode(QCPPainter::pmVectorized);
-            painter.setMode(QCPPainter::pmNoCaching);
-            toPainter(&painter, w, h);
-            painter.end();
-        }
-    } else if (ok) {
-        ok = toPixmap(w, h, 2.0).toImage().save(&buffer, "PNG");
-    }
-    buffer.close();
-    QString why = tr("cannot render");
-    if (ok) ok = writeFileAtomically(fileName, bytes, &why);
-    if (!ok && error) *error = tr("%1: cannot write the plot: %2 (the previous file is unchanged)").arg(fileName, why);
-    return ok;
+    return exportPlot(this, fileName, content_.heading, error);
 }
 
 void SimPlot::exportDialog(const QString& suffix) {
