@@ -13,6 +13,7 @@
 #include "formation/generate.h"
 #include "formation/h5_writer.h"
 #include "formation/history.h"
+#include "formation/printable.h"
 #include "formation/scenario_io.h"
 #include "formation/simulator.h"
 
@@ -102,44 +103,7 @@ Args parseArgs(int argc, char** argv) {
     return a;
 }
 
-/// `s` made safe for one line of a terminal: control characters and bytes
-/// that are not UTF-8 become \xNN (file names and expressions come from users).
-std::string printable(const std::string& s) {
-    std::string out;
-    auto escape = [&out](unsigned char c) {
-        static const char* hex = "0123456789abcdef";
-        out += "\\x";
-        out += hex[c >> 4];
-        out += hex[c & 15];
-    };
-    for (std::size_t i = 0; i < s.size();) {
-        const auto c = static_cast<unsigned char>(s[i]);
-        if (c < 0x20 || c == 0x7f) {
-            escape(c);
-            ++i;
-            continue;
-        }
-        if (c < 0x80) {
-            out += static_cast<char>(c);
-            ++i;
-            continue;
-        }
-        const std::size_t len = (c >= 0xc2 && c <= 0xdf)   ? 2
-                                : (c >= 0xe0 && c <= 0xef) ? 3
-                                : (c >= 0xf0 && c <= 0xf4) ? 4
-                                                           : 0;
-        bool ok = len > 0 && i + len <= s.size();
-        for (std::size_t k = 1; ok && k < len; ++k) ok = (static_cast<unsigned char>(s[i + k]) & 0xc0) == 0x80;
-        if (!ok) {
-            escape(c);
-            ++i;
-            continue;
-        }
-        out.append(s, i, len);
-        i += len;
-    }
-    return out;
-}
+std::string printable(const std::string& s) { return printableLine(s); }
 
 std::string fmt(double v) {
     char buf[32];

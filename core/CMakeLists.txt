@@ -34,6 +34,7 @@ add_library(formation_core STATIC
   src/generate.cpp
   src/estimate.cpp
   src/estimate_json.cpp
+  src/printable.cpp
 )
 target_include_directories(formation_core PUBLIC include)
 target_link_libraries(formation_core

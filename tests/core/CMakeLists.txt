@@ -12,6 +12,7 @@ add_executable(core_tests
   laws_test.cpp
   estimate_test.cpp
   rotation_test.cpp
+  printable_test.cpp
 )
 target_link_libraries(core_tests PRIVATE formation_core GTest::gtest_main)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
