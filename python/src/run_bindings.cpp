@@ -12,6 +12,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <cstring>
 #include <optional>
 
@@ -115,6 +116,10 @@ py::object estimatePy(const py::handle& scenario, long long samples, unsigned lo
     if (shard.second < 1 || shard.second > 1000000 || shard.first < 0 || shard.first >= shard.second)
         raiseValueError("shard: expected (i, k) with 0 <= i < k <= 1000000, got (" + std::to_string(shard.first) +
                         ", " + std::to_string(shard.second) + ")");
+    if (!(spread >= 0.0 && spread <= kEstimateMaxSpread))
+        raiseValueError("spread: must be in 0.." + formatValue(kEstimateMaxSpread) + ", got " + formatValue(spread));
+    if (bound && !(std::isfinite(*bound) && *bound >= 0.0))
+        raiseValueError("bound: must be a finite number >= 0, got " + formatValue(*bound));
     if (threads < 0) raiseValueError("threads: must be >= 0 (0: every core), got " + std::to_string(threads));
     const ScenarioArg arg = scenarioArg(scenario);
     EstimateOptions options;
@@ -126,8 +131,13 @@ py::object estimatePy(const py::handle& scenario, long long samples, unsigned lo
     options.threads = threads;
     options.bound = bound;
     const std::string json = translated(arg.file, [&] {
-        py::gil_scoped_release release;
-        return estimateToJson(estimateE(arg.scenario, options));
+        try {
+            py::gil_scoped_release release;
+            return estimateToJson(estimateE(arg.scenario, options));
+        } catch (const InputError& e) {  // a check of an option ("--spread"): named by its keyword, as the CLI does
+            if (e.path().rfind("--", 0) != 0) throw;
+            raiseValueError(e.path().substr(2) + ": " + e.message());
+        }
     });
     return jsonLoads(json);
 }

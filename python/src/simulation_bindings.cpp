@@ -21,8 +21,8 @@ namespace {
 
 class Simulation {
 public:
-    explicit Simulation(const Scenario& sc)
-        : scenario_(validated(sc)), controller_(sc), state_(sc.robots), saved_(sc.robots),
+    Simulation(const Scenario& sc, bool quantized)
+        : quantized_(quantized), scenario_(validated(sc)), controller_(sc), state_(sc.robots), saved_(sc.robots),
           d1_(sampleLeaderVelocity(sc.leaderVelocity, sc.steps)) {
         inputs_.resize(sc.robotCount());
     }
@@ -52,7 +52,7 @@ public:
             inputs_.ux[i] = u[2 * i];
             inputs_.uy[i] = u[2 * i + 1];
         }
-        controller_.discreteInputs(state_, true, inputs_);
+        controller_.discreteInputs(state_, quantized_, inputs_);
         saved_ = state_;  // same sizes: no allocation, and the views keep their buffers
         FormationController::advance(state_, inputs_);
         for (int i = 0; i < n(); ++i) {
@@ -90,6 +90,7 @@ private:
         std::copy(saved_.ey.begin(), saved_.ey.end(), state_.ey.begin());
     }
 
+    bool quantized_;  ///< false: the unquantized twin of Sect. 4 (g = v)
     Scenario scenario_;
     FormationController controller_;
     LoopState state_, saved_;
@@ -117,11 +118,12 @@ std::string shapeText(const py::array& a) {
 void bindSimulation(py::module_& m) {
     py::class_<Simulation>(m, "Simulation",
                            "The closed loop of a scenario one step at a time (state at t = 0 on construction).")
-        .def(py::init([](const py::handle& scenario) {
+        .def(py::init([](const py::handle& scenario, bool quantized) {
                  const ScenarioArg arg = scenarioArg(scenario);
-                 return translated(arg.file, [&] { return new Simulation(arg.scenario); });
+                 return translated(arg.file, [&] { return new Simulation(arg.scenario, quantized); });
              }),
-             py::arg("scenario"))
+             py::arg("scenario"), py::arg("quantized") = true,
+             "quantized=False steps the unquantized twin x*(t) (g = v, u1 = ||v||_2, u2 = u3 = 0) instead.")
         .def_property_readonly(
             "x", [](py::object self) { return view(self.cast<Simulation&>().state().x, self); },
             "numpy (n,) read-only view of x_i1(t)")

@@ -1,1 +1,24 @@
+# The module's pytest suites and the examples/python scripts, run by ctest
+# with PYTHONPATH=build/python (headless matplotlib: MPLBACKEND=Agg).
 
+set(fd_python_env
+    PYTHONPATH=${FD_PYTHON_DIR}
+    FORMATION_CLI=$<TARGET_FILE:formation-cli>
+    FD_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+    MPLBACKEND=Agg
+    PYTHONDONTWRITEBYTECODE=1)
+foreach(suite cli_equality errors setters simulation)
+  add_test(NAME python.${suite}
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_${suite}.py)
+  set_tests_properties(python.${suite} PROPERTIES ENVIRONMENT "${fd_python_env}" TIMEOUT 900 LABELS python)
+endforeach()
+
+set(fd_example_out ${PROJECT_BINARY_DIR}/python/examples)
+file(GLOB fd_python_examples CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/python/*.py)
+foreach(script IN LISTS fd_python_examples)
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME python.example.${name}
+           COMMAND ${Python3_EXECUTABLE} ${script} --out ${fd_example_out}/${name}.png --quick
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(python.example.${name} PROPERTIES ENVIRONMENT "${fd_python_env}" TIMEOUT 900 LABELS python)
+endforeach()
