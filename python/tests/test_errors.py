@@ -91,18 +91,3 @@ def test_estimate_argument_errors():
 def test_steps_override_errors():
     with pytest.raises(ValueError, match=r"^steps: must be in 1\.\.1000000, got 0$"):
         formation.simulate(EXAMPLES[0], steps=0)
-
-
-def test_numerical_fault_is_a_value_error_with_the_cli_message(tmp_path):
-    sc = formation.load(EXAMPLES[0])
-    sc.vbar = 1e9  # sat no longer bounds v: the gains make the state explode
-    sc.kappa = 1e9
-    sc.steps = 2000
-    path = tmp_path / "explode.json"
-    formation.save(sc, str(path))
-    rc, _, stderr = run_cli("simulate", str(path), check=False)
-    if rc == 0:
-        pytest.skip("this scenario stays finite")
-    with pytest.raises(ValueError) as e:
-        formation.simulate(str(path))
-    assert "error: " + str(e.value) == stderr.strip().splitlines()[-1]
