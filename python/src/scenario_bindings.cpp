@@ -158,8 +158,7 @@ std::string lawKeys() {
     return out;
 }
 
-void save(const py::handle& scenario, const py::handle& path) {
-    const Scenario& sc = py::cast<const Scenario&>(scenario);
+void save(const Scenario& sc, const py::handle& path) {
     const std::string file = pathOf(path);
     const std::string text = toJson(sc);
     // Through a temporary file and a rename, like the CLI's outputs: a failed write leaves the old file.
@@ -250,7 +249,7 @@ void bindScenario(py::module_& m) {
     m.def(
         "load",
         [](const py::handle& path) {
-            pathOf(path);  // TypeError for anything but a path
+            if (py::isinstance<Scenario>(path)) throw py::type_error("load: expected a file path, got a Scenario");
             return scenarioArg(path).scenario;
         },
         py::arg("path"), "Reads a scenario file; ValueError with formation-cli's message.");

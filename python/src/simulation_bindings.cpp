@@ -103,7 +103,7 @@ private:
 /// A read-only numpy view of v, kept alive by `owner`.
 py::array view(const std::vector<double>& v, const py::handle& owner) {
     py::array a(py::dtype::of<double>(), {static_cast<py::ssize_t>(v.size())}, {sizeof(double)}, v.data(), owner);
-    py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+    a.attr("setflags")(py::arg("write") = false);
     return a;
 }
 
