@@ -7,6 +7,7 @@ pybind11_add_module(_formation
   src/common.cpp
   src/scenario_bindings.cpp
   src/run_bindings.cpp
+  src/sweep_bindings.cpp
   src/simulation_bindings.cpp
 )
 target_link_libraries(_formation PRIVATE formation_core)

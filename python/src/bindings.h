@@ -6,7 +6,8 @@
 namespace formation::python {
 
 void bindScenario(pybind11::module_& m);  ///< Scenario, load, save
-void bindRuns(pybind11::module_& m);  ///< simulate, analyze, estimate, sweep
+void bindRuns(pybind11::module_& m);  ///< simulate, analyze, estimate
+void bindSweep(pybind11::module_& m);  ///< sweep
 void bindSimulation(pybind11::module_& m);  ///< the step-wise Simulation
 
 }  // namespace formation::python

@@ -7,5 +7,6 @@ PYBIND11_MODULE(_formation, m) {
     m.doc() = "Formation Designer: scenarios, simulation and analysis of Izumi & Xin's formation control";
     formation::python::bindScenario(m);
     formation::python::bindRuns(m);
+    formation::python::bindSweep(m);
     formation::python::bindSimulation(m);
 }

@@ -7,7 +7,7 @@ set(fd_python_env
     FD_SOURCE_DIR=${PROJECT_SOURCE_DIR}
     MPLBACKEND=Agg
     PYTHONDONTWRITEBYTECODE=1)
-foreach(suite cli_equality errors setters simulation threads)
+foreach(suite cli_equality errors setters simulation sweep threads)
   add_test(NAME python.${suite}
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_${suite}.py)
   set_tests_properties(python.${suite} PROPERTIES ENVIRONMENT "${fd_python_env}" TIMEOUT 900 LABELS python)
