@@ -7,8 +7,9 @@ namespace formation::python {
 
 std::string pathOf(const py::handle& value) {
     const py::object os = py::module_::import("os");
-    if (!py::isinstance<py::str>(value) && !py::isinstance(value, os.attr("PathLike")))
-        throw py::type_error("expected a formation.Scenario or a file path (str or os.PathLike), got " +
+    if (!py::isinstance<py::str>(value) && !py::isinstance<py::bytes>(value) &&
+        !py::isinstance(value, os.attr("PathLike")))
+        throw py::type_error("expected a formation.Scenario or a file path (str, bytes or os.PathLike), got " +
                              py::str(py::type::of(value).attr("__name__")).cast<std::string>());
     return os.attr("fsencode")(value).cast<std::string>();  // the bytes, as the CLI gets them
 }

@@ -25,7 +25,8 @@ std::vector<SweepAxis> axesOf(const py::dict& grid) {
     if (grid.empty()) raiseValueError("grid: needs at least one parameter, e.g. {\"kappa\": [0.02, 0.05]}");
     std::vector<SweepAxis> axes;
     for (const auto& [k, v] : grid) {
-        if (!py::isinstance<py::str>(k)) raiseValueError("grid: the keys are parameter names (" + parameterNames() + ")");
+        if (!py::isinstance<py::str>(k))
+            raiseValueError("grid: the keys are parameter names (" + parameterNames() + ")");
         const std::string key = k.cast<std::string>();
         const SweepParameter* p = findSweepParameter(key);
         if (!p) raiseValueError("grid: unknown parameter '" + key + "' (one of " + parameterNames() + ")");
@@ -55,7 +56,8 @@ py::object sweepPy(const py::handle& scenario, const py::dict& grid, bool run, s
                    int threads, std::optional<int> maxSettling, std::pair<long long, long long> shard) {
     const std::vector<SweepAxis> axes = axesOf(grid);
     if (steps && (*steps < 1 || *steps > Limits::kMaxSteps))
-        raiseValueError("steps: must be in 1.." + std::to_string(Limits::kMaxSteps) + ", got " + std::to_string(*steps));
+        raiseValueError("steps: must be in 1.." + std::to_string(Limits::kMaxSteps) + ", got " +
+                        std::to_string(*steps));
     if (threads < 0) raiseValueError("threads: must be >= 0 (0: every core), got " + std::to_string(threads));
     if (maxSettling && *maxSettling < 1)
         raiseValueError("max_settling: must be >= 1, got " + std::to_string(*maxSettling));
@@ -86,8 +88,8 @@ py::object sweepPy(const py::handle& scenario, const py::dict& grid, bool run, s
 }  // namespace
 
 void bindSweep(py::module_& m) {
-    m.def("sweep", &sweepPy, py::arg("scenario"), py::arg("grid"), py::arg("run") = true,
-          py::arg("steps") = py::none(), py::arg("threads") = 0, py::arg("max_settling") = py::none(),
+    m.def("sweep", &sweepPy, py::arg("scenario"), py::arg("grid"), py::arg("run") = true, py::arg("steps") = py::none(),
+          py::arg("threads") = 0, py::arg("max_settling") = py::none(),
           py::arg("shard") = std::pair<long long, long long>{0, 1},
           "The analysis at every point of the grid {parameter: [values], ...} (the last parameter varies fastest): "
           "the list of points of `formation-cli sweep` (docs/cli.md), each a dict with the point's values and the "

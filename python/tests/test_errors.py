@@ -37,6 +37,7 @@ def test_pathlike_and_type_errors(tmp_path):
     import pathlib
 
     assert formation.load(pathlib.Path(EXAMPLES[0])) == formation.load(EXAMPLES[0])
+    assert formation.load(os.fsencode(EXAMPLES[0])) == formation.load(EXAMPLES[0])
     with pytest.raises(TypeError):
         formation.analyze(42)
     with pytest.raises(TypeError):
