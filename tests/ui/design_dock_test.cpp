@@ -2,6 +2,7 @@
 // computes, clicking a point sets the parameter in one undo step, a 2-D sweep
 // shows a heatmap whose cells set both parameters in one step, and an edit
 // cancels a running sweep. With FD_SHOT_DIR set, the views are saved as PNG.
+#include "canvas/canvasview.h"
 #include "design/designdock.h"
 #include "design/sweepplot.h"
 #include "design/sweeprunner.h"
@@ -43,6 +44,7 @@ struct Setup {
         QVERIFY(window.openFile(FD_EXAMPLES_DIR "/fig07-proposed.json"));
         window.show();
         QVERIFY(QTest::qWaitForWindowExposed(&window));
+        window.view()->fitDesign();
     }
     bool run() {
         QSignalSpy done(dock->runner(), &fd::SweepRunner::finished);
@@ -79,9 +81,9 @@ private slots:
         QCOMPARE(s.dock->progressBar()->value(), 12);
 
         // The same as the core on the same scenario, and drawn as computed.
-        const formation::SweepResult core = formation::sweep(
-            s.window.document()->scenario(),
-            {{formation::findSweepParameter("kappa"), formation::sweepRange(0.005, 0.5, 12, true)}});
+        const formation::SweepResult core =
+            formation::sweep(s.window.document()->scenario(),
+                             {{formation::findSweepParameter("kappa"), formation::sweepRange(0.005, 0.5, 12, true)}});
         QCOMPARE(formation::sweepToJson(*r), formation::sweepToJson(core));
         QCPGraph* bound = s.dock->sweepPlot()->graphNamed("theorem1");
         QVERIFY(bound);

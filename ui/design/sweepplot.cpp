@@ -216,7 +216,8 @@ void SweepPlot::addMarks() {
         std::optional<double> km;
         for (const auto& p : pts)
             if (p.error.empty() && p.report.c2.kappaMax) km = p.report.c2.kappaMax;
-        if (km) verticalMark(this, *km, QColor(200, 40, 40), tr("\u03ba_max = %1").arg(*km, 0, 'g', 4), "kappaMax", row++);
+        if (km)
+            verticalMark(this, *km, QColor(200, 40, 40), tr("\u03ba_max = %1").arg(*km, 0, 'g', 4), "kappaMax", row++);
     }
     if (!current_.empty())
         verticalMark(this, current_[0], Qt::darkGray, tr("now %1").arg(current_[0], 0, 'g', 4), "current", row++);
@@ -367,8 +368,8 @@ std::optional<int> SweepPlot::pointAt(QPointF pos) const {
     for (std::size_t k = 0; k < result_->points.size(); ++k) {
         const auto px = pixelOf(k);
         if (!px) continue;
-        const double d = view_ == View::TradeOff ? std::hypot(px->x() - pos.x(), px->y() - pos.y())
-                                                 : std::abs(px->x() - pos.x());
+        const double d =
+            view_ == View::TradeOff ? std::hypot(px->x() - pos.x(), px->y() - pos.y()) : std::abs(px->x() - pos.x());
         if (d < bestDistance) bestDistance = d, best = static_cast<int>(k);
     }
     return best;

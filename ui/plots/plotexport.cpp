@@ -51,8 +51,9 @@ bool exportPlot(QCustomPlot* plot, const QString& fileName, const QString& title
     QString why = QCoreApplication::translate("fd::SimPlot", "cannot render");
     if (ok) ok = writeFileAtomically(fileName, bytes, &why);
     if (!ok && error)
-        *error = QCoreApplication::translate("fd::SimPlot", "%1: cannot write the plot: %2 (the previous file is unchanged)")
-                     .arg(fileName, why);
+        *error =
+            QCoreApplication::translate("fd::SimPlot", "%1: cannot write the plot: %2 (the previous file is unchanged)")
+                .arg(fileName, why);
     return ok;
 }
 
