@@ -27,6 +27,8 @@ int main(int argc, char** argv) {
     parser.addOption(shot);
     QCommandLineOption timeOpt("time", "With --screenshot: show the simulation at step T.", "T");
     parser.addOption(timeOpt);
+    QCommandLineOption compareOpt("compare", "With --screenshot: turn Compare laws on (the other law's run too).");
+    parser.addOption(compareOpt);
     parser.addPositionalArgument("FILE", "Scenario file to open (format v1 or v2).", "[FILE]");
     parser.process(app);
     const QStringList args = parser.positionalArguments();
@@ -40,6 +42,7 @@ int main(int argc, char** argv) {
     fd::MainWindow window(!screenshot);
     auto* simulation = new fd::SimDocks(&window);
     if (screenshot) window.files()->setQuiet(true);
+    if (screenshot && parser.isSet(compareOpt)) simulation->compareAction()->setChecked(true);
     if (!args.isEmpty() && !window.openFile(args.front()) && screenshot) return 2;
     if (screenshot) {
         window.resize(1440, 900);

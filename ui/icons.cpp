@@ -86,6 +86,16 @@ void draw(QPainter& p, IconId id) {
         p.drawLine(QPointF(9, 13), QPointF(17, 13));
         if (id == IconId::ZoomIn) p.drawLine(QPointF(13, 9), QPointF(13, 17));
         break;
+    case IconId::Compare: {  // a robot and its ghost under the other law, each with its trail
+        QColor ghost(196, 30, 110, 120);
+        p.setPen(QPen(QColor(196, 30, 110), 1.6, Qt::DashLine));
+        p.drawLine(QPointF(3, 28), QPointF(12, 22));
+        robot(p, {14, 21}, 1.2, ghost);
+        p.setPen(QPen(blue, 1.6));
+        p.drawLine(QPointF(3, 16), QPointF(17, 8));
+        robot(p, {21, 8}, 1.2, blue);
+        break;
+    }
     case IconId::Delete:
         p.setPen(QPen(QColor(0xb3, 0x26, 0x1e), 3, Qt::SolidLine, Qt::RoundCap));
         p.drawLine(QPointF(8, 8), QPointF(24, 24));

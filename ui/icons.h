@@ -5,7 +5,7 @@
 
 namespace fd {
 
-enum class IconId { Select, AddRobot, Connect, Formation, Fit, ZoomIn, ZoomOut, Delete };
+enum class IconId { Select, AddRobot, Connect, Formation, Fit, ZoomIn, ZoomOut, Delete, Compare };
 
 QIcon makeIcon(IconId id);
 

@@ -39,6 +39,8 @@ public:
     FileController* files() const { return files_; }
     ParameterPanel* parameterPanel() const { return params_; }
     QMenu* viewMenu() const { return viewMenu_; }
+    /// False for screenshots and tests: nothing is read from or written to QSettings.
+    bool usesSettings() const { return useSettings_; }
     QMenu* docksMenu() const { return docksMenu_; }
 
     /// Adds a dock and lists it in View > Docks (objectName must be set for the saved layout).

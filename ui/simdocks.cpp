@@ -3,8 +3,11 @@
 #include "canvas/canvasview.h"
 #include "canvas/formationscene.h"
 #include "document.h"
+#include "icons.h"
 #include "mainwindow.h"
 #include "panels/checkspanel.h"
+#include "panels/comparepanel.h"
+#include "playback/compareoverlay.h"
 #include "playback/simcontrols.h"
 #include "playback/simexport.h"
 #include "playback/simoverlay.h"
@@ -19,8 +22,11 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QProgressDialog>
+#include <QSettings>
+#include <QSplitter>
 #include <QStatusBar>
 #include <QTimer>
+#include <QToolButton>
 
 namespace fd {
 
@@ -41,7 +47,15 @@ SimDocks::SimDocks(MainWindow* window) : QObject(window), window_(window) {
     window->addToolBar(Qt::TopToolBarArea, controls_);
 
     checks_ = new ChecksPanel(model_);
-    auto* checksDock = makeDock(window, tr("Checks"), "checksDock", checks_);
+    compare_ = new CompareModel(this);
+    compareOverlay_ = new CompareOverlay(model_, compare_, window->view(), this);
+    comparePanel_ = new ComparePanel(model_, compare_);
+    comparePanel_->hide();
+    auto* checksBody = new QSplitter(Qt::Vertical);
+    checksBody->addWidget(checks_);
+    checksBody->addWidget(comparePanel_);
+    checksBody->setChildrenCollapsible(false);
+    auto* checksDock = makeDock(window, tr("Checks"), "checksDock", checksBody);
     checksDock->setMinimumWidth(320);
     window->addDock(checksDock, Qt::LeftDockWidgetArea);
     inputs_ = new PlotPanel(model_, {SimPlot::Kind::Inputs});
@@ -49,6 +63,7 @@ SimDocks::SimDocks(MainWindow* window) : QObject(window), window_(window) {
     window->addDock(inputsDock, Qt::BottomDockWidgetArea);
     analysis_ = new PlotPanel(
         model_, {SimPlot::Kind::TwinDeviation, SimPlot::Kind::FormationError, SimPlot::Kind::MinDistance});
+    analysis_->setCompareModel(compare_);
     auto* analysisDock = makeDock(window, tr("Analysis plots"), "analysisPlotsDock", analysis_);
     window->addDock(analysisDock, Qt::BottomDockWidgetArea);
     window->splitDockWidget(inputsDock, analysisDock, Qt::Horizontal);
@@ -61,9 +76,13 @@ SimDocks::SimDocks(MainWindow* window) : QObject(window), window_(window) {
     follow_->setToolTip(tr("While playing, the view moves with the robots so that none leaves it"));
     controls_->addAction(follow_);
     connect(model_, &SimModel::timeChanged, this, &SimDocks::follow);
+    createCompare();
     createMenu();
 
     connect(checks_, &ChecksPanel::highlightRobots, overlay_, &SimOverlay::setHighlightedRobots);
+    connect(compare_, &CompareModel::resultChanged, this, [this](const SimResultPtr& r) {
+        if (r) window_->scene()->setSceneRect(window_->scene()->sceneRect().united(trajectoryBounds(*r, 200.0)));
+    });
     connect(model_, &SimModel::resultChanged, this, [this](const SimResultPtr& r) {
         if (!r) return;
         QGraphicsScene* scene = window_->scene();
@@ -84,7 +103,33 @@ void SimDocks::recompute() {
     QTimer::singleShot(0, this, [this] {
         pending_ = false;
         model_->setScenario(window_->document()->scenario());
+        compare_->setScenario(window_->document()->scenario());
     });
+}
+
+void SimDocks::createCompare() {
+    compareAction_ = new QAction(makeIcon(IconId::Compare), tr("&Compare Laws"), this);
+    compareAction_->setObjectName(QStringLiteral("compareAction"));
+    compareAction_->setCheckable(true);
+    compareAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_L));
+    compareAction_->setStatusTip(tr("Run the same scenario under the other followers' law too (proposed (9) ↔ "
+                                    "existing (5)): its robots as ghosts, its curves on the plots, both laws' "
+                                    "figures in the Checks dock"));
+    compareAction_->setToolTip(tr("Compare laws (Ctrl+L)<br>%1").arg(compareAction_->statusTip()));
+    // A view setting, not an edit of the design: no undo step, no [*].
+    connect(compareAction_, &QAction::toggled, this, &SimDocks::setComparing);
+    controls_->addSeparator();
+    controls_->addAction(compareAction_);
+    if (auto* button = qobject_cast<QToolButton*>(controls_->widgetForAction(compareAction_)))
+        button->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);  // a toggle with a name, as Follow the Robots
+    if (window_->usesSettings()) compareAction_->setChecked(QSettings().value("simulation/compare", false).toBool());
+}
+
+void SimDocks::setComparing(bool on) {
+    compare_->setEnabled(on);
+    comparePanel_->setVisible(on);
+    if (window_->usesSettings()) QSettings().setValue("simulation/compare", on);
+    if (on) window_->statusBar()->showMessage(tr("Compare laws: computing the other law’s run…"), 3000);
 }
 
 void SimDocks::createMenu() {
@@ -102,11 +147,14 @@ void SimDocks::createMenu() {
         connect(a, &QAction::toggled, overlay_, slot);
         return a;
     };
-    toggle(tr("Show &trails"), true, &SimOverlay::setShowTrails);
+    connect(toggle(tr("Show &trails"), true, &SimOverlay::setShowTrails), &QAction::toggled, compareOverlay_,
+            &CompareOverlay::setShowTrails);
     toggle(tr("Show &desired leader trajectory"), true, &SimOverlay::setShowDesiredPath);
     toggle(tr("Show desired &positions x\u2081(t) + r\u1d62\u2081"), true, &SimOverlay::setShowDesiredPositions);
     toggle(tr("Show unquantized &twin (ghosts)"), false, &SimOverlay::setShowTwin);
-    toggle(tr("Show simulation &overlay"), true, &SimOverlay::setVisible);
+    connect(toggle(tr("Show simulation &overlay"), true, &SimOverlay::setVisible), &QAction::toggled, compareOverlay_,
+            &CompareOverlay::setVisible);
+    menu->addAction(compareAction_);
     menu->addAction(tr("Add &snapshot at current t"), overlay_, &SimOverlay::addSnapshotAtCurrentTime);
     menu->addAction(tr("&Clear snapshots"), overlay_, &SimOverlay::clearSnapshots);
     menu->addAction(tr("&Fit trajectories in view"), this, &SimDocks::fitAll);
@@ -122,6 +170,7 @@ void SimDocks::createMenu() {
 void SimDocks::fitAll() {
     QRectF r = window_->scene()->designRect();
     if (const SimResultPtr res = model_->result()) r = r.united(trajectoryBounds(*res));
+    if (const SimResultPtr res = compare_->result()) r = r.united(trajectoryBounds(*res));
     if (r.isEmpty()) return window_->view()->fitDesign();
     const double margin = std::max(r.width(), r.height()) * 0.06 + 20;
     window_->view()->fitInView(r.adjusted(-margin, -margin, margin, margin), Qt::KeepAspectRatio);
@@ -145,7 +194,10 @@ void SimDocks::follow() {
 bool SimDocks::showTime(int t, int timeoutMs) {
     QElapsedTimer clock;
     clock.start();
-    auto busy = [this] { return pending_ || model_->isStale() || !model_->result() || !model_->result()->complete; };
+    auto busy = [this] {
+        const bool comparing = compare_->isEnabled() && (compare_->isStale() || !compare_->result());
+        return pending_ || model_->isStale() || !model_->result() || !model_->result()->complete || comparing;
+    };
     while (busy() && clock.elapsed() < timeoutMs) QCoreApplication::processEvents(QEventLoop::AllEvents, 50);
     if (!model_->result()) return false;
     model_->setTime(t);

@@ -1,8 +1,9 @@
 #pragma once
 // Installs the simulation and analysis views in the designer's main window:
 // the simulation toolbar, the Checks dock, the plot docks, the canvas overlay
-// and a Simulation menu (play/step/reset, overlay options, exports). Every
-// change of the document resets to t = 0 and recomputes off the UI thread.
+// and a Simulation menu (play/step/reset, overlay options, Compare laws,
+// exports). Every change of the document resets to t = 0 and recomputes off
+// the UI thread, the other law's run too while Compare laws is on.
 
 #include <QObject>
 
@@ -13,6 +14,9 @@ namespace fd {
 class MainWindow;
 class SimModel;
 class SimOverlay;
+class CompareModel;
+class CompareOverlay;
+class ComparePanel;
 class SimControls;
 class ChecksPanel;
 class PlotPanel;
@@ -35,6 +39,11 @@ public:
     void fitAll();
     /// "Follow the robots" (on by default): while playing the view keeps every robot in sight.
     QAction* followAction() const { return follow_; }
+    /// "Compare laws" (checkable, remembered in QSettings; not a document edit): the other law's run too.
+    QAction* compareAction() const { return compareAction_; }
+    CompareModel* compareModel() const { return compare_; }
+    CompareOverlay* compareOverlay() const { return compareOverlay_; }
+    ComparePanel* comparePanel() const { return comparePanel_; }
 
 private:
     void recompute();
@@ -43,6 +52,8 @@ private:
     void exportFrame();
     void exportFrames();
     void follow();
+    void createCompare();
+    void setComparing(bool on);
 
     MainWindow* window_;
     SimModel* model_;
@@ -52,6 +63,10 @@ private:
     PlotPanel* inputs_;
     PlotPanel* analysis_;
     QAction* follow_ = nullptr;
+    CompareModel* compare_ = nullptr;
+    CompareOverlay* compareOverlay_ = nullptr;
+    ComparePanel* comparePanel_ = nullptr;
+    QAction* compareAction_ = nullptr;
     bool pending_ = false;
 };
 

@@ -3,4 +3,5 @@ target_sources(formation_ui PRIVATE
   expressionfield.h expressionfield.cpp
   parameterpanel.h parameterpanel.cpp
   checkspanel.h checkspanel.cpp
+  comparepanel.h comparepanel.cpp
 )

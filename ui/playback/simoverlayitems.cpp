@@ -1,6 +1,7 @@
 #include "playback/simoverlayitems.h"
 
 #include "canvas/canvas.h"
+#include "sim/comparemodel.h"
 
 #include <QPainter>
 #include <QStyleOptionGraphicsItem>
@@ -113,6 +114,12 @@ void SimTrailsItem::setTime(int t) {
     update();
 }
 
+void SimTrailsItem::setGhostColor(const QColor& color) {
+    ghost_ = color;
+    cachedT_ = -1;
+    update();
+}
+
 namespace {
 bool manyTrails(int n) { return n > 100; }
 }  // namespace
@@ -123,10 +130,14 @@ void SimTrailsItem::drawPaths(QPainter* p, int from, int to) const {
     p->setRenderHint(QPainter::Antialiasing, !many);
     QPen pen(kFollower.lighter(130), many ? 0.0 : 1.3);  // width 0: 1-pixel cosmetic fast path
     pen.setCosmetic(true);
+    if (ghost_.isValid() && !many) pen.setStyle(Qt::DashLine);
     const formation::History& h = *r_->history;
     QPolygonF line;
     for (int i = 0; i < paths_.size(); ++i) {
-        pen.setColor(i == 0 ? kLeader : QColor(kFollower.red(), kFollower.green(), kFollower.blue(), 170));
+        if (ghost_.isValid())
+            pen.setColor(QColor(ghost_.red(), ghost_.green(), ghost_.blue(), i == 0 ? 200 : 150));
+        else
+            pen.setColor(i == 0 ? kLeader : QColor(kFollower.red(), kFollower.green(), kFollower.blue(), 170));
         p->setPen(pen);
         if (from == 0) {
             p->drawPath(paths_[i]);
@@ -176,7 +187,12 @@ void SimTrailsItem::paint(QPainter* p, const QStyleOptionGraphicsItem*, QWidget*
 
 SimRobotsItem::SimRobotsItem(Mode mode, QGraphicsItem* parent) : QGraphicsItem(parent), mode_(mode) {
     // The twin and the desired positions are outlines above the robots, so neither hides under them.
-    setUp(this, mode == Mode::Robots ? 10 : mode == Mode::Twin ? 12 : mode == Mode::Desired ? 11 : 4);
+    // The ghosts of another law's run lie just under the robots.
+    setUp(this, mode == Mode::Robots    ? 10
+                : mode == Mode::Twin    ? 12
+                : mode == Mode::Desired ? 11
+                : mode == Mode::Ghost   ? 9
+                                        : 4);
 }
 
 void SimRobotsItem::setResult(const SimResultPtr& r, const QRectF* trajectory) {
@@ -235,16 +251,18 @@ void SimRobotsItem::paint(QPainter* p, const QStyleOptionGraphicsItem* o, QWidge
             for (int i = 0; i < n; ++i) p->drawEllipse(toScene(h.twinPosition(t, i)), 8.0, 8.0);
             continue;
         }
-        const bool snapshot = mode_ == Mode::Snapshots;
-        QPen pen(snapshot ? QColor(60, 60, 60, 150) : kOutline, snapshot ? 0.8 : 1.2);
+        const bool snapshot = mode_ == Mode::Snapshots, ghost = mode_ == Mode::Ghost;
+        const QColor ghostColor = compareColor();
+        QPen pen(snapshot ? QColor(60, 60, 60, 150) : ghost ? ghostColor : kOutline, snapshot ? 0.8 : 1.2);
+        if (ghost) pen.setStyle(Qt::DashLine);
         if (n > 100) pen.setWidthF(0);  // 1-pixel cosmetic lines: the fast path
         pen.setCosmetic(true);
         p->setPen(pen);
         const QPolygonF& body = bodyPolygon();
         QPolygonF poly(body.size());
-        QColor leaderFill = kLeader, followerFill = kFollower;
-        leaderFill.setAlpha(snapshot ? 70 : 235);
-        followerFill.setAlpha(snapshot ? 70 : 235);
+        QColor leaderFill = ghost ? ghostColor : kLeader, followerFill = ghost ? ghostColor : kFollower;
+        leaderFill.setAlpha(snapshot ? 70 : ghost ? 110 : 235);
+        followerFill.setAlpha(snapshot ? 70 : ghost ? 60 : 235);
         for (int i = 0; i < n; ++i) {
             const QPointF at = toScene(h.position(t, i));
             // Rotate the body by -theta (scene y points down) without a painter transform.
@@ -255,7 +273,7 @@ void SimRobotsItem::paint(QPainter* p, const QStyleOptionGraphicsItem* o, QWidge
             if (i <= 1) p->setBrush(i == 0 ? leaderFill : followerFill);  // one brush change per item
             p->drawPolygon(poly);
             if (!snapshot && n <= 60 && lod > 0.6) {
-                p->setPen(Qt::white);
+                p->setPen(ghost ? ghostColor.darker(160) : QColor(Qt::white));
                 p->drawText(QRectF(at.x() - 12, at.y() - 8, 24, 16), Qt::AlignCenter, QString::number(i + 1));
                 p->setPen(pen);
             }

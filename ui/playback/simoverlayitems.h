@@ -36,6 +36,8 @@ public:
     /// `trajectory`: trajectoryBounds(*r, 0), null without a history (computed once per result).
     void setResult(const SimResultPtr& r, const QRectF* trajectory);
     void setTime(int t);
+    /// Every trail in this colour, dashed (the other law's ghosts); invalid: leader and follower colours.
+    void setGhostColor(const QColor& color);
     QRectF boundingRect() const override { return bounds_; }
     void paint(QPainter* p, const QStyleOptionGraphicsItem*, QWidget*) override;
 
@@ -52,14 +54,16 @@ private:
     QTransform cacheTransform_;
     const QWidget* cacheWidget_ = nullptr;
     int cachedT_ = -1;
+    QColor ghost_;
 };
 
 /// Robots at one or more times: bodies with headings (Robots, Snapshots),
-/// small dashed discs at the unquantized twin's positions (Twin), or dashed
-/// rings at the desired positions x_1(t) + r_i1 of the followers (Desired).
+/// small dashed discs at the unquantized twin's positions (Twin), dashed
+/// rings at the desired positions x_1(t) + r_i1 of the followers (Desired), or
+/// semi-transparent bodies in compareColor() of another law's run (Ghost, below the robots).
 class SimRobotsItem : public QGraphicsItem {
 public:
-    enum class Mode { Robots, Snapshots, Twin, Desired };
+    enum class Mode { Robots, Snapshots, Twin, Desired, Ghost };
     SimRobotsItem(Mode mode, QGraphicsItem* parent);
     void setResult(const SimResultPtr& r, const QRectF* trajectory);  ///< as SimTrailsItem
     void setTimes(const QVector<int>& times);

@@ -1,6 +1,7 @@
 #include "plots/plotcontent.h"
 
 #include "sim/checks.h"
+#include "sim/comparemodel.h"
 
 #include "formation/robot_model.h"
 
@@ -203,16 +204,60 @@ PlotContent minDistance(const SimResult& r, const HistorySeries& hs, int) {
     return c;
 }
 
+// The summary curves the comparison of two laws shows (PlotDef::compared).
+QVector<Curve> formationErrorCompared(const SimResult&, const HistorySeries& hs) {
+    if (!hs.valid()) return {};
+    return {line("e_max", tr("max over the followers ‖xᵢ − x₁ − rᵢ₁‖∞"), hs.times(), hs.formationError(0),
+                 QPen(Qt::black, 1.6))};
+}
+
+QVector<Curve> twinDeviationCompared(const SimResult&, const HistorySeries& hs) {
+    if (!hs.valid()) return {};
+    return {line("deviation", tr("‖x − x*‖∞"), hs.times(), hs.twinDeviation(), QPen(QColor(31, 119, 180), 1.6))};
+}
+
+QVector<Curve> minDistanceCompared(const SimResult&, const HistorySeries& hs) {
+    if (!hs.valid()) return {};
+    return {line("mindist", tr("min ‖x_i − x_j‖₂"), hs.times(), hs.minDistance(), QPen(QColor(31, 119, 180), 1.6))};
+}
+
 }  // namespace
+
+void addComparison(PlotContent& c, const PlotDef& def, const SimResult& main, const SimResult& other) {
+    if (!def.compared) return;
+    const HistorySeries mainSeries(main), otherSeries(other);
+    const QString mainLaw = lawLabel(main.scenario.controller.law);
+    for (Curve k : def.compared(main, mainSeries)) {
+        auto same = std::find_if(c.curves.begin(), c.curves.end(), [&](const Curve& e) { return e.id == k.id; });
+        if (same != c.curves.end()) {
+            same->name = mainLaw + QStringLiteral(": ") + same->name;
+            continue;
+        }
+        k.name = mainLaw + QStringLiteral(": ") + k.name;
+        c.curves << k;
+    }
+    const QString otherLaw = lawLabel(other.scenario.controller.law);
+    for (Curve k : def.compared(other, otherSeries)) {
+        k.id = QStringLiteral("compare_") + k.id;
+        k.name = otherLaw + QStringLiteral(": ") + k.name;
+        k.pen.setColor(compareColor());
+        k.pen.setWidthF(std::max(k.pen.widthF(), 1.8));
+        const int row = std::clamp(k.row, 0, std::max(0, static_cast<int>(c.yRanges.size()) - 1));
+        if (row < c.yRanges.size()) c.yRanges[row].second = std::max(c.yRanges[row].second, maxOf(k.v) * 1.1);
+        c.curves << k;
+    }
+}
 
 const PlotDef& plotDef(PlotKind kind) {
     static const PlotDef defs[] = {
-        {PlotKind::Inputs, tr("Inputs"), tr("Inputs u\u1d62(t) of robot i (Fig. 8)"), 3, false, true, &inputs},
+        {PlotKind::Inputs, tr("Inputs"), tr("Inputs u\u1d62(t) of robot i (Fig. 8)"), 3, false, true, &inputs, nullptr},
         {PlotKind::FormationError, tr("Formation error"), tr("Formation error with the Lemma 1 bound"), 1, true, false,
-         &formationError},
+         &formationError, &formationErrorCompared},
         {PlotKind::TwinDeviation, tr("‖x − x*‖ and Theorem 1"),
-         tr("Quantization effect ‖x(t) − x*(t)‖∞ with the Theorem 1 bound"), 1, true, false, &twinDeviation},
-        {PlotKind::MinDistance, tr("Min distance"), tr("Minimum inter-robot distance"), 1, true, false, &minDistance},
+         tr("Quantization effect ‖x(t) − x*(t)‖∞ with the Theorem 1 bound"), 1, true, false, &twinDeviation,
+         &twinDeviationCompared},
+        {PlotKind::MinDistance, tr("Min distance"), tr("Minimum inter-robot distance"), 1, true, false, &minDistance,
+         &minDistanceCompared},
     };
     for (const PlotDef& d : defs)
         if (d.kind == kind) return d;

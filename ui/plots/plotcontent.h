@@ -44,10 +44,18 @@ struct PlotDef {
     bool legend;  ///< show a legend (the Inputs plot names its curves on the axes)
     bool perRobot;  ///< shows one robot, chosen in the panel
     PlotContent (*build)(const SimResult& result, const HistorySeries& series, int robot);
+    /// The curves of this plot that compare two runs (the summary curves of a result, e.g. ||x - x*||);
+    /// null: the plot compares nothing. addComparison() adds them for both runs.
+    QVector<Curve> (*compared)(const SimResult& result, const HistorySeries& series);
 };
 
 /// The definition of a plot kind.
 const PlotDef& plotDef(PlotKind kind);
+
+/// "Compare laws": adds to `content` (built from `main`) the compared curves of `def` for both runs,
+/// named with their law. A curve of the main run already in the content only gets its law in its name; the
+/// other run's curves get the id prefix "compare_", compareColor() and widen the y range of their row.
+void addComparison(PlotContent& content, const PlotDef& def, const SimResult& main, const SimResult& other);
 
 /// Legend entries of the formation-error plot at most (the worst robots, then the summary).
 inline constexpr int kMaxLegendRobots = 5;

@@ -65,6 +65,13 @@ PlotPanel::PlotPanel(SimModel* model, const QList<SimPlot::Kind>& kinds, QWidget
     if (model_->result()) onResult(model_->result());
 }
 
+void PlotPanel::setCompareModel(CompareModel* compare) {
+    for (SimPlot* p : plots_) {
+        connect(compare, &CompareModel::resultChanged, p, &SimPlot::setCompareResult);
+        p->setCompareResult(compare->result());
+    }
+}
+
 SimPlot* PlotPanel::plot(SimPlot::Kind kind) const {
     for (SimPlot* p : plots_)
         if (p->kind() == kind) return p;

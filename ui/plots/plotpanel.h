@@ -4,6 +4,7 @@
 // result -> data, time -> cursor; a click in a plot sets the model's t.
 
 #include "plots/simplot.h"
+#include "sim/comparemodel.h"
 #include "sim/simmodel.h"
 
 #include <QWidget>
@@ -26,6 +27,8 @@ public:
     /// The plot shown (the current tab).
     SimPlot* currentPlot() const;
     QToolButton* logButton() const { return log_; }
+    /// Shows the other law's run of `compare` in the plots that compare runs ("Compare laws").
+    void setCompareModel(CompareModel* compare);
 
 public slots:
     /// Asks for a file and exports the chosen plot (PNG or PDF).

@@ -79,6 +79,13 @@ void SimPlot::setResult(const SimResultPtr& result) {
     rebuild();
 }
 
+void SimPlot::setCompareResult(const SimResultPtr& result) {
+    if (result == compare_) return;
+    const bool shown = compare_ || result;
+    compare_ = result;
+    if (shown && plotDef(kind_).compared) rebuild();
+}
+
 void SimPlot::setRobot(int robot) {
     if (robot == robot_) return;
     robot_ = robot;
@@ -138,6 +145,7 @@ void SimPlot::rebuild() {
     const SimResult& src = result_ ? *result_ : kNone;
     const HistorySeries hs(src);
     content_ = plotDef(kind_).build(src, hs, robot_);
+    if (compare_ && result_) addComparison(content_, plotDef(kind_), *result_, *compare_);
     // Long runs: lines as segments without join geometry (a third of the
     // replot time at N = 1000, where the step plots are dense anyway).
     setPlottingHint(QCP::phFastPolylines, hs.steps() > 300);

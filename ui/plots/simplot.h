@@ -41,8 +41,13 @@ public:
     /// The context menu (the caller owns it).
     QMenu* createContextMenu();
 
+    /// The other law's run shown with the result ("Compare laws"), or null.
+    const SimResultPtr& compareResult() const { return compare_; }
+
 public slots:
     void setResult(const fd::SimResultPtr& result);
+    /// The other law's run to compare with (null: none); its curves come from PlotDef::compared.
+    void setCompareResult(const fd::SimResultPtr& result);
     void setTime(int t);
     void setRobot(int robot);
     void resetRange();
@@ -68,6 +73,7 @@ private:
 
     Kind kind_;
     SimResultPtr result_;
+    SimResultPtr compare_;
     PlotContent content_;
     int robot_ = 1;
     int t_ = 0;
