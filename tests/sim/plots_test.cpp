@@ -2,6 +2,8 @@
 // and the panel's toggle, a legend below the axes (never over the data), a
 // bounded legend for 500 robots, the data as CSV, and vector SVG/PDF exports.
 #include "plots/plotpanel.h"
+#include "sim/comparemodel.h"
+#include "sim/simcompute.h"
 
 #include "formation/generate.h"
 #include "formation/scenario.h"
@@ -137,6 +139,51 @@ private slots:
         QVERIFY(!p->plotLegend()->outerRect().intersects(p->axisRectAt(0)->rect()));
         if (const QString shots = qEnvironmentVariable("FD_SHOTS_DIR"); !shots.isEmpty())
             p->exportTo(shots + "/formation-error-500.png");
+    }
+
+    void comparisonCurvesComeFromThePlotDefs() {
+        // Every plot kind through the same code: the compared curves of both runs, named with their law.
+        const formation::Scenario sc = formation::paperExample();
+        const SimResultPtr main = computeSimulation(sc, 1), other = computeSimulation(withOtherLaw(sc), 2);
+        QCOMPARE(other->scenario.controller.law, formation::Law::Existing);
+        int compared = 0;
+        for (PlotKind kind :
+             {PlotKind::Inputs, PlotKind::FormationError, PlotKind::TwinDeviation, PlotKind::MinDistance}) {
+            const PlotDef& def = plotDef(kind);
+            const HistorySeries hs(*main), ohs(*other);
+            const PlotContent plain = def.build(*main, hs, 1);
+            PlotContent c = plain;
+            addComparison(c, def, *main, *other);
+            if (!def.compared) {
+                QCOMPARE(c.curves.size(), plain.curves.size());
+                continue;
+            }
+            for (const Curve& k : def.compared(*other, ohs)) {
+                ++compared;
+                const auto it = std::find_if(c.curves.begin(), c.curves.end(),
+                                             [&](const Curve& e) { return e.id == "compare_" + k.id; });
+                QVERIFY(it != c.curves.end());
+                QCOMPARE(it->name, "existing (5): " + k.name);
+                QCOMPARE(it->v, k.v);
+                QCOMPARE(it->pen.color(), compareColor());
+                QVERIFY(c.yRanges[it->row].second >= *std::max_element(k.v.begin(), k.v.end()));
+            }
+            for (const Curve& k : def.compared(*main, hs)) {
+                const auto it =
+                    std::find_if(c.curves.begin(), c.curves.end(), [&](const Curve& e) { return e.id == k.id; });
+                QVERIFY(it != c.curves.end());
+                QVERIFY2(it->name.startsWith("proposed (9): "), qPrintable(it->name));
+            }
+        }
+        QCOMPARE(compared, 3);
+        // A SimPlot shows them, in its CSV too, and drops them with the other run.
+        SimPlot plot(PlotKind::TwinDeviation);
+        plot.setResult(main);
+        plot.setCompareResult(other);
+        QVERIFY(plot.graphNamed("compare_deviation"));
+        QVERIFY(plot.csvText().section('\n', 0, 0).contains("existing (5): "));
+        plot.setCompareResult(nullptr);
+        QVERIFY(!plot.graphNamed("compare_deviation"));
     }
 
     void inputsTitleHasNoClippedSubscripts() {

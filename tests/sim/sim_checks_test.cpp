@@ -3,6 +3,8 @@
 // Lemma 1 plot on the unquantized twin.
 #include "panels/checkspanel.h"
 #include "plots/plotpanel.h"
+#include "sim/comparechecks.h"
+#include "sim/comparemodel.h"
 #include "sim/simcompute.h"
 #include "sim/simmodel.h"
 
@@ -173,6 +175,33 @@ private slots:
         QCOMPARE(find(CheckId::C2).state, State::NotApplicable);
         QVERIFY(find(CheckId::C2).text.startsWith("not computed"));
         QCOMPARE(find(CheckId::Lemma1).state, State::NotApplicable);
+    }
+
+    void comparisonNeverPassesWhatTheLawIsNotCoveredBy() {
+        // The existing law (5): Lemma 1 does not cover it (formation/laws.h). Even a report that carried a
+        // Lemma 1 figure for it must not give a pass in the comparison: the law unit's reason is shown.
+        const formation::Scenario sc = example("fig07-proposed.json");
+        const SimResultPtr main = computeSimulation(sc, 1);
+        SimResult other = *computeSimulation(withOtherLaw(sc), 2);
+        QCOMPARE(other.scenario.controller.law, formation::Law::Existing);
+        other.report.lemma1Bound = 1.0;  // as if a premise check had let it through
+        other.report.lemma1Note.clear();
+        QCOMPARE(buildChecks(other)[2].state, State::Pass);  // what the per-run checks would show
+        const QVector<CompareRow> rows = buildComparison(*main, &other);
+        const auto lemma1 = std::find_if(rows.begin(), rows.end(),
+                                         [](const CompareRow& r) { return r.id == compareRowId(CheckId::Lemma1); });
+        QVERIFY(lemma1 != rows.end() && lemma1->check);
+        QCOMPARE(lemma1->cells[0].state, State::Pass);
+        QCOMPARE(lemma1->cells[1].state, State::NotApplicable);
+        QCOMPARE(lemma1->cells[1].text, QStringLiteral("not applicable: Lemma 1 is about the proposed law (9)"));
+        // The measured figures of each run, and "being computed" while the other run is not there.
+        QCOMPARE(rows[1].id, QStringLiteral("final_formation_error"));
+        QCOMPARE(rows[1].cells[0].text, formatNumber(main->report.run.finalFormationError) + " m");
+        QCOMPARE(rows[1].cells[1].text, formatNumber(other.report.run.finalFormationError) + " m");
+        for (const CompareRow& r : buildComparison(*main, nullptr)) {
+            QCOMPARE(r.cells[1].state, State::Unknown);
+            QCOMPARE(r.cells[1].text, QStringLiteral("being computed…"));
+        }
     }
 
     void largeScenarioGetsItsBounds() {  // no 2000-robot limit any more

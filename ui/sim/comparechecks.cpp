@@ -21,15 +21,16 @@ formation::Applicability applicability(CheckId id, const formation::ControlLaw& 
 }
 
 /// The measured figures of one run, or why there are none.
-CompareCell figure(const SimResult* r, double formation::RunFigures::* value, const QString& unit) {
+CompareCell figure(const SimResult* r, double formation::RunFigures::*value, const QString& unit) {
     if (!r) return {State::Unknown, kComputing};
-    if (!r->ok() || !r->hasReport) return {State::Unknown, r->error.isEmpty() ? QStringLiteral("not analysed") : r->error};
+    if (!r->ok() || !r->hasReport)
+        return {State::Unknown, r->error.isEmpty() ? QStringLiteral("not analysed") : r->error};
     if (!r->report.simulated) return {State::Unknown, QStringLiteral("no simulation: ") + r->simError};
     return {State::Unknown, formatNumber(r->report.run.*value) + unit};
 }
 
 CompareRow figureRow(QString id, QString title, QString tooltip, const SimResult& main, const SimResult* other,
-                     double formation::RunFigures::* value, const QString& unit) {
+                     double formation::RunFigures::*value, const QString& unit) {
     CompareRow row{std::move(id), std::move(title), std::move(tooltip), false, {}};
     row.cells[0] = figure(&main, value, unit);
     row.cells[1] = figure(other, value, unit);
