@@ -15,6 +15,7 @@
 #include <QMenu>
 #include <QRegularExpression>
 #include <QSignalSpy>
+#include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QToolButton>
@@ -184,6 +185,41 @@ private slots:
         QVERIFY(plot.csvText().section('\n', 0, 0).contains("existing (5): "));
         plot.setCompareResult(nullptr);
         QVERIFY(!plot.graphNamed("compare_deviation"));
+    }
+
+    void legendWrapsToTheWidthAndNeverWidensTheWindow() {
+        // The formation-error legend of a comparison has 8 entries: as many columns (up to 3) as the width
+        // holds, also for a plot resized while it is a hidden tab; its minimum width is the heading's.
+        const formation::Scenario sc = formation::paperExample();
+        const SimResultPtr main = computeSimulation(sc, 1), other = computeSimulation(withOtherLaw(sc), 2);
+        QTabWidget tabs;
+        auto* first = new SimPlot(PlotKind::TwinDeviation);
+        auto* plot = new SimPlot(PlotKind::FormationError);
+        tabs.addTab(first, "first");
+        tabs.addTab(plot, "plot");
+        for (SimPlot* p : {first, plot}) {
+            p->setResult(main);
+            p->setCompareResult(other);
+        }
+        tabs.resize(1400, 320);
+        tabs.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&tabs));
+        tabs.setCurrentIndex(1);
+        QTest::qWait(50);
+        int entries = 0;
+        for (int i = 0; i < plot->plotLegend()->itemCount(); ++i) entries += plot->plotLegend()->item(i) != nullptr;
+        QCOMPARE(entries, 8);
+        QCOMPARE(plot->plotLegend()->columnCount(), 3);
+        QVERIFY(plot->minimumSizeHint().width() < 430);
+        tabs.setCurrentIndex(0);
+        tabs.resize(440, 320);  // the hidden tab gets its size when shown
+        QTest::qWait(50);
+        tabs.setCurrentIndex(1);
+        QTest::qWait(50);
+        QCOMPARE(plot->plotLegend()->columnCount(), 2);
+        // What is drawn is the new layout: the items of the second column start right of the first one's.
+        QVERIFY(plot->plotLegend()->item(1)->outerRect().left() > plot->plotLegend()->item(0)->outerRect().left());
+        QCOMPARE(plot->plotLegend()->item(2)->outerRect().left(), plot->plotLegend()->item(0)->outerRect().left());
     }
 
     void inputsTitleHasNoClippedSubscripts() {

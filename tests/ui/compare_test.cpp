@@ -112,8 +112,9 @@ private slots:
         const formation::Report ref = formation::analyze(sc);
         const formation::Report mine = formation::analyze(t.doc()->scenario());
         // The paper's point (Fig. 7 vs Fig. 11): the existing law lags behind the moving leader.
-        QVERIFY2(ref.run.finalFormationError > 0.7 && mine.run.finalFormationError < 0.06,
-                 qPrintable(QStringLiteral("%1 vs %2").arg(ref.run.finalFormationError).arg(mine.run.finalFormationError)));
+        QVERIFY2(
+            ref.run.finalFormationError > 0.7 && mine.run.finalFormationError < 0.06,
+            qPrintable(QStringLiteral("%1 vs %2").arg(ref.run.finalFormationError).arg(mine.run.finalFormationError)));
 
         // Ghosts on the canvas at the main run's t, in the scene with the design.
         QVERIFY(overlay->root()->scene() == static_cast<QGraphicsScene*>(t.w.scene()));
@@ -125,7 +126,8 @@ private slots:
         QTest::keyClick(t.w.view()->viewport(), Qt::Key_Right);  // t = 2
         QCOMPARE(t.sim->model()->time(), 2);
         QCOMPARE(overlay->ghosts()->times(), QVector<int>{2});
-        for (int i = 0; i < h.robotCount(); ++i) QCOMPARE(overlay->ghostScenePos(i), fd::canvas::toScene(h.position(2, i)));
+        for (int i = 0; i < h.robotCount(); ++i)
+            QCOMPARE(overlay->ghostScenePos(i), fd::canvas::toScene(h.position(2, i)));
         t.sim->model()->setTime(h.steps());  // scrub to the end
         QCOMPARE(overlay->ghosts()->times(), QVector<int>{h.steps()});
         QVERIFY(overlay->legend()->isVisible());

@@ -207,8 +207,7 @@ PlotContent minDistance(const SimResult& r, const HistorySeries& hs, int) {
 // The summary curves the comparison of two laws shows (PlotDef::compared).
 QVector<Curve> formationErrorCompared(const SimResult&, const HistorySeries& hs) {
     if (!hs.valid()) return {};
-    return {line("e_max", tr("max over the followers ‖xᵢ − x₁ − rᵢ₁‖∞"), hs.times(), hs.formationError(0),
-                 QPen(Qt::black, 1.6))};
+    return {line("e_max", tr("max over followers"), hs.times(), hs.formationError(0), QPen(Qt::black, 1.6))};
 }
 
 QVector<Curve> twinDeviationCompared(const SimResult&, const HistorySeries& hs) {

@@ -102,6 +102,46 @@ void SimPlot::setTime(int t) {
     if (!fullReplotDue_) layer(QStringLiteral("cursor"))->replot();
 }
 
+QSize SimPlot::minimumSizeHint() const {
+    const int heading = QFontMetrics(heading_->font()).horizontalAdvance(heading_->text());
+    return QSize(std::max(260, heading + 24), minimumHeight());
+}
+
+void SimPlot::resizeEvent(QResizeEvent* e) {
+    fitLegend();  // first: the replot of the new size lays the legend out
+    QCustomPlot::resizeEvent(e);
+}
+
+void SimPlot::fitLegend() {
+    // Up to three columns (row by row, as foColumnsFirst fills them), as many as the width holds, but
+    // never so few that the legend takes almost half the height from the axes.
+    if (!legend_ || legend_->elementCount() == 0) return;
+    QVector<int> widths;
+    int rowHeight = 0;
+    for (int i = 0; i < legend_->itemCount(); ++i)  // the grid's cells in fill order; empty ones are null
+        if (QCPAbstractLegendItem* item = legend_->item(i)) {
+            widths << item->minimumOuterSizeHint().width();
+            rowHeight = std::max(rowHeight, item->minimumOuterSizeHint().height() + legend_->rowSpacing());
+        }
+    if (widths.isEmpty()) return;
+    const int room = width() - legend_->margins().left() - legend_->margins().right() - 8;
+    int wrap = 3;
+    for (; wrap > 1; --wrap) {
+        QVector<int> column(wrap, 0);
+        for (int i = 0; i < widths.size(); ++i) column[i % wrap] = std::max(column[i % wrap], widths[i]);
+        int total = legend_->columnSpacing() * (wrap - 1);
+        for (int c : column) total += c;
+        if (total <= room) break;
+    }
+    auto rows = [&](int columns) { return (static_cast<int>(widths.size()) + columns - 1) / columns; };
+    while (wrap < 3 && rows(wrap) * rowHeight > height() * 0.45) ++wrap;
+    if (wrap == legend_->wrap()) return;
+    legend_->setWrap(wrap);
+    legend_->setFillOrder(QCPLayoutGrid::foColumnsFirst, true);  // re-flows the items
+    fullReplotDue_ = true;  // a hidden plot replots when shown
+    if (isVisible()) replot(rpQueuedReplot);
+}
+
 void SimPlot::showEvent(QShowEvent* e) {
     QCustomPlot::showEvent(e);
     if (fullReplotDue_) replot(rpQueuedReplot);
@@ -169,6 +209,7 @@ void SimPlot::rebuild() {
         addCursor(rect);
     }
     applyYRanges();
+    fitLegend();
     // Hidden plots (other tabs) replot when shown, not for every result.
     fullReplotDue_ = true;
     if (isVisible()) replot(rpQueuedReplot);

@@ -63,6 +63,15 @@ protected:
     void mouseDoubleClickEvent(QMouseEvent* e) override;
     void contextMenuEvent(QContextMenuEvent* e) override;
     void showEvent(QShowEvent* e) override;
+    void resizeEvent(QResizeEvent* e) override;
+
+public:
+    /// Room for the heading and the axes: the legend wraps into as many columns as fit (fitLegend), so a long legend
+    /// never widens the dock or the window.
+    QSize minimumSizeHint() const override;
+
+private:
+    void fitLegend();
 
 private:
     void rebuild();
