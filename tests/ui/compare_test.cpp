@@ -133,6 +133,15 @@ private slots:
         QVERIFY(overlay->legend()->isVisible());
         QVERIFY(overlay->legend()->text().contains("existing (5)"));
         QVERIFY(overlay->legend()->text().contains("proposed (9)"));
+        // In the bottom-left corner of the canvas, also after the window grows.
+        auto cornered = [&] {
+            const QRect vp = t.w.view()->viewport()->geometry(), legend = overlay->legend()->geometry();
+            return vp.contains(legend) && legend.left() - vp.left() < 20 && vp.bottom() - legend.bottom() < 20;
+        };
+        QVERIFY(cornered());
+        t.w.resize(1500, 1000);
+        QTest::qWait(50);
+        QVERIFY(cornered());
 
         // The other law's curves on the analysis plots, with its figures.
         const QCPGraph* e = t.plot(fd::PlotKind::FormationError)->graphNamed("compare_e_max");

@@ -30,7 +30,7 @@ CompareOverlay::CompareOverlay(SimModel* model, CompareModel* compare, QGraphics
     legend_->setStyleSheet(QStringLiteral("QLabel { background: rgba(255, 255, 255, 225); border: 1px solid #b0b0b0;"
                                           " border-radius: 3px; padding: 3px 6px; }"));
     legend_->hide();
-    view->installEventFilter(this);
+    view->viewport()->installEventFilter(this);  // its geometry is final when it gets its resize event
 
     connect(compare_, &CompareModel::resultChanged, this, &CompareOverlay::onResult);
     connect(compare_, &CompareModel::staleChanged, this, [this](bool stale) {
@@ -125,7 +125,7 @@ void CompareOverlay::placeLegend() {
 }
 
 bool CompareOverlay::eventFilter(QObject* watched, QEvent* event) {
-    if (watched == view_ && event->type() == QEvent::Resize) placeLegend();
+    if (view_ && watched == view_->viewport() && event->type() == QEvent::Resize) placeLegend();
     return QObject::eventFilter(watched, event);
 }
 
