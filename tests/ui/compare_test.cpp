@@ -133,10 +133,10 @@ private slots:
         QVERIFY(overlay->legend()->isVisible());
         QVERIFY(overlay->legend()->text().contains("existing (5)"));
         QVERIFY(overlay->legend()->text().contains("proposed (9)"));
-        // In the bottom-left corner of the canvas, also after the window grows.
+        // In the bottom-right corner of the canvas, also after the window grows.
         auto cornered = [&] {
             const QRect vp = t.w.view()->viewport()->geometry(), legend = overlay->legend()->geometry();
-            return vp.contains(legend) && legend.left() - vp.left() < 20 && vp.bottom() - legend.bottom() < 20;
+            return vp.contains(legend) && vp.right() - legend.right() < 20 && vp.bottom() - legend.bottom() < 20;
         };
         QVERIFY(cornered());
         t.w.resize(1500, 1000);

@@ -121,7 +121,8 @@ void CompareOverlay::updateLegend() {
 void CompareOverlay::placeLegend() {
     if (!view_) return;
     const QRect vp = view_->viewport()->geometry();
-    legend_->move(vp.left() + 8, vp.bottom() - legend_->height() - 8);
+    // The bottom-right corner: the scale bar has the bottom-left one.
+    legend_->move(vp.right() - legend_->width() - 8, vp.bottom() - legend_->height() - 8);
 }
 
 bool CompareOverlay::eventFilter(QObject* watched, QEvent* event) {

@@ -2,8 +2,8 @@
 // The other law's run of "Compare laws" on the canvas: its robots as
 // semi-transparent ghosts in compareColor() just under the robots of the
 // main run, its trails dashed in the same colour, both at the main model's
-// time t (play, step and scrub move them), and a small legend in the corner
-// of the view saying which law is which, with each run's final formation
+// time t (play, step and scrub move them), and a small legend in the
+// bottom-right corner of the view saying which law is which, with each run's final formation
 // error. Nothing is shown while Compare is off.
 
 #include "sim/comparemodel.h"
