@@ -3,9 +3,11 @@
 //   formation-cli analyze  FILE [--steps N]
 //   formation-cli generate --robots N [--seed S] [--degree D]
 //   formation-cli estimate ... (cli_estimate.cpp)
+//   formation-cli sweep ... / suggest ... (cli_sweep.cpp, cli_suggest.cpp)
 // Exit 0 on success, 2 with one line on stderr for any invalid input or
 // numerical fault, 1 when an output cannot be written.
 
+#include "cli_design.h"
 #include "cli_estimate.h"
 
 #include "formation/analysis.h"
@@ -13,6 +15,7 @@
 #include "formation/generate.h"
 #include "formation/h5_writer.h"
 #include "formation/history.h"
+#include "formation/printable.h"
 #include "formation/scenario_io.h"
 #include "formation/simulator.h"
 
@@ -37,7 +40,12 @@ constexpr const char* kUsage =
     "       formation-cli generate --robots N [--seed S] [--degree D]\n"
     "       formation-cli estimate FILE --samples N [--seed S] [--spread R] [--threads K] [--shard I/K]\n"
     "                              [--bound B] [--write-start OUT.json]\n"
-    "       formation-cli estimate --merge A.json B.json ... [--threads K] [--write-start OUT.json]\n";
+    "       formation-cli estimate --merge A.json B.json ... [--threads K] [--write-start OUT.json]\n"
+    "       formation-cli sweep FILE --param NAME (--values a,b,c | --from A --to B --count N [--log])\n"
+    "                           [--param NAME2 ...] [--no-run] [--steps N] [--threads K] [--max-settling T]\n"
+    "                           [--shard I/K] [--csv OUT]\n"
+    "       formation-cli sweep --merge A.json B.json ...\n"
+    "       formation-cli suggest FILE [--top K] [--max-settling T | --max-bound X] [--threads K]\n";
 
 struct UsageError : std::runtime_error {
     using std::runtime_error::runtime_error;
@@ -102,44 +110,7 @@ Args parseArgs(int argc, char** argv) {
     return a;
 }
 
-/// `s` made safe for one line of a terminal: control characters and bytes
-/// that are not UTF-8 become \xNN (file names and expressions come from users).
-std::string printable(const std::string& s) {
-    std::string out;
-    auto escape = [&out](unsigned char c) {
-        static const char* hex = "0123456789abcdef";
-        out += "\\x";
-        out += hex[c >> 4];
-        out += hex[c & 15];
-    };
-    for (std::size_t i = 0; i < s.size();) {
-        const auto c = static_cast<unsigned char>(s[i]);
-        if (c < 0x20 || c == 0x7f) {
-            escape(c);
-            ++i;
-            continue;
-        }
-        if (c < 0x80) {
-            out += static_cast<char>(c);
-            ++i;
-            continue;
-        }
-        const std::size_t len = (c >= 0xc2 && c <= 0xdf)   ? 2
-                                : (c >= 0xe0 && c <= 0xef) ? 3
-                                : (c >= 0xf0 && c <= 0xf4) ? 4
-                                                           : 0;
-        bool ok = len > 0 && i + len <= s.size();
-        for (std::size_t k = 1; ok && k < len; ++k) ok = (static_cast<unsigned char>(s[i + k]) & 0xc0) == 0x80;
-        if (!ok) {
-            escape(c);
-            ++i;
-            continue;
-        }
-        out.append(s, i, len);
-        i += len;
-    }
-    return out;
-}
+std::string printable(const std::string& s) { return printableLine(s); }
 
 std::string fmt(double v) {
     char buf[32];
@@ -242,6 +213,8 @@ int runAnalyze(const Args& a, const Scenario& sc) {
 
 int run(int argc, char** argv) {
     if (argc >= 2 && std::string(argv[1]) == "estimate") return runEstimate(argc, argv);
+    if (argc >= 2 && std::string(argv[1]) == "sweep") return runSweep(argc, argv);
+    if (argc >= 2 && std::string(argv[1]) == "suggest") return runSuggest(argc, argv);
     Args a;
     try {
         a = parseArgs(argc, argv);

@@ -41,6 +41,8 @@ public:
     QMenu* viewMenu() const { return viewMenu_; }
     /// False for screenshots and tests: nothing is read from or written to QSettings.
     bool usesSettings() const { return useSettings_; }
+    /// Analysis: where the analysis tools (estimate, sweeps) add their entries.
+    QMenu* analysisMenu() const { return analysisMenu_; }
     QMenu* docksMenu() const { return docksMenu_; }
 
     /// Adds a dock and lists it in View > Docks (objectName must be set for the saved layout).
@@ -77,6 +79,7 @@ private:
     QAction *formation_ = nullptr, *zoomIn_ = nullptr, *zoomOut_ = nullptr, *fit_ = nullptr;
     QAction *snap_ = nullptr, *quit_ = nullptr, *about_ = nullptr;
     QMenu* viewMenu_ = nullptr;
+    QMenu* analysisMenu_ = nullptr;
     QMenu* docksMenu_ = nullptr;
     QToolBar* mainBar_ = nullptr;
     QLabel* cursorLabel_ = nullptr;
