@@ -39,6 +39,8 @@ public:
     FileController* files() const { return files_; }
     ParameterPanel* parameterPanel() const { return params_; }
     QMenu* viewMenu() const { return viewMenu_; }
+    /// False for screenshots and tests: nothing is read from or written to QSettings.
+    bool usesSettings() const { return useSettings_; }
     /// Analysis: where the analysis tools (estimate, sweeps) add their entries.
     QMenu* analysisMenu() const { return analysisMenu_; }
     QMenu* docksMenu() const { return docksMenu_; }
