@@ -1,7 +1,11 @@
 // formation-designer [FILE]
 // formation-designer --screenshot OUT.png [FILE]   (render the window offscreen and exit)
+// formation-designer --video OUT.mp4 [--fps F] [--size WxH] [--video-plots] FILE
+// formation-designer --report OUT.pdf FILE
+#include "batch.h"
 #include "canvas/canvasview.h"
 #include "design/designdock.h"
+#include "exportactions.h"
 #include "filecontroller.h"
 #include "mainwindow.h"
 #include "recovery/recoverysetup.h"
@@ -30,6 +34,17 @@ int main(int argc, char** argv) {
     parser.addOption(timeOpt);
     QCommandLineOption compareOpt("compare", "With --screenshot: turn Compare laws on (the other law's run too).");
     parser.addOption(compareOpt);
+    QCommandLineOption videoOpt(
+        "video", "Render one frame per step to OUT (.mp4: H.264, .webm: VP9) with ffmpeg and exit.", "OUT");
+    parser.addOption(videoOpt);
+    QCommandLineOption fpsOpt("fps", "With --video: frames per second (default 20).", "F", "20");
+    parser.addOption(fpsOpt);
+    QCommandLineOption sizeOpt("size", "With --video: frame size (default 1280x720, even numbers).", "WxH", "1280x720");
+    parser.addOption(sizeOpt);
+    QCommandLineOption plotsOpt("video-plots", "With --video: the ||x - x*|| plot beside the canvas.");
+    parser.addOption(plotsOpt);
+    QCommandLineOption reportOpt("report", "Write a PDF report of FILE (design, checks, plots) and exit.", "OUT.pdf");
+    parser.addOption(reportOpt);
     parser.addPositionalArgument("FILE", "Scenario file to open (format v1 or v2).", "[FILE]");
     parser.process(app);
     const QStringList args = parser.positionalArguments();
@@ -38,11 +53,16 @@ int main(int argc, char** argv) {
                      static_cast<long long>(args.size()));
         return 2;
     }
-    const bool screenshot = parser.isSet(shot);
+    const bool screenshot = parser.isSet(shot) || parser.isSet(videoOpt) || parser.isSet(reportOpt);
+    if ((parser.isSet(videoOpt) || parser.isSet(reportOpt)) && args.isEmpty()) {
+        std::fprintf(stderr, "formation-designer: --video and --report need a scenario FILE\n");
+        return 2;
+    }
 
     fd::MainWindow window(!screenshot);
     auto* simulation = new fd::SimDocks(&window);
     fd::installDesignDock(&window);
+    fd::installExportActions(&window, simulation);
     if (screenshot) window.files()->setQuiet(true);
     if (screenshot && parser.isSet(compareOpt)) simulation->compareAction()->setChecked(true);
     if (!args.isEmpty() && !window.openFile(args.front()) && screenshot) return 2;
@@ -52,6 +72,15 @@ int main(int argc, char** argv) {
         QApplication::processEvents();
         window.view()->fitDesign();
         QApplication::processEvents();
+        if (parser.isSet(videoOpt) || parser.isSet(reportOpt)) {
+            fd::BatchOptions batch;
+            batch.video = parser.value(videoOpt);
+            batch.report = parser.value(reportOpt);
+            batch.fps = parser.value(fpsOpt);
+            batch.size = parser.value(sizeOpt);
+            batch.videoPlots = parser.isSet(plotsOpt);
+            return fd::runBatch(&window, simulation, batch);
+        }
         bool validTime = true;
         const int t = parser.value(timeOpt).toInt(&validTime);
         if (parser.isSet(timeOpt) && (!validTime || t < 0 || !simulation->showTime(t))) {

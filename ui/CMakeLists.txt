@@ -16,6 +16,8 @@ add_library(formation_ui STATIC
   shortcutsdialog.h shortcutsdialog.cpp
   mainwindow.h mainwindow.cpp
   simdocks.h simdocks.cpp
+  exportactions.h exportactions.cpp
+  batch.h batch.cpp
 )
 add_subdirectory(commands)  # one QUndoCommand per file pair
 add_subdirectory(canvas)    # the design canvas: scene, items, tools
@@ -25,6 +27,7 @@ add_subdirectory(playback)  # views of a run: canvas overlay, play controls, run
 add_subdirectory(plots)     # the plots dock
 add_subdirectory(estimate)  # the estimate-of-E dialog
 add_subdirectory(design)    # the Design dock: sweeps and their plots
+add_subdirectory(report)    # the PDF report
 add_subdirectory(recovery)  # autosave and the recovery prompt
 
 target_include_directories(formation_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -142,6 +142,9 @@ void MainWindow::createMenus() {
     file->addAction(files_->saveAction());
     file->addAction(files_->saveAsAction());
     file->addAction(files_->exportAction());
+    exportMenu_ = file->addMenu(tr("E&xport"));
+    exportMenu_->setObjectName("exportMenu");
+    exportMenu_->addAction(files_->exportAction());
     file->addSeparator();
     file->addAction(quit_);
 

@@ -43,6 +43,8 @@ public:
     bool usesSettings() const { return useSettings_; }
     /// Analysis: where the analysis tools (estimate, sweeps) add their entries.
     QMenu* analysisMenu() const { return analysisMenu_; }
+    /// File > Export: the canvas, and what other modules add (video, report, robot commands).
+    QMenu* exportMenu() const { return exportMenu_; }
     QMenu* docksMenu() const { return docksMenu_; }
 
     /// Adds a dock and lists it in View > Docks (objectName must be set for the saved layout).
@@ -80,6 +82,7 @@ private:
     QAction *snap_ = nullptr, *quit_ = nullptr, *about_ = nullptr;
     QMenu* viewMenu_ = nullptr;
     QMenu* analysisMenu_ = nullptr;
+    QMenu* exportMenu_ = nullptr;
     QMenu* docksMenu_ = nullptr;
     QToolBar* mainBar_ = nullptr;
     QLabel* cursorLabel_ = nullptr;

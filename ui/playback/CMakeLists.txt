@@ -6,4 +6,5 @@ target_sources(formation_ui PRIVATE
   compareoverlay.h compareoverlay.cpp
   simcontrols.h simcontrols.cpp
   simexport.h simexport.cpp
+  videoexport.h videoexport.cpp
 )
