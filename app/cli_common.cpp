@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 
 #include <unistd.h>
 
@@ -18,6 +19,36 @@ void parseShard(const std::string& v, int& index, int& count) {
     if (slash == std::string::npos) throw BadArgument("--shard: expected I/K, got '" + v + "'");
     count = parseNumber<int>("--shard K", v.substr(slash + 1), 1, 1000000);
     index = parseNumber<int>("--shard I", v.substr(0, slash), 1, count) - 1;
+}
+
+void takePositional(const std::string& arg, bool merging, std::vector<std::string>& merge, std::string& file) {
+    if (!arg.empty() && arg[0] == '-' && arg != "-") throw BadArgument("unknown option '" + arg + "'");
+    if (merging)
+        merge.push_back(arg);
+    else if (file.empty())
+        file = arg;
+    else
+        throw BadArgument("unexpected argument '" + arg + "'");
+}
+
+formation::LoadedScenario loadWithWarnings(const std::string& file) {
+    formation::LoadedScenario loaded = formation::loadScenarioFile(file);
+    for (const std::string& w : loaded.warnings) std::cerr << "warning: " << oneLine(w) << "\n";
+    return loaded;
+}
+
+int guarded(const std::string& where, const std::function<int()>& body, bool named) {
+    std::string what;
+    try {
+        return body();
+    } catch (const formation::InputError& e) {
+        what = e.what();
+        named = named || what.rfind(where, 0) == 0 || what.rfind("--", 0) == 0;
+    } catch (const formation::NumericalError& e) {
+        what = e.what();
+    }
+    std::cerr << "error: " << oneLine(named ? what : where + ": " + what) << "\n";
+    return 2;
 }
 
 std::string readFile(const std::string& name) {

@@ -2,10 +2,14 @@
 // What the formation-cli verbs share: argument parsing, one-line messages,
 // reading inputs and writing outputs atomically.
 
+#include "formation/scenario_io.h"
+
 #include <charconv>
+#include <functional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace cli {
 
@@ -34,6 +38,19 @@ T parseNumber(const std::string& flag, const std::string& text, T lo, T hi) {
 
 /// "I/K" with 1 <= I <= K: sets index (0-based) and count.
 void parseShard(const std::string& text, int& index, int& count);
+
+/// An argument that is not an option: the scenario FILE (once) or, after
+/// --merge, a shard file; BadArgument for an unknown option or a second FILE.
+void takePositional(const std::string& arg, bool merging, std::vector<std::string>& merge, std::string& file);
+
+/// loadScenarioFile() with its warnings printed on stderr.
+formation::LoadedScenario loadWithWarnings(const std::string& file);
+
+/// Runs `body`; an InputError or NumericalError becomes one line "error: WHERE:
+/// what" on stderr (without WHERE when the message already starts with it or
+/// with an option, or when `named`) and exit status 2. `where` is read when the
+/// error is caught, so the body may move it along (e.g. from file to file).
+int guarded(const std::string& where, const std::function<int()>& body, bool named = false);
 
 /// The whole file (a regular file within Limits::kMaxFileBytes); InputError naming it.
 std::string readFile(const std::string& name);

@@ -67,14 +67,8 @@ Args parse(int argc, char** argv) {
             a.writeStart = value();
         else if (arg == "--shard") {
             cli::parseShard(value(), a.options.shardIndex, a.options.shardCount);
-        } else if (!arg.empty() && arg[0] == '-' && arg != "-")
-            throw BadArgument("unknown option '" + arg + "'");
-        else if (a.merging)
-            a.merge.push_back(arg);
-        else if (a.file.empty())
-            a.file = arg;
-        else
-            throw BadArgument("unexpected argument '" + arg + "'");
+        } else
+            cli::takePositional(arg, a.merging, a.merge, a.file);
     }
     if (a.merging) {
         if (!a.file.empty()) throw BadArgument("--merge takes shard files only, not a scenario FILE");
@@ -120,31 +114,26 @@ int runEstimate(int argc, char** argv) {
         return 2;
     }
     std::string current = a.merging ? std::string("--merge") : a.file;
-    try {
-        if (a.merging) {
-            std::vector<EstimateResult> shards;
-            for (const std::string& name : a.merge) {
-                current = name;
-                try {
-                    shards.push_back(estimateFromJson(readFile(name)));
-                } catch (const InputError& e) {
-                    const std::string what = e.what();
-                    throw InputError(what.rfind(name, 0) == 0 ? "" : name, what);
+    return cli::guarded(
+        current,
+        [&] {
+            if (a.merging) {
+                std::vector<EstimateResult> shards;
+                for (const std::string& name : a.merge) {
+                    current = name;
+                    try {
+                        shards.push_back(estimateFromJson(readFile(name)));
+                    } catch (const InputError& e) {
+                        const std::string what = e.what();
+                        throw InputError(what.rfind(name, 0) == 0 ? "" : name, what);
+                    }
                 }
+                current = "--merge";
+                const EstimateResult r = mergeEstimates(std::move(shards), a.options, a.merge);
+                return report(r, a, parseScenario(r.scenarioJson).scenario);
             }
-            current = "--merge";
-            const EstimateResult r = mergeEstimates(std::move(shards), a.options, a.merge);
-            return report(r, a, parseScenario(r.scenarioJson).scenario);
-        }
-        const LoadedScenario loaded = loadScenarioFile(a.file);
-        for (const std::string& w : loaded.warnings) std::cerr << "warning: " << oneLine(w) << "\n";
-        return report(estimateE(loaded.scenario, a.options), a, loaded.scenario);
-    } catch (const InputError& e) {
-        const std::string what = e.what();
-        const bool named = a.merging || what.rfind(current, 0) == 0 || what.rfind("--", 0) == 0;
-        std::cerr << "error: " << oneLine(named ? what : current + ": " + what) << "\n";
-    } catch (const NumericalError& e) {
-        std::cerr << "error: " << oneLine(current + ": " + e.what()) << "\n";
-    }
-    return 2;
+            const LoadedScenario loaded = cli::loadWithWarnings(a.file);
+            return report(estimateE(loaded.scenario, a.options), a, loaded.scenario);
+        },
+        a.merging);
 }

@@ -43,12 +43,10 @@ Args parse(int argc, char** argv) {
             a.target.maxSettling = parseNumber<int>(arg, value(), 1, 2000000000);
         else if (arg == "--max-bound")
             a.target.maxBound = parseNumber<double>(arg, value(), 1e-300, 1e300);
-        else if (!arg.empty() && arg[0] == '-' && arg != "-")
-            throw BadArgument("unknown option '" + arg + "'");
-        else if (a.file.empty())
-            a.file = arg;
-        else
-            throw BadArgument("unexpected argument '" + arg + "'");
+        else {
+            std::vector<std::string> none;
+            cli::takePositional(arg, false, none, a.file);
+        }
     }
     if (a.file.empty()) throw BadArgument("missing scenario FILE");
     if (a.target.maxSettling && a.target.maxBound) throw BadArgument("give --max-settling or --max-bound, not both");
@@ -65,9 +63,8 @@ int runSuggest(int argc, char** argv) {
         std::cerr << "error: suggest: " << oneLine(e.what()) << "\n";
         return 2;
     }
-    try {
-        const LoadedScenario loaded = loadScenarioFile(a.file);
-        for (const std::string& w : loaded.warnings) std::cerr << "warning: " << oneLine(w) << "\n";
+    return cli::guarded(a.file, [&] {
+        const LoadedScenario loaded = cli::loadWithWarnings(a.file);
         const Scenario& sc = loaded.scenario;
         const std::vector<Edge> repair = c1Repair(sc);
         const EdgeRanking ranking = rankEdges(sc, a.top, a.threads);
@@ -75,11 +72,5 @@ int runSuggest(int argc, char** argv) {
         if (a.target.maxSettling || a.target.maxBound) kappa = adviseKappa(sc, a.target);
         std::cout << suggestionsToJson(sc, repair, ranking, kappa) << std::flush;
         return std::cout ? 0 : 1;
-    } catch (const InputError& e) {
-        const std::string what = e.what();
-        std::cerr << "error: " << oneLine(what.rfind(a.file, 0) == 0 ? what : a.file + ": " + what) << "\n";
-    } catch (const NumericalError& e) {
-        std::cerr << "error: " << oneLine(a.file + ": " + e.what()) << "\n";
-    }
-    return 2;
+    });
 }

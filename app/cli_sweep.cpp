@@ -125,14 +125,8 @@ Args parse(int argc, char** argv) {
             cli::parseShard(value(), a.options.shardIndex, a.options.shardCount);
         else if (arg == "--csv")
             a.csv = value();
-        else if (!arg.empty() && arg[0] == '-' && arg != "-")
-            throw BadArgument("unknown option '" + arg + "'");
-        else if (a.merging)
-            a.merge.push_back(arg);
-        else if (a.file.empty())
-            a.file = arg;
         else
-            throw BadArgument("unexpected argument '" + arg + "'");
+            cli::takePositional(arg, a.merging, a.merge, a.file);
     }
     if (a.merging) {
         if (!a.file.empty() || !a.axes.empty() || a.csv)
@@ -178,31 +172,26 @@ int runSweep(int argc, char** argv) {
         std::cerr << "error: sweep: " << oneLine(e.what()) << "\n";
         return 2;
     }
-    std::string current = a.merging ? std::string("--merge") : a.file;
-    try {
-        if (a.merging) {
-            std::vector<std::pair<std::string, std::string>> shards;
-            for (const std::string& name : a.merge) shards.emplace_back(name, cli::readFile(name));
-            std::cout << mergeSweepShards(shards) << std::flush;
+    const std::string current = a.merging ? std::string("--merge") : a.file;
+    return cli::guarded(
+        current,
+        [&] {
+            if (a.merging) {
+                std::vector<std::pair<std::string, std::string>> shards;
+                for (const std::string& name : a.merge) shards.emplace_back(name, cli::readFile(name));
+                std::cout << mergeSweepShards(shards) << std::flush;
+                return std::cout ? 0 : 1;
+            }
+            const LoadedScenario loaded = cli::loadWithWarnings(a.file);
+            if (a.options.steps > 0) requireHorizonWithinLimits(loaded.scenario, a.options.steps);
+            warnUnread(loaded.scenario, axes);
+            const SweepResult result = sweep(loaded.scenario, axes, a.options);
+            if (a.csv && !cli::writeAtomically(*a.csv, sweepToCsv(result))) {
+                std::cerr << "error: " << oneLine(*a.csv) << ": cannot write (the previous file is unchanged)\n";
+                return 1;
+            }
+            std::cout << sweepToJson(result) << std::flush;
             return std::cout ? 0 : 1;
-        }
-        const LoadedScenario loaded = loadScenarioFile(a.file);
-        for (const std::string& w : loaded.warnings) std::cerr << "warning: " << oneLine(w) << "\n";
-        if (a.options.steps > 0) requireHorizonWithinLimits(loaded.scenario, a.options.steps);
-        warnUnread(loaded.scenario, axes);
-        const SweepResult result = sweep(loaded.scenario, axes, a.options);
-        if (a.csv && !cli::writeAtomically(*a.csv, sweepToCsv(result))) {
-            std::cerr << "error: " << oneLine(*a.csv) << ": cannot write (the previous file is unchanged)\n";
-            return 1;
-        }
-        std::cout << sweepToJson(result) << std::flush;
-        return std::cout ? 0 : 1;
-    } catch (const InputError& e) {
-        const std::string what = e.what();
-        const bool named = a.merging || what.rfind(current, 0) == 0;
-        std::cerr << "error: " << oneLine(named ? what : current + ": " + what) << "\n";
-    } catch (const NumericalError& e) {
-        std::cerr << "error: " << oneLine(current + ": " + e.what()) << "\n";
-    }
-    return 2;
+        },
+        a.merging);
 }

@@ -23,16 +23,17 @@ namespace {
 bool finished(MainWindow* window, SimDocks* sim, const QString& what) {
     const SimResultPtr r = sim->model()->result();
     if (r && r->complete && !sim->model()->isStale()) return true;
-    QMessageBox::information(window, what, QObject::tr("The analysis is still running (or failed): try again when "
-                                                       "the Checks dock shows its result."));
+    QMessageBox::information(window, what,
+                             QObject::tr("The analysis is still running (or failed): try again when "
+                                         "the Checks dock shows its result."));
     return false;
 }
 
 void runVideoExport(MainWindow* window, SimDocks* sim) {
     const QString title = QObject::tr("Export video");
     if (!finished(window, sim, title)) return;
-    QString file = QFileDialog::getSaveFileName(window, title, "run.mp4",
-                                                QObject::tr("H.264 video (*.mp4);;WebM video (*.webm)"));
+    QString file =
+        QFileDialog::getSaveFileName(window, title, "run.mp4", QObject::tr("H.264 video (*.mp4);;WebM video (*.webm)"));
     if (file.isEmpty()) return;
     if (QFileInfo(file).suffix().isEmpty()) file += ".mp4";
     VideoOptions o;
@@ -72,13 +73,14 @@ void exportReport(MainWindow* window, SimDocks* sim) {
 
 void installExportActions(MainWindow* window, SimDocks* sim) {
     QMenu* menu = window->exportMenu();
-    QAction* video = menu->addAction(QObject::tr("&Video\u2026"), window, [window, sim] { runVideoExport(window, sim); });
+    QAction* video =
+        menu->addAction(QObject::tr("&Video\u2026"), window, [window, sim] { runVideoExport(window, sim); });
     video->setObjectName("exportVideoAction");
     video->setStatusTip(QObject::tr("Render every step (canvas, trails, the time and the plot shown) into an MP4 or "
                                     "WebM video with ffmpeg"));
     video->setToolTip(video->statusTip());
-    QAction* report = menu->addAction(QObject::tr("&Report (PDF)\u2026"), window,
-                                      [window, sim] { exportReport(window, sim); });
+    QAction* report =
+        menu->addAction(QObject::tr("&Report (PDF)\u2026"), window, [window, sim] { exportReport(window, sim); });
     report->setObjectName("exportReportAction");
     report->setStatusTip(QObject::tr("A PDF of the design, every check with its equation, the plots and the sweep"));
     report->setToolTip(report->statusTip());

@@ -20,16 +20,43 @@ namespace {
 
 QStringList ffmpegArguments(const QString& path, const QString& partial, const VideoOptions& o) {
     const bool webm = QFileInfo(path).suffix().toLower() == "webm";
-    QStringList args{"-hide_banner", "-loglevel", "error", "-y",
-                     "-f", "rawvideo", "-pix_fmt", "bgra",
-                     "-s", QStringLiteral("%1x%2").arg(o.size.width()).arg(o.size.height()),
-                     "-r", QString::number(o.fps), "-i", "-"};
+    QStringList args{"-hide_banner", "-loglevel",
+                     "error",        "-y",
+                     "-f",           "rawvideo",
+                     "-pix_fmt",     "bgra",
+                     "-s",           QStringLiteral("%1x%2").arg(o.size.width()).arg(o.size.height()),
+                     "-r",           QString::number(o.fps),
+                     "-i",           "-"};
     if (webm)
-        args << "-c:v" << "libvpx-vp9" << "-b:v" << "0" << "-crf" << "34" << "-deadline" << "realtime"
-             << "-cpu-used" << "8" << "-row-mt" << "1" << "-pix_fmt" << "yuv420p" << "-f" << "webm";
+        args << "-c:v"
+             << "libvpx-vp9"
+             << "-b:v"
+             << "0"
+             << "-crf"
+             << "34"
+             << "-deadline"
+             << "realtime"
+             << "-cpu-used"
+             << "8"
+             << "-row-mt"
+             << "1"
+             << "-pix_fmt"
+             << "yuv420p"
+             << "-f"
+             << "webm";
     else
-        args << "-c:v" << "libx264" << "-preset" << "veryfast" << "-crf" << "20" << "-pix_fmt" << "yuv420p"
-             << "-movflags" << "+faststart" << "-f" << "mp4";
+        args << "-c:v"
+             << "libx264"
+             << "-preset"
+             << "veryfast"
+             << "-crf"
+             << "20"
+             << "-pix_fmt"
+             << "yuv420p"
+             << "-movflags"
+             << "+faststart"
+             << "-f"
+             << "mp4";
     args << partial;
     return args;
 }
@@ -66,8 +93,8 @@ QString checkVideoOptions(const VideoOptions& o) {
     return {};
 }
 
-bool exportVideo(SimModel* model, QGraphicsScene* scene, const QString& path, const VideoOptions& o,
-                 QString* error, const std::function<bool(int, int)>& progress) {
+bool exportVideo(SimModel* model, QGraphicsScene* scene, const QString& path, const VideoOptions& o, QString* error,
+                 const std::function<bool(int, int)>& progress) {
     auto fail = [error](const QString& why) {
         if (error) *error = why;
         return false;
@@ -79,7 +106,8 @@ bool exportVideo(SimModel* model, QGraphicsScene* scene, const QString& path, co
     ffmpeg.setProcessChannelMode(QProcess::SeparateChannels);
     ffmpeg.start(QStringLiteral("ffmpeg"), ffmpegArguments(path, partial, o));
     if (!ffmpeg.waitForStarted(10000))
-        return fail(QStringLiteral("%1: cannot run ffmpeg (Debian package ffmpeg): %2").arg(path, ffmpeg.errorString()));
+        return fail(
+            QStringLiteral("%1: cannot run ffmpeg (Debian package ffmpeg): %2").arg(path, ffmpeg.errorString()));
     auto abandon = [&](const QString& why) {
         ffmpeg.kill();
         ffmpeg.waitForFinished(10000);
@@ -107,14 +135,16 @@ bool exportVideo(SimModel* model, QGraphicsScene* scene, const QString& path, co
         while (ok && ffmpeg.bytesToWrite() > 0)
             if (!ffmpeg.waitForBytesWritten(30000)) ok = false;
         if (!ok && why.isEmpty())
-            why = QStringLiteral("%1: ffmpeg stopped: %2").arg(path, QString::fromLocal8Bit(ffmpeg.readAllStandardError()).trimmed());
+            why = QStringLiteral("%1: ffmpeg stopped: %2")
+                      .arg(path, QString::fromLocal8Bit(ffmpeg.readAllStandardError()).trimmed());
     }
     model->setTime(keep);
     if (!ok) return abandon(why);
     ffmpeg.closeWriteChannel();
     if (!ffmpeg.waitForFinished(600000) || ffmpeg.exitStatus() != QProcess::NormalExit || ffmpeg.exitCode() != 0)
-        return abandon(QStringLiteral("%1: ffmpeg failed: %2")
-                           .arg(path, QString::fromLocal8Bit(ffmpeg.readAllStandardError()).trimmed().section('\n', 0, 0)));
+        return abandon(
+            QStringLiteral("%1: ffmpeg failed: %2")
+                .arg(path, QString::fromLocal8Bit(ffmpeg.readAllStandardError()).trimmed().section('\n', 0, 0)));
     std::error_code ec;
     std::filesystem::rename(partial.toStdString(), path.toStdString(), ec);
     if (ec) {

@@ -1,11 +1,11 @@
 #include "report/reportwriter.h"
 
 #include "atomicwrite.h"
+#include "canvas/formationscene.h"
 #include "design/designdock.h"
 #include "design/sweepplot.h"
 #include "document.h"
 #include "estimate/estimatedialog.h"
-#include "canvas/formationscene.h"
 #include "mainwindow.h"
 #include "plots/plotpanel.h"
 #include "plots/simplot.h"
@@ -76,7 +76,7 @@ QString parametersHtml(const formation::Scenario& sc) {
 QString checksHtml(const SimResult& r) {
     QString h = "<h2>Checks</h2>";
     for (const CheckItem& c : buildChecks(r)) {
-        const char* state = c.state == CheckItem::State::Pass           ? "holds"
+        const char* state = c.state == CheckItem::State::Pass            ? "holds"
                             : c.state == CheckItem::State::Fail          ? "fails"
                             : c.state == CheckItem::State::NotApplicable ? "not applicable / not computed"
                                                                          : "not known";
@@ -138,15 +138,14 @@ bool writeReport(MainWindow* window, SimDocks* sim, const QString& path, QString
 
     // 1. The scenario.
     double y = kMargin;
-    y += drawHtml(p,
-                  "<h2>Formation Designer report</h2><p><b>" +
-                      esc(QString::fromStdString(sc.name.empty() ? std::string("Untitled design") : sc.name)) +
-                      "</b></p><p>" +
-                      QDateTime::currentDateTime().toString(Qt::ISODate) + ". File: " +
-                      esc(window->document()->fileName().isEmpty() ? QString("(unsaved)")
-                                                                   : window->document()->fileName()) +
-                      ".</p>",
-                  QRectF(kMargin, y, w, 160));
+    y += drawHtml(
+        p,
+        "<h2>Formation Designer report</h2><p><b>" +
+            esc(QString::fromStdString(sc.name.empty() ? std::string("Untitled design") : sc.name)) + "</b></p><p>" +
+            QDateTime::currentDateTime().toString(Qt::ISODate) + ". File: " +
+            esc(window->document()->fileName().isEmpty() ? QString("(unsaved)") : window->document()->fileName()) +
+            ".</p>",
+        QRectF(kMargin, y, w, 160));
     const QRectF canvas(kMargin, y + 4, w, 280);
     sim->model()->setTime(sim->model()->steps());
     window->scene()->render(&p, canvas, window->scene()->itemsBoundingRect().adjusted(-20, -20, 20, 20),
@@ -196,7 +195,8 @@ bool writeReport(MainWindow* window, SimDocks* sim, const QString& path, QString
     sim->model()->setTime(0);
     QString why;
     if (!writeFileAtomically(path, bytes, &why)) {
-        if (error) *error = QStringLiteral("%1: cannot write the report: %2 (the previous file is unchanged)").arg(path, why);
+        if (error)
+            *error = QStringLiteral("%1: cannot write the report: %2 (the previous file is unchanged)").arg(path, why);
         return false;
     }
     return true;
