@@ -16,6 +16,7 @@ add_library(formation_ui STATIC
   shortcutsdialog.h shortcutsdialog.cpp
   mainwindow.h mainwindow.cpp
   simdocks.h simdocks.cpp
+  suggestions.h suggestions.cpp
 )
 add_subdirectory(commands)  # one QUndoCommand per file pair
 add_subdirectory(canvas)    # the design canvas: scene, items, tools

@@ -1,5 +1,6 @@
 #include "document.h"
 
+#include "commands/addedges.h"
 #include "commands/addrobot.h"
 #include "commands/changeexpression.h"
 #include "commands/changeparameter.h"
@@ -159,6 +160,34 @@ bool Document::connectRobots(int from, int to, QString* why) {
             return false;
         }
     undoStack_->push(new ConnectRobots(this, {from, to}));
+    return true;
+}
+
+bool Document::addEdges(const std::vector<formation::Edge>& edges, const QString& text, QString* why) {
+    if (edges.empty()) {
+        if (why) *why = tr("No edges to add.");
+        return false;
+    }
+    const int n = scenario_.robotCount();
+    for (std::size_t k = 0; k < edges.size(); ++k) {
+        const formation::Edge& e = edges[k];
+        QString reason;
+        if (e.from < 0 || e.to < 0 || e.from >= n || e.to >= n)
+            reason = tr("No such robot.");
+        else if (e.from == e.to || e.to == 0)
+            reason =
+                tr("Refused: edge %1 \u2192 %2 is a self-loop or goes into the leader.").arg(e.from + 1).arg(e.to + 1);
+        for (std::size_t j = 0; reason.isEmpty() && j < k; ++j)
+            if (edges[j] == e) reason = tr("Refused: edge %1 \u2192 %2 is listed twice.").arg(e.from + 1).arg(e.to + 1);
+        for (const auto& present : scenario_.edges)
+            if (reason.isEmpty() && present == e)
+                reason = tr("Refused: edge %1 \u2192 %2 already exists.").arg(e.from + 1).arg(e.to + 1);
+        if (!reason.isEmpty()) {
+            if (why) *why = reason;
+            return false;
+        }
+    }
+    undoStack_->push(new AddEdges(this, edges, text));
     return true;
 }
 

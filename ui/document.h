@@ -72,6 +72,9 @@ public:
     /// Adds edge j -> i (robot i observes robot j). Refuses self-loops and
     /// duplicates: returns false with the reason in *why.
     bool connectRobots(int from, int to, QString* why = nullptr);
+    /// Adds several edges j -> i as one undo step named `text` (a suggestion applied). Refuses the whole
+    /// list (false, *why) when one is a self-loop, goes into the leader, exists or repeats; empty: false.
+    bool addEdges(const std::vector<formation::Edge>& edges, const QString& text, QString* why = nullptr);
     void disconnectEdges(const QList<int>& edges);
     void setParameter(Param p, double value);
     /// axis 0 = d_11(t), 1 = d_12(t). The text must already be valid.

@@ -145,7 +145,7 @@ void MainWindow::createMenus() {
     file->addSeparator();
     file->addAction(quit_);
 
-    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    QMenu* edit = editMenu_ = menuBar()->addMenu(tr("&Edit"));
     edit->addAction(undo_);
     edit->addAction(redo_);
     edit->addSeparator();

@@ -39,6 +39,7 @@ public:
     FileController* files() const { return files_; }
     ParameterPanel* parameterPanel() const { return params_; }
     QMenu* viewMenu() const { return viewMenu_; }
+    QMenu* editMenu() const { return editMenu_; }
     QMenu* docksMenu() const { return docksMenu_; }
 
     /// Adds a dock and lists it in View > Docks (objectName must be set for the saved layout).
@@ -75,6 +76,7 @@ private:
     QAction *formation_ = nullptr, *zoomIn_ = nullptr, *zoomOut_ = nullptr, *fit_ = nullptr;
     QAction *snap_ = nullptr, *quit_ = nullptr, *about_ = nullptr;
     QMenu* viewMenu_ = nullptr;
+    QMenu* editMenu_ = nullptr;
     QMenu* docksMenu_ = nullptr;
     QToolBar* mainBar_ = nullptr;
     QLabel* cursorLabel_ = nullptr;

@@ -10,6 +10,7 @@
 #include "playback/simoverlay.h"
 #include "playback/simoverlayitems.h"
 #include "plots/plotpanel.h"
+#include "suggestions.h"
 
 #include <QAction>
 #include <QDockWidget>
@@ -63,6 +64,7 @@ SimDocks::SimDocks(MainWindow* window) : QObject(window), window_(window) {
     connect(model_, &SimModel::timeChanged, this, &SimDocks::follow);
     createMenu();
 
+    new Suggestions(window, checks_);  // the (C1) repair and the edge suggestions (formation/suggest.h)
     connect(checks_, &ChecksPanel::highlightRobots, overlay_, &SimOverlay::setHighlightedRobots);
     connect(model_, &SimModel::resultChanged, this, [this](const SimResultPtr& r) {
         if (!r) return;

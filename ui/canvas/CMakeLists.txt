@@ -4,6 +4,8 @@ target_sources(formation_ui PRIVATE
   robotitem.h robotitem.cpp
   targetitem.h targetitem.cpp
   edgeitem.h edgeitem.cpp
+  proposededgeitem.h proposededgeitem.cpp
+  proposededges.h proposededges.cpp
   formationscene.h formationscene.cpp
   canvasview.h canvasview.cpp
   canvasmenu.h canvasmenu.cpp

@@ -9,6 +9,7 @@
 // Z order of scene items (overlays from other modules pick a free band):
 //     1 ..  9   trails / history below the graph (non-interactive)
 //    10         edges j -> i              (EdgeItem)
+//    11         proposed edges            (ProposedEdgeItem: suggestions)
 //    20         formation ghosts p_i      (TargetItem)
 //    30         robots                    (RobotItem)
 //    50 .. 99   overlays above robots (simulated poses, annotations)
@@ -32,10 +33,18 @@ namespace fd::canvas {
 inline constexpr double kUnitsPerMetre = 100.0;
 inline constexpr double kRobotRadius = 12.0;  ///< scene units, for hit tests and edge ends
 
-enum Z : int { ZTrails = 1, ZEdges = 10, ZTargets = 20, ZRobots = 30, ZOverlay = 50, ZToolFeedback = 100 };
+enum Z : int {
+    ZTrails = 1,
+    ZEdges = 10,
+    ZProposedEdges = 11,
+    ZTargets = 20,
+    ZRobots = 30,
+    ZOverlay = 50,
+    ZToolFeedback = 100
+};
 
 /// QGraphicsItem::type() values of the canvas items.
-enum ItemType : int { RobotType = 65536 + 1, TargetType, EdgeType, RotateHandleType };
+enum ItemType : int { RobotType = 65536 + 1, TargetType, EdgeType, RotateHandleType, ProposedEdgeType };
 
 inline QPointF toScene(double x, double y) { return {x * kUnitsPerMetre, -y * kUnitsPerMetre}; }
 inline QPointF toScene(formation::Vec2 v) { return toScene(v.x, v.y); }

@@ -95,6 +95,13 @@ QMenu* createCanvasMenu(CanvasView* view, QPoint at) {
         view->snapStep() > 0 ? snappedModel(view->mapToScene(at), view->snapStep()) : toModel(view->mapToScene(at));
     menu->addAction(QObject::tr("&Add robot here"), view, [doc, model] { doc->addRobot(model); });
     menu->addAction(QObject::tr("&Fit to view"), view, &CanvasView::fitDesign);
+    bool separated = false;
+    for (QAction* a : view->contextActions())
+        if (a->isEnabled()) {
+            if (!separated) menu->addSeparator();
+            separated = true;
+            menu->addAction(a);
+        }
     return menu;
 }
 

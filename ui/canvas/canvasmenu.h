@@ -1,7 +1,8 @@
 #pragma once
 // The canvas's context menu: on a robot (delete, set as leader, connect from
 // it), on an edge (delete, reverse) and on the empty canvas (add a robot
-// there, fit to view). Built for one right click by CanvasView.
+// there, fit to view, and the view's context actions such as the
+// suggestions). Built for one right click by CanvasView.
 
 class QMenu;
 class QPoint;

@@ -5,6 +5,9 @@
 
 #include <QElapsedTimer>
 #include <QGraphicsView>
+#include <QList>
+
+class QAction;
 
 namespace fd::canvas {
 
@@ -31,6 +34,9 @@ public:
     RobotItem* robotAt(QPoint viewportPos) const;
     /// Shows a message in the status bar (through the signal below).
     void message(const QString& text, int timeoutMs = 4000) { emit statusMessage(text, timeoutMs); }
+    /// Window actions the context menu offers too (its enabled ones, below a separator), e.g. suggestions.
+    void addContextAction(QAction* action) { contextActions_.push_back(action); }
+    const QList<QAction*>& contextActions() const { return contextActions_; }
 
 public slots:
     void zoomIn();
@@ -65,6 +71,7 @@ private:
     int wheelRobot_ = -1;
     int wheelDragId_ = -1;
     QElapsedTimer wheelTimer_;
+    QList<QAction*> contextActions_;
 };
 
 }  // namespace fd::canvas

@@ -7,6 +7,7 @@ target_sources(formation_ui PRIVATE
   rotaterobot.h rotaterobot.cpp
   movetargets.h movetargets.cpp
   connectrobots.h connectrobots.cpp
+  addedges.h addedges.cpp
   disconnectrobots.h disconnectrobots.cpp
   changeparameter.h changeparameter.cpp
   changeexpression.h changeexpression.cpp

@@ -2,5 +2,7 @@
 target_sources(formation_ui PRIVATE
   expressionfield.h expressionfield.cpp
   parameterpanel.h parameterpanel.cpp
+  kappaadvice.h kappaadvice.cpp
   checkspanel.h checkspanel.cpp
+  edgesuggestpanel.h edgesuggestpanel.cpp
 )

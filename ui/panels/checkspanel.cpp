@@ -4,6 +4,7 @@
 #include <QLabel>
 #include <QProgressBar>
 #include <QScrollArea>
+#include <QToolButton>
 #include <QVBoxLayout>
 
 namespace fd {
@@ -54,6 +55,11 @@ QString ChecksPanel::text(CheckId id) const {
     return {};
 }
 
+void ChecksPanel::setRepairAction(QAction* action) {
+    repair_ = action;
+    if (model_->result()) showResult(model_->result());
+}
+
 void ChecksPanel::showStatus() {
     const SimResultPtr r = model_->result();
     progress_->setVisible(model_->isStale() || (r && !r->complete));
@@ -80,6 +86,7 @@ void ChecksPanel::showResult(const SimResultPtr& result) {
         delete li;
     }
     QVector<int> highlight;
+    repairButton_ = nullptr;
     int at = 0;
     for (const CheckItem& it : items_) {
         auto* row = new QWidget(rows_);
@@ -101,6 +108,13 @@ void ChecksPanel::showResult(const SimResultPtr& result) {
             auto* details = new QLabel(it.details, row);
             details->setStyleSheet(QStringLiteral("color: #555; font-size: small"));
             grid->addWidget(details, 2, 1);
+        }
+        if (repair_ && it.id == CheckId::C1 && it.state == CheckItem::State::Fail) {
+            repairButton_ = new QToolButton(row);
+            repairButton_->setObjectName("repairC1Button");
+            repairButton_->setDefaultAction(repair_);
+            repairButton_->setToolButtonStyle(Qt::ToolButtonTextOnly);
+            grid->addWidget(repairButton_, 3, 1, Qt::AlignLeft);
         }
         grid->setColumnStretch(1, 1);
         row->setToolTip(it.tooltip);

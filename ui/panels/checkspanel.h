@@ -9,7 +9,9 @@
 
 #include <QWidget>
 
+class QAction;
 class QLabel;
+class QToolButton;
 class QProgressBar;
 class QVBoxLayout;
 
@@ -25,6 +27,10 @@ public:
     CheckItem::State state(CheckId id) const;
     /// The one-line text of one check ("" when not shown).
     QString text(CheckId id) const;
+    /// An action shown as a button in the (C1) row while (C1) fails (the repair; the panel does not own it).
+    void setRepairAction(QAction* action);
+    /// The (C1) row's repair button (nullptr when not shown).
+    QToolButton* repairButton() const { return repairButton_; }
 
 signals:
     /// Robots to mark on the canvas: the followers (C1) finds unreachable, 0-based.
@@ -40,6 +46,8 @@ private:
     QProgressBar* progress_;
     QWidget* rows_;
     QVBoxLayout* rowsLayout_;
+    QAction* repair_ = nullptr;
+    QToolButton* repairButton_ = nullptr;
 };
 
 }  // namespace fd

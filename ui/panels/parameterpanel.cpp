@@ -1,6 +1,7 @@
 #include "panels/parameterpanel.h"
 
 #include "panels/expressionfield.h"
+#include "panels/kappaadvice.h"
 
 #include "formation/expression.h"
 #include "formation/laws.h"
@@ -116,6 +117,12 @@ ParameterPanel::ParameterPanel(Document* doc, QWidget* parent) : QWidget(parent)
         const bool avoidance = std::string_view(spec->path).starts_with("collision_avoidance.");
         (avoidance ? af : cf)->addRow(QString::fromUtf8(spec->symbol), addSpin(*p, *spec));
     }
+    // The kappa advice sits right under kappa (formation/suggest.h).
+    advice_ = new KappaAdvicePanel(doc_, ctl);
+    int kappaRow = cf->rowCount();
+    QFormLayout::ItemRole role{};
+    if (spins_.contains(Param::Kappa)) cf->getWidgetPosition(spins_[Param::Kappa], &kappaRow, &role);
+    cf->insertRow(kappaRow + 1, advice_);
 
     rotation_ = new QSpinBox(ctl);
     rotation_->setRange(2, formation::kMaxRotationDivisions);

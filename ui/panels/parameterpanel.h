@@ -21,6 +21,7 @@ class QSpinBox;
 namespace fd {
 
 class ExpressionField;
+class KappaAdvicePanel;
 
 class ParameterPanel : public QWidget {
     Q_OBJECT
@@ -33,6 +34,7 @@ public:
     QComboBox* lawBox() const { return law_; }
     QCheckBox* avoidanceBox() const { return avoidance_; }
     QCustomPlot* previewPlot() const { return plot_; }
+    KappaAdvicePanel* kappaAdvice() const { return advice_; }
 
 public slots:
     void syncWithModel(fd::Document::Changes what = fd::Document::Everything);
@@ -50,6 +52,7 @@ private:
     QSpinBox* steps_;
     QSpinBox* rotation_;  ///< m of the rotation step pi/m (docs/rotation-step.md)
     QMap<Param, QDoubleSpinBox*> spins_;
+    KappaAdvicePanel* advice_ = nullptr;  ///< under the kappa field
 };
 
 }  // namespace fd

@@ -16,14 +16,16 @@ QString checkMark(CheckItem::State s) {
     return s == S::Pass            ? QStringLiteral("✔")
            : s == S::Fail          ? QStringLiteral("✖")
            : s == S::NotApplicable ? QStringLiteral("–")
+           : s == S::Figure        ? QStringLiteral("•")
                                    : QStringLiteral("…");
 }
 
 QString checkMarkColor(CheckItem::State s) {
     using S = CheckItem::State;
-    return s == S::Pass   ? QStringLiteral("#1a9641")
-           : s == S::Fail ? QStringLiteral("#d7191c")
-                          : QStringLiteral("#999999");
+    return s == S::Pass     ? QStringLiteral("#1a9641")
+           : s == S::Fail   ? QStringLiteral("#d7191c")
+           : s == S::Figure ? QStringLiteral("#2f6fb5")
+                            : QStringLiteral("#999999");
 }
 
 QString checkMarkHtml(CheckItem::State s) {
@@ -100,6 +102,26 @@ CheckItem c2Item(const formation::Scenario& sc, const formation::Report& r) {
                                 "eq. (15): ε_i = 2|1−λ_i|² (2(1−Re λ_i) − |1−λ_i|²) / (|1−λ_i|⁴ + 4 Im(λ_i)²),\n"
                                 "λ_i the eigenvalues of D_f A_f.");
     if (!it.details.isEmpty()) it.tooltip += QStringLiteral("\n\n") + it.details;
+    return it;
+}
+
+CheckItem settlingItem(const formation::Report& r) {
+    CheckItem it{CheckId::Settling, State::Figure, QStringLiteral("Settling"), {}, {}, {}, {}};
+    it.tooltip = QStringLiteral("The unquantized twin's tracking error obeys eq. (12), ξ(t+1) = M ξ(t) + …:\n"
+                                "it shrinks 100-fold in about ⌈ln 0.01 / ln ρ(M)⌉ steps, ρ(M) the spectral radius "
+                                "of M\n(I − κ L_ff for the existing law (5)). A larger κ settles faster and "
+                                "raises the Theorem 1 bound.");
+    if (!r.rhoM) {
+        it.state = State::NotApplicable;
+        it.text = QStringLiteral("not computed: ρ(M) needs the eigenvalues of (C2)");
+    } else if (r.settlingSteps) {
+        it.text = QStringLiteral("settles in %1 step%2 (ρ(M) = %3)")
+                      .arg(*r.settlingSteps)
+                      .arg(*r.settlingSteps == 1 ? "" : "s")
+                      .arg(formatNumber(*r.rhoM));
+    } else {
+        it.text = QStringLiteral("does not settle (ρ(M) = %1 ≥ 1)").arg(formatNumber(*r.rhoM));
+    }
     return it;
 }
 
@@ -266,8 +288,8 @@ QVector<CheckItem> buildChecks(const SimResult& res) {
         return items;
     }
     const formation::Report& r = res.report;
-    items << c1Item(r) << c2Item(res.scenario, r) << lemma1Item(res) << lemma2Item(res) << theorem1Item(res)
-          << saturationItem(res) << collisionItem(res);
+    items << c1Item(r) << c2Item(res.scenario, r) << settlingItem(r) << lemma1Item(res) << lemma2Item(res)
+          << theorem1Item(res) << saturationItem(res) << collisionItem(res);
     if (!res.simError.isEmpty())
         items.push_front({CheckId::Input,
                           State::Fail,

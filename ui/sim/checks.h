@@ -10,13 +10,14 @@
 
 namespace fd {
 
-enum class CheckId { Input, C1, C2, Lemma1, Lemma2, Theorem1, Saturation, Collisions };
+enum class CheckId { Input, C1, C2, Settling, Lemma1, Lemma2, Theorem1, Saturation, Collisions };
 
 struct CheckItem {
     /// Pass: holds (green). Fail: fails (red). NotApplicable: the theory does
     /// not cover this case, or the figure was not computed; the text says why
     /// (grey). Unknown: not known yet (being computed, no simulation).
-    enum class State { Pass, Fail, NotApplicable, Unknown };
+    /// Figure: a number to read, neither a pass nor a fail (blue dot).
+    enum class State { Pass, Fail, NotApplicable, Unknown, Figure };
     CheckId id = CheckId::Input;
     State state = State::Unknown;
     QString title;  ///< e.g. "(C2) gain"
@@ -30,7 +31,7 @@ struct CheckItem {
 QVector<CheckItem> buildChecks(const SimResult& result);
 
 /// The mark of a state, the same everywhere: ✔ green (holds), ✖ red (fails),
-/// – grey (not applicable / not computed), … grey (not known yet).
+/// – grey (not applicable / not computed), … grey (not known yet), • blue (a figure).
 QString checkMark(CheckItem::State state);
 QString checkMarkColor(CheckItem::State state);  ///< "#rrggbb"
 QString checkMarkHtml(CheckItem::State state);
