@@ -48,10 +48,8 @@ Suggestions::Suggestions(MainWindow* window, ChecksPanel* checks) : QObject(wind
     dock_->hide();
     connect(panel_, &EdgeSuggestPanel::previewChanged, this,
             [this](std::optional<formation::Edge> e, bool removal, const QString& why) {
-                proposed_->setPreview(e,
-                                      removal ? canvas::ProposedEdgeItem::Kind::Remove
-                                              : canvas::ProposedEdgeItem::Kind::Add,
-                                      why);
+                proposed_->setPreview(
+                    e, removal ? canvas::ProposedEdgeItem::Kind::Remove : canvas::ProposedEdgeItem::Kind::Add, why);
             });
 
     QMenu* menu = window->editMenu()->addMenu(tr("S&uggestions"));
@@ -78,8 +76,8 @@ void Suggestions::updateRepair() {
     }
     QStringList why;
     for (const formation::Edge& e : edges_) {
-        const double d = std::hypot(s.formation[e.from].x - s.formation[e.to].x,
-                                    s.formation[e.from].y - s.formation[e.to].y);
+        const double d =
+            std::hypot(s.formation[e.from].x - s.formation[e.to].x, s.formation[e.from].y - s.formation[e.to].y);
         why << tr("<b>Proposed edge %1 \u2192 %2</b> (the (C1) repair)<br>Robot %2 cannot be reached from robot 1, "
                   "and no other unreachable robot feeds its group;<br>robot %1 is the reachable robot nearest to it "
                   "in the formation (%3 m).<br>Edit \u25b8 Suggestions \u25b8 Repair (C1) adds every proposed edge.")
@@ -90,9 +88,9 @@ void Suggestions::updateRepair() {
     proposed_->setRepair(edges_, why);
     const int n = static_cast<int>(edges_.size());
     repair_->setEnabled(n > 0);
-    repair_->setText(n == 0 ? tr("&Repair (C1): nothing to repair")
-                            : n == 1 ? tr("&Repair (C1): add 1 edge")
-                                     : tr("&Repair (C1): add %1 edges").arg(n));
+    repair_->setText(n == 0   ? tr("&Repair (C1): nothing to repair")
+                     : n == 1 ? tr("&Repair (C1): add 1 edge")
+                              : tr("&Repair (C1): add %1 edges").arg(n));
 }
 
 void Suggestions::applyRepair() {
@@ -100,9 +98,8 @@ void Suggestions::applyRepair() {
     if (edges_.empty()) return;
     const int n = static_cast<int>(edges_.size());
     QString why;
-    if (!window_->document()->addEdges(edges_, n == 1 ? tr("Repair (C1): add 1 edge")
-                                                      : tr("Repair (C1): add %1 edges").arg(n),
-                                       &why))
+    if (!window_->document()->addEdges(
+            edges_, n == 1 ? tr("Repair (C1): add 1 edge") : tr("Repair (C1): add %1 edges").arg(n), &why))
         window_->statusBar()->showMessage(why, 6000);
     else
         window_->statusBar()->showMessage(tr("Added %1 edge(s): every follower is reachable from robot 1.").arg(n),

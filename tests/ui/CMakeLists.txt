@@ -1,7 +1,7 @@
 # QTest tests of the designer (offscreen).
 find_package(Qt6 REQUIRED COMPONENTS Test Widgets)
 set(CMAKE_AUTOMOC ON)
-foreach(name document_test canvas_test shortcuts_test designer_test faults_test)
+foreach(name document_test canvas_test shortcuts_test designer_test faults_test suggest_test)
   add_executable(ui_${name} ${name}.cpp)
   target_link_libraries(ui_${name} PRIVATE formation_ui Qt6::Test)
   target_compile_definitions(ui_${name} PRIVATE FD_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

@@ -21,8 +21,9 @@ void ProposedEdges::setRepair(const std::vector<formation::Edge>& edges, const Q
     for (ProposedEdgeItem* it : repair_) delete it;
     repair_.clear();
     for (std::size_t k = 0; k < edges.size(); ++k) {
-        auto* it = new ProposedEdgeItem(edges[k].from, edges[k].to, ProposedEdgeItem::Kind::Add,
-                                        k < static_cast<std::size_t>(why.size()) ? why[static_cast<int>(k)] : QString());
+        auto* it =
+            new ProposedEdgeItem(edges[k].from, edges[k].to, ProposedEdgeItem::Kind::Add,
+                                 k < static_cast<std::size_t>(why.size()) ? why[static_cast<int>(k)] : QString());
         scene_->addItem(it);
         repair_.push_back(it);
         place(it);

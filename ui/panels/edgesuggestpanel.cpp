@@ -195,17 +195,20 @@ void EdgeSuggestPanel::show(std::uint64_t generation, std::optional<formation::E
         h->setFont(f);
     };
     auto entry = [&](const formation::EdgeEffect& e, bool removal) {
-        const QString text = (removal ? tr("remove %1: %2") : tr("add %1: %2")).arg(edgeName(e.edge), effectText(e, now));
+        const QString text =
+            (removal ? tr("remove %1: %2") : tr("add %1: %2")).arg(edgeName(e.edge), effectText(e, now));
         auto* it = new QListWidgetItem(text + QStringLiteral("\n    ") + detailText(e), list_);
         it->setData(EdgeFrom, e.edge.from);
         it->setData(EdgeTo, e.edge.to);
         it->setData(Removal, removal);
-        const QString why = (removal ? tr("<b>Remove %1</b>: the removal that raises the Theorem 1 bound least")
-                                     : tr("<b>Add %1</b>: robot %2 also observes robot %3"))
-                                .arg(edgeName(e.edge))
-                                .arg(e.edge.to + 1)
-                                .arg(e.edge.from + 1) +
-                            QStringLiteral("<br>") + effectText(e, now) + QStringLiteral(", ") + detailText(e);
+        const QString head =
+            removal ? tr("<b>Remove %1</b>: of all present edges, its removal raises the Theorem 1 bound least")
+                          .arg(edgeName(e.edge))
+                    : tr("<b>Add %1</b>: robot %2 also observes robot %3")
+                          .arg(edgeName(e.edge))
+                          .arg(e.edge.to + 1)
+                          .arg(e.edge.from + 1);
+        const QString why = head + QStringLiteral("<br>") + effectText(e, now) + QStringLiteral(", ") + detailText(e);
         it->setData(Why, why);
         it->setToolTip(why);
     };

@@ -20,8 +20,9 @@ namespace {
 
 /// The core's notes speak ASCII ("kappa"); the panel writes the symbol.
 QString symbols(const std::string& note) {
-    return QString::fromStdString(note).replace(QStringLiteral("kappa_max"), QStringLiteral("κ_max")).replace(
-        QStringLiteral("kappa"), QStringLiteral("κ"));
+    return QString::fromStdString(note)
+        .replace(QStringLiteral("kappa_max"), QStringLiteral("κ_max"))
+        .replace(QStringLiteral("kappa"), QStringLiteral("κ"));
 }
 
 QString stepsText(std::optional<int> steps) {
