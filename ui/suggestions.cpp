@@ -107,8 +107,10 @@ void Suggestions::applyRepair() {
 }
 
 void Suggestions::suggestEdges() {
+    const bool first = !dock_->isVisible();
     dock_->show();
     dock_->raise();
+    if (first && !dock_->isFloating()) window_->resizeDocks({dock_}, {360}, Qt::Vertical);  // room for the list
     panel_->compute();
 }
 

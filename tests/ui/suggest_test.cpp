@@ -25,6 +25,7 @@
 #include <QComboBox>
 #include <QContextMenuEvent>
 #include <QDockWidget>
+#include <QElapsedTimer>
 #include <QLabel>
 #include <QListWidget>
 #include <QMenu>
@@ -147,7 +148,11 @@ private slots:
         QTest::keyClick(t.w.view(), Qt::Key_G, Qt::ControlModifier | Qt::ShiftModifier);  // Suggest Edges…
         QVERIFY(s->dock()->isVisible());
         fd::EdgeSuggestPanel* panel = s->panel();
+        QElapsedTimer clock;
+        clock.start();
         QTRY_VERIFY_WITH_TIMEOUT(!panel->isBusy() && panel->ranking(), 60000);
+        qInfo("ranking on screen after %lld ms", static_cast<long long>(clock.elapsed()));
+        QTRY_VERIFY_WITH_TIMEOUT(!t.w.parameterPanel()->kappaAdvice()->isBusy(), 30000);  // for the screenshot
         const formation::EdgeRanking& r = *panel->ranking();
         QVERIFY(!r.additions.empty());
         QCOMPARE(r.additions.front().edge, (Edge{0, 3}));
@@ -200,8 +205,12 @@ private slots:
         adv->stepsBox()->setFocus();
         adv->stepsBox()->selectAll();
         QTest::keyClicks(adv->stepsBox(), "60");
+        QElapsedTimer clock;
+        clock.start();
         QTest::keyClick(adv->stepsBox(), Qt::Key_Return);
         QTRY_VERIFY_WITH_TIMEOUT(!adv->isBusy() && adv->advice(), 30000);
+        qInfo("kappa advice on screen after %lld ms (150 ms of it the edit delay), %d Theorem 1 sums",
+              static_cast<long long>(clock.elapsed()), adv->advice()->evaluations);
         const formation::KappaAdvice& a = *adv->advice();
         QVERIFY(a.best);
         const double exact = 1.0 - std::pow(0.01, 1.0 / 60);  // no follower cycle: rho(M) = 1 - kappa

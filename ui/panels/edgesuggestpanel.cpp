@@ -26,7 +26,8 @@ QString effectText(const formation::EdgeEffect& e, std::optional<double> now) {
     QString t = QStringLiteral("E ≤ %1").arg(formatNumber(*e.theorem1Bound));
     if (now && *now > 0) {
         const double pct = 100.0 * (*e.theorem1Bound - *now) / *now;
-        t += QStringLiteral(" (%1%2 %)").arg(pct < 0 ? "−" : "+").arg(formatNumber(std::abs(pct), 2));
+        const QString size = std::abs(pct) < 0.05 ? QStringLiteral("< 0.1") : QString::number(std::abs(pct), 'f', 1);
+        t += QStringLiteral(" (%1%2 %)").arg(pct < 0 ? "−" : "+", size);
     }
     return t;
 }
@@ -189,7 +190,7 @@ void EdgeSuggestPanel::show(std::uint64_t generation, std::optional<formation::E
                                .arg(ranking_->candidates));
     auto header = [this](const QString& text) {
         auto* h = new QListWidgetItem(text, list_);
-        h->setFlags(Qt::NoItemFlags);
+        h->setFlags(Qt::ItemIsEnabled);  // a heading: readable, not selectable
         QFont f = h->font();
         f.setBold(true);
         h->setFont(f);

@@ -79,15 +79,21 @@ KappaAdvicePanel::KappaAdvicePanel(Document* doc, QWidget* parent) : QWidget(par
     text_->setStyleSheet(QStringLiteral("color: #333"));
     text_->setToolTip(tr("\u03ba advice for the target on the left, computed from the Theorem 1 bound and \u03c1(M) "
                          "of eq. (12) by a bracketing search to 1e-4 relative; it is recomputed after every edit."));
-    auto* label = new QLabel(tr("Advice:"), this);
-    label->setToolTip(target_->toolTip());
-    grid->addWidget(label, 0, 0);
-    grid->addWidget(target_, 0, 1);
-    grid->addWidget(steps_, 0, 2);
-    grid->addWidget(bound_, 0, 2);
-    grid->addWidget(apply_, 0, 3);
-    grid->addWidget(text_, 1, 0, 1, 4);
-    grid->setColumnStretch(2, 1);
+    // Two compact rows (the dock is narrow): the target, then the advice with its Apply.
+    grid->addWidget(target_, 0, 0);
+    grid->addWidget(steps_, 0, 1, 1, 2);
+    grid->addWidget(bound_, 0, 1, 1, 2);
+    grid->addWidget(text_, 1, 0, 1, 2);
+    grid->addWidget(apply_, 1, 2, Qt::AlignTop);
+    grid->setColumnStretch(0, 1);
+    grid->setColumnStretch(1, 1);
+    // The dock is narrow: these fields take what the row has, not the width of their longest text.
+    for (QWidget* w : {static_cast<QWidget*>(target_), static_cast<QWidget*>(steps_), static_cast<QWidget*>(bound_)})
+        w->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+    target_->setMinimumWidth(110);
+    steps_->setMinimumWidth(70);
+    bound_->setMinimumWidth(70);
+    text_->setMinimumWidth(120);
 
     delay_.setSingleShot(true);
     delay_.setInterval(150);  // a burst of edits (a drag) gives one computation
