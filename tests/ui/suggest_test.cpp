@@ -103,7 +103,8 @@ private slots:
         }
         QVERIFY(t.waitForResult());
         QCOMPARE(t.sim->checks()->state(fd::CheckId::C1), fd::CheckItem::State::Fail);
-        t.w.view()->fitDesign();
+        QTRY_VERIFY_WITH_TIMEOUT(!t.w.parameterPanel()->kappaAdvice()->isBusy(), 30000);  // for the screenshot
+        t.w.view()->fitInView(t.w.scene()->designRect().adjusted(-80, -80, 80, 80), Qt::KeepAspectRatio);
         t.shot(&t.w, "suggest-repair.png");
         // The empty canvas's context menu offers it too.
         const QPoint corner(8, 8);
@@ -178,7 +179,7 @@ private slots:
         QCOMPARE(preview->from(), 0);
         QCOMPARE(preview->to(), 3);
         QVERIFY(preview->isVisible());
-        t.w.view()->fitDesign();
+        t.w.view()->fitInView(t.w.scene()->designRect().adjusted(-80, -80, 80, 80), Qt::KeepAspectRatio);
         t.shot(&t.w, "suggest-improve.png");
         // Apply: one undo step that adds exactly that edge.
         const auto before = t.doc()->scenario().edges;

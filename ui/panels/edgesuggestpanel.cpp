@@ -4,6 +4,7 @@
 
 #include "formation/error.h"
 
+#include <QEvent>
 #include <QFutureWatcher>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -59,6 +60,7 @@ EdgeSuggestPanel::EdgeSuggestPanel(Document* doc, QWidget* parent) : QWidget(par
     list_ = new QListWidget(this);
     list_->setObjectName("edgeSuggestions");
     list_->setMouseTracking(true);
+    list_->viewport()->installEventFilter(this);  // the mouse leaving the list: back to the selected entry
     list_->setToolTip(tr("Hover or select an entry to see it on the canvas (dashed); double-click or Apply adds "
                          "(or removes) the edge as one undo step."));
     run_ = new QPushButton(tr("Recompute"), this);
@@ -115,6 +117,11 @@ void EdgeSuggestPanel::showEvent(QShowEvent* e) {
 void EdgeSuggestPanel::hideEvent(QHideEvent* e) {
     QWidget::hideEvent(e);
     emit previewChanged(std::nullopt, false, {});
+}
+
+bool EdgeSuggestPanel::eventFilter(QObject* watched, QEvent* event) {
+    if (watched == list_->viewport() && event->type() == QEvent::Leave) preview(list_->currentItem());
+    return QWidget::eventFilter(watched, event);
 }
 
 void EdgeSuggestPanel::setBusy(bool busy) {

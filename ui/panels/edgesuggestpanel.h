@@ -57,6 +57,7 @@ signals:
 protected:
     void showEvent(QShowEvent* e) override;
     void hideEvent(QHideEvent* e) override;
+    bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
     void show(std::uint64_t generation, std::optional<formation::EdgeRanking> r, const QString& error);
