@@ -179,6 +179,13 @@ private slots:
         QCOMPARE(preview->from(), 0);
         QCOMPARE(preview->to(), 3);
         QVERIFY(preview->isVisible());
+        // Hovering another entry previews that one; leaving the list goes back to the selected one.
+        QListWidgetItem* second = list->item(2);
+        QTest::mouseMove(list->viewport(), list->visualItemRect(second).center());
+        QTRY_VERIFY(s->proposed()->previewItem() && s->proposed()->previewItem()->to() == 4);  // 1 -> 5
+        QEvent leave(QEvent::Leave);
+        QApplication::sendEvent(list->viewport(), &leave);
+        QTRY_VERIFY(s->proposed()->previewItem() && s->proposed()->previewItem()->to() == 3);
         t.w.view()->fitInView(t.w.scene()->designRect().adjusted(-80, -80, 80, 80), Qt::KeepAspectRatio);
         t.shot(&t.w, "suggest-improve.png");
         // Apply: one undo step that adds exactly that edge.
@@ -191,6 +198,13 @@ private slots:
         QVERIFY(!s->proposed()->previewItem());  // the old list is withdrawn
         t.doc()->undoStack()->undo();
         QCOMPARE(t.doc()->scenario().edges, before);
+        // An edit supersedes the list: withdrawn at once, then ranked again for the new graph.
+        QVERIFY(t.doc()->connectRobots(2, 3));
+        QVERIFY(!panel->ranking());
+        QVERIFY(!s->proposed()->previewItem());
+        QTRY_VERIFY_WITH_TIMEOUT(!panel->isBusy() && panel->ranking(), 60000);
+        QCOMPARE(panel->ranking()->theorem1Bound, formation::analyze(t.doc()->scenario()).theorem1Bound);
+        t.doc()->undoStack()->undo();
         // The menu entry is there for a new user to find, with a status tip.
         QVERIFY(t.w.editMenu()->findChild<QMenu*>("suggestionsMenu"));
         QVERIFY(!s->suggestAction()->statusTip().isEmpty());
@@ -226,7 +240,7 @@ private slots:
         QVERIFY(adv->applyButton()->isEnabled());
         QTest::mouseClick(adv->applyButton(), Qt::LeftButton);
         QCOMPARE(t.doc()->undoStack()->count(), steps + 1);
-        QCOMPARE(t.doc()->scenario().controller.kappa, *a.best);  // exactly
+        QVERIFY(t.doc()->scenario().controller.kappa == *a.best);  // exactly (QCOMPARE of doubles is fuzzy)
         t.doc()->undoStack()->undo();
         QCOMPARE(t.doc()->scenario().controller.kappa, 0.05);
         // The existing law (5) has no kappa: said plainly, nothing to apply.
