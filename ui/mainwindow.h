@@ -40,6 +40,10 @@ public:
     ParameterPanel* parameterPanel() const { return params_; }
     QMenu* viewMenu() const { return viewMenu_; }
     QMenu* editMenu() const { return editMenu_; }
+    /// False for screenshots and tests: nothing is read from or written to QSettings.
+    bool usesSettings() const { return useSettings_; }
+    /// Analysis: where the analysis tools (estimate, sweeps) add their entries.
+    QMenu* analysisMenu() const { return analysisMenu_; }
     QMenu* docksMenu() const { return docksMenu_; }
 
     /// Adds a dock and lists it in View > Docks (objectName must be set for the saved layout).
@@ -77,6 +81,7 @@ private:
     QAction *snap_ = nullptr, *quit_ = nullptr, *about_ = nullptr;
     QMenu* viewMenu_ = nullptr;
     QMenu* editMenu_ = nullptr;
+    QMenu* analysisMenu_ = nullptr;
     QMenu* docksMenu_ = nullptr;
     QToolBar* mainBar_ = nullptr;
     QLabel* cursorLabel_ = nullptr;

@@ -5,4 +5,5 @@ target_sources(formation_ui PRIVATE
   kappaadvice.h kappaadvice.cpp
   checkspanel.h checkspanel.cpp
   edgesuggestpanel.h edgesuggestpanel.cpp
+  comparepanel.h comparepanel.cpp
 )

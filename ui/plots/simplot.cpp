@@ -1,9 +1,8 @@
 #include "plots/simplot.h"
 
-#include "atomicwrite.h"
 #include "plots/historyseries.h"
+#include "plots/plotexport.h"
 
-#include <QBuffer>
 #include <QClipboard>
 #include <QContextMenuEvent>
 #include <QFileDialog>
@@ -11,8 +10,6 @@
 #include <QGuiApplication>
 #include <QMenu>
 #include <QMessageBox>
-#include <QPdfWriter>
-#include <QSvgGenerator>
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -79,6 +76,13 @@ void SimPlot::setResult(const SimResultPtr& result) {
     rebuild();
 }
 
+void SimPlot::setCompareResult(const SimResultPtr& result) {
+    if (result == compare_) return;
+    const bool shown = compare_ || result;
+    compare_ = result;
+    if (shown && plotDef(kind_).compared) rebuild();
+}
+
 void SimPlot::setRobot(int robot) {
     if (robot == robot_) return;
     robot_ = robot;
@@ -93,6 +97,46 @@ void SimPlot::setTime(int t) {
     }
     // The queued full replot of new graphs draws the cursor too.
     if (!fullReplotDue_) layer(QStringLiteral("cursor"))->replot();
+}
+
+QSize SimPlot::minimumSizeHint() const {
+    const int heading = QFontMetrics(heading_->font()).horizontalAdvance(heading_->text());
+    return QSize(std::max(260, heading + 24), minimumHeight());
+}
+
+void SimPlot::resizeEvent(QResizeEvent* e) {
+    fitLegend();  // first: the replot of the new size lays the legend out
+    QCustomPlot::resizeEvent(e);
+}
+
+void SimPlot::fitLegend() {
+    // Up to three columns (row by row, as foColumnsFirst fills them), as many as the width holds, but
+    // never so few that the legend takes almost half the height from the axes.
+    if (!legend_ || legend_->elementCount() == 0) return;
+    QVector<int> widths;
+    int rowHeight = 0;
+    for (int i = 0; i < legend_->itemCount(); ++i)  // the grid's cells in fill order; empty ones are null
+        if (QCPAbstractLegendItem* item = legend_->item(i)) {
+            widths << item->minimumOuterSizeHint().width();
+            rowHeight = std::max(rowHeight, item->minimumOuterSizeHint().height() + legend_->rowSpacing());
+        }
+    if (widths.isEmpty()) return;
+    const int room = width() - legend_->margins().left() - legend_->margins().right() - 8;
+    int wrap = 3;
+    for (; wrap > 1; --wrap) {
+        QVector<int> column(wrap, 0);
+        for (int i = 0; i < widths.size(); ++i) column[i % wrap] = std::max(column[i % wrap], widths[i]);
+        int total = legend_->columnSpacing() * (wrap - 1);
+        for (int c : column) total += c;
+        if (total <= room) break;
+    }
+    auto rows = [&](int columns) { return (static_cast<int>(widths.size()) + columns - 1) / columns; };
+    while (wrap < 3 && rows(wrap) * rowHeight > height() * 0.45) ++wrap;
+    if (wrap == legend_->wrap()) return;
+    legend_->setWrap(wrap);
+    legend_->setFillOrder(QCPLayoutGrid::foColumnsFirst, true);  // re-flows the items
+    fullReplotDue_ = true;  // a hidden plot replots when shown
+    if (isVisible()) replot(rpQueuedReplot);
 }
 
 void SimPlot::showEvent(QShowEvent* e) {
@@ -138,6 +182,7 @@ void SimPlot::rebuild() {
     const SimResult& src = result_ ? *result_ : kNone;
     const HistorySeries hs(src);
     content_ = plotDef(kind_).build(src, hs, robot_);
+    if (compare_ && result_) addComparison(content_, plotDef(kind_), *result_, *compare_);
     // Long runs: lines as segments without join geometry (a third of the
     // replot time at N = 1000, where the step plots are dense anyway).
     setPlottingHint(QCP::phFastPolylines, hs.steps() > 300);
@@ -161,6 +206,7 @@ void SimPlot::rebuild() {
         addCursor(rect);
     }
     applyYRanges();
+    fitLegend();
     // Hidden plots (other tabs) replot when shown, not for every result.
     fullReplotDue_ = true;
     if (isVisible()) replot(rpQueuedReplot);
@@ -236,44 +282,7 @@ QString SimPlot::csvText() const {
 }
 
 bool SimPlot::exportTo(const QString& fileName, QString* error) {
-    const QString suffix = QFileInfo(fileName).suffix().toLower();
-    const int w = width() > 50 ? width() : 800, h = height() > 50 ? height() : 500;
-    QByteArray bytes;  // rendered in memory, then written atomically (a full disk keeps the previous file)
-    QBuffer buffer(&bytes);
-    bool ok = buffer.open(QIODevice::WriteOnly);
-    if (ok && (suffix == "svg" || suffix == "pdf")) {
-        std::unique_ptr<QPaintDevice> device;
-        if (suffix == "svg") {
-            auto* gen = new QSvgGenerator;
-            gen->setOutputDevice(&buffer);
-            gen->setSize(QSize(w, h));
-            gen->setViewBox(QRect(0, 0, w, h));
-            gen->setTitle(content_.heading);
-            device.reset(gen);
-        } else {
-            auto* pdf = new QPdfWriter(&buffer);
-            pdf->setResolution(72);  // one device pixel = one point: the page is the plot's size
-            pdf->setPageSize(QPageSize(QSizeF(w, h), QPageSize::Point));
-            pdf->setPageMargins(QMarginsF());
-            pdf->setTitle(content_.heading);
-            device.reset(pdf);
-        }
-        QCPPainter painter(device.get());
-        ok = painter.isActive();
-        if (ok) {
-            painter.setMode(QCPPainter::pmVectorized);
-            painter.setMode(QCPPainter::pmNoCaching);
-            toPainter(&painter, w, h);
-            painter.end();
-        }
-    } else if (ok) {
-        ok = toPixmap(w, h, 2.0).toImage().save(&buffer, "PNG");
-    }
-    buffer.close();
-    QString why = tr("cannot render");
-    if (ok) ok = writeFileAtomically(fileName, bytes, &why);
-    if (!ok && error) *error = tr("%1: cannot write the plot: %2 (the previous file is unchanged)").arg(fileName, why);
-    return ok;
+    return exportPlot(this, fileName, content_.heading, error);
 }
 
 void SimPlot::exportDialog(const QString& suffix) {
