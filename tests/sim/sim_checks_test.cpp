@@ -186,7 +186,11 @@ private slots:
         QCOMPARE(other.scenario.controller.law, formation::Law::Existing);
         other.report.lemma1Bound = 1.0;  // as if a premise check had let it through
         other.report.lemma1Note.clear();
-        QCOMPARE(buildChecks(other)[2].state, State::Pass);  // what the per-run checks would show
+        const QVector<CheckItem> perRun = buildChecks(other);
+        const auto own =
+            std::find_if(perRun.begin(), perRun.end(), [](const CheckItem& it) { return it.id == CheckId::Lemma1; });
+        QVERIFY(own != perRun.end());
+        QCOMPARE(own->state, State::Pass);  // what the per-run checks would show
         const QVector<CompareRow> rows = buildComparison(*main, &other);
         const auto lemma1 = std::find_if(rows.begin(), rows.end(),
                                          [](const CompareRow& r) { return r.id == compareRowId(CheckId::Lemma1); });

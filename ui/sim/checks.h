@@ -10,7 +10,8 @@
 
 namespace fd {
 
-enum class CheckId { Input, C1, C2, Settling, Lemma1, Lemma2, Theorem1, Saturation, Collisions };
+/// Settling is last so that the values of the others (compareRowId) stay; it is shown after (C2).
+enum class CheckId { Input, C1, C2, Lemma1, Lemma2, Theorem1, Saturation, Collisions, Settling };
 
 struct CheckItem {
     /// Pass: holds (green). Fail: fails (red). NotApplicable: the theory does
