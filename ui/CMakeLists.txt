@@ -18,6 +18,7 @@ add_library(formation_ui STATIC
   simdocks.h simdocks.cpp
   exportactions.h exportactions.cpp
   batch.h batch.cpp
+  suggestions.h suggestions.cpp
 )
 add_subdirectory(commands)  # one QUndoCommand per file pair
 add_subdirectory(canvas)    # the design canvas: scene, items, tools

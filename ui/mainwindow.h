@@ -39,6 +39,7 @@ public:
     FileController* files() const { return files_; }
     ParameterPanel* parameterPanel() const { return params_; }
     QMenu* viewMenu() const { return viewMenu_; }
+    QMenu* editMenu() const { return editMenu_; }
     /// False for screenshots and tests: nothing is read from or written to QSettings.
     bool usesSettings() const { return useSettings_; }
     /// Analysis: where the analysis tools (estimate, sweeps) add their entries.
@@ -81,6 +82,7 @@ private:
     QAction *formation_ = nullptr, *zoomIn_ = nullptr, *zoomOut_ = nullptr, *fit_ = nullptr;
     QAction *snap_ = nullptr, *quit_ = nullptr, *about_ = nullptr;
     QMenu* viewMenu_ = nullptr;
+    QMenu* editMenu_ = nullptr;
     QMenu* analysisMenu_ = nullptr;
     QMenu* exportMenu_ = nullptr;
     QMenu* docksMenu_ = nullptr;

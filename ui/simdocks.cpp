@@ -13,6 +13,7 @@
 #include "playback/simoverlay.h"
 #include "playback/simoverlayitems.h"
 #include "plots/plotpanel.h"
+#include "suggestions.h"
 
 #include <QAction>
 #include <QDockWidget>
@@ -79,6 +80,7 @@ SimDocks::SimDocks(MainWindow* window) : QObject(window), window_(window) {
     createCompare();
     createMenu();
 
+    new Suggestions(window, checks_);  // the (C1) repair and the edge suggestions (formation/suggest.h)
     connect(checks_, &ChecksPanel::highlightRobots, overlay_, &SimOverlay::setHighlightedRobots);
     connect(compare_, &CompareModel::resultChanged, this, [this](const SimResultPtr& r) {
         if (r) window_->scene()->setSceneRect(window_->scene()->sceneRect().united(trajectoryBounds(*r, 200.0)));
