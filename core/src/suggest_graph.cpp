@@ -152,9 +152,12 @@ EdgeRanking rankEdges(const Scenario& sc, int top, int threads, const std::atomi
             if (progress) progress(d, total);
         });
     });
-    if (out.theorem1Bound)  // improvements only: a lower bound than the graph's own
-        std::erase_if(added,
-                      [&](const EdgeEffect& e) { return !(e.theorem1Bound && *e.theorem1Bound < *out.theorem1Bound); });
+    // Improvements only: a bound lower than the graph's own by more than
+    // kImproveRelative (a change at the series' rounding is not a suggestion).
+    if (out.theorem1Bound)
+        std::erase_if(added, [&](const EdgeEffect& e) {
+            return !(e.theorem1Bound && *e.theorem1Bound < *out.theorem1Bound * (1.0 - kImproveRelative));
+        });
     out.additions = bestOf(std::move(added), top);
     out.removals = bestOf(std::move(removed), top);
     return out;

@@ -42,6 +42,8 @@ struct EdgeRanking {
 /// robots nearest to each follower in the desired formation, not every pair.
 inline constexpr int kImproveAllPairsRobots = 60;
 inline constexpr int kImproveNearest = 6;
+/// An addition is an improvement when it lowers the bound by more than this (relative).
+inline constexpr double kImproveRelative = 1e-6;
 
 /// Ranks every candidate edge into a follower (edges into the leader do
 /// nothing) by the Theorem 1 bound after adding it (keeping those that lower
