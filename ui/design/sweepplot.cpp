@@ -280,7 +280,7 @@ void SweepPlot::buildHeatmap() {
     };
     if (result_->best) {
         const int k = result_->points[*result_->best].index;
-        mark(k / n2, k % n2, QCPScatterStyle::ssStar, Qt::white, "best", tr("best"));
+        mark(k / n2, k % n2, QCPScatterStyle::ssStar, QColor(255, 190, 0), "best", tr("best"));
     }
     if (current_.size() == 2) {
         const auto x = fractionalIndex(axes[0], current_[0]), y = fractionalIndex(axes[1], current_[1]);
