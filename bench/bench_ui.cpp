@@ -38,6 +38,7 @@
 #include "canvas/robotitem.h"
 #include "document.h"
 #include "filecontroller.h"
+#include "formation/analysis.h"
 #include "formation/generate.h"
 #include "mainwindow.h"
 #include "sim/simmodel.h"
@@ -190,6 +191,26 @@ void BM_ShowResult(benchmark::State& st) {
         benchmark::Counter(double(st.iterations()) * 1e-3, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
+/// An edit (v-bar, alternating) until every check, Theorem 1 included, is on
+/// screen: the worker's whole pipeline, the delivery and the repaint.
+void BM_EditToChecks(benchmark::State& st) {
+    Designer d(static_cast<int>(st.range(0)));
+    if (!d.settle(0)) return st.SkipWithError("the simulation did not finish");
+    bool flip = false;
+    for (auto _ : st) {
+        d.window->document()->setParameter(fd::Param::VBar, (flip = !flip) ? 0.16 : 0.15);
+        if (!d.settle(0)) return st.SkipWithError("the analysis did not finish");
+        d.flush();
+    }
+}
+
+/// The baseline of BM_EditToChecks: formation::analyze() of the same scenario
+/// (what `formation-cli analyze` computes), in the same process.
+void BM_AnalyzeSameScenario(benchmark::State& st) {
+    const formation::Scenario sc = Designer::generated(static_cast<int>(st.range(0)));
+    for (auto _ : st) benchmark::DoNotOptimize(formation::analyze(sc).theorem1Bound);
+}
+
 void BM_ExportCanvas(benchmark::State& st) {
     Designer d(formation::paperExample());
     if (!d.settle(60)) return st.SkipWithError("the simulation did not finish");
@@ -215,6 +236,8 @@ BENCHMARK(BM_PlayFrame)
     ->UseRealTime();
 BENCHMARK(BM_DragRobot)->Arg(200)->Arg(500)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_ShowResult)->Arg(200)->Arg(500)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_EditToChecks)->Arg(500)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_AnalyzeSameScenario)->Arg(500)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 int main(int argc, char** argv) {
     if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");

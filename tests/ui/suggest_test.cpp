@@ -19,6 +19,7 @@
 #include "suggestions.h"
 
 #include "formation/analysis.h"
+#include "formation/generate.h"
 #include "formation/suggest.h"
 
 #include <QApplication>
@@ -257,6 +258,30 @@ private slots:
         QVERIFY(!adv->advice()->best);
         QVERIFY2(adv->adviceLabel()->text().contains("gives E ≤ 1"), qPrintable(adv->adviceLabel()->text()));
         QVERIFY(!adv->applyButton()->isEnabled());
+    }
+
+    void largeDesignsComputeTheKappaAdviceOnRequest() {
+        Window t;
+        formation::GenerateOptions g;
+        g.robots = fd::KappaAdvicePanel::kAutoAdviceRobots + 20;
+        g.seed = 3;
+        formation::Scenario sc = formation::generateScenario(g);
+        sc.steps = 50;
+        t.doc()->reset(sc);
+        fd::KappaAdvicePanel* adv = t.w.parameterPanel()->kappaAdvice();
+        QVERIFY(!adv->isBusy());  // nothing runs behind the checks after an edit
+        QVERIFY(!adv->advice());
+        QVERIFY2(adv->adviceLabel()->text().contains("on request"), qPrintable(adv->adviceLabel()->text()));
+        QCOMPARE(adv->applyButton()->text(), QString("Advise"));
+        const int steps = t.doc()->undoStack()->count();
+        QTest::mouseClick(adv->applyButton(), Qt::LeftButton);  // Advise: computes, changes nothing
+        QTRY_VERIFY_WITH_TIMEOUT(!adv->isBusy() && adv->advice(), 120000);
+        QCOMPARE(t.doc()->undoStack()->count(), steps);
+        QCOMPARE(adv->applyButton()->text(), QString("Apply"));
+        QVERIFY(adv->advice()->applicable);
+        t.doc()->setParameter(fd::Param::VBar, 0.2);  // an edit: back to on request
+        QVERIFY(!adv->advice());
+        QCOMPARE(adv->applyButton()->text(), QString("Advise"));
     }
 
     void settlingFigureInTheChecks() {

@@ -103,9 +103,10 @@ KappaAdvicePanel::KappaAdvicePanel(Document* doc, QWidget* parent) : QWidget(par
         bound_->setVisible(i == 1);
         schedule();
     });
-    connect(steps_, &QSpinBox::valueChanged, this, &KappaAdvicePanel::schedule);
-    connect(bound_, &QDoubleSpinBox::valueChanged, this, &KappaAdvicePanel::schedule);
+    connect(steps_, &QSpinBox::valueChanged, this, [this] { schedule(); });
+    connect(bound_, &QDoubleSpinBox::valueChanged, this, [this] { schedule(); });
     connect(apply_, &QPushButton::clicked, this, [this] {
+        if (awaitingRequest_) return schedule(true);  // large design: computed when asked
         if (advice_ && advice_->best) doc_->setParameter(Param::Kappa, *advice_->best);
     });
     connect(doc_, &Document::changed, this, [this](Document::Changes what) {
@@ -127,11 +128,26 @@ formation::KappaTarget KappaAdvicePanel::currentTarget() const {
     return t;
 }
 
-void KappaAdvicePanel::schedule() {
+void KappaAdvicePanel::schedule(bool requested) {
     // The advice on screen belongs to the old design: withdraw it at once, recompute shortly.
     if (cancel_) cancel_->store(true);
     ++generation_;
     advice_.reset();
+    apply_->setText(tr("Apply"));
+    awaitingRequest_ = false;
+    const int n = doc_->scenario().robotCount();
+    if (!requested && n > kAutoAdviceRobots) {
+        // Some 50 Theorem 1 sums: at this size they would compete with the checks after every edit.
+        busy_ = false;
+        awaitingRequest_ = true;
+        apply_->setText(tr("Advise"));
+        apply_->setEnabled(true);
+        apply_->setToolTip(tr("Compute the \u03ba advice for this target (about 50 Theorem 1 sums)"));
+        text_->setText(
+            tr("<span style='color:#888'>%1 robots: the \u03ba advice is computed on request</span>").arg(n));
+        emit adviceShown();
+        return;
+    }
     busy_ = true;
     apply_->setEnabled(false);
     text_->setText(tr("<span style='color:#888'>computing the \u03ba advice\u2026</span>"));

@@ -2,7 +2,8 @@
 // The kappa advice under the kappa field of the parameter panel: a target
 // ("settle within T steps" or "E <= X") and a line of advice from
 // formation::adviseKappa (docs/analysis.md, "Suggestions"), computed off the
-// UI thread and superseded by every edit, with Apply (one undo step).
+// UI thread and superseded by every edit, with Apply (one undo step); above
+// kAutoAdviceRobots robots it is computed when the user asks (Advise).
 
 #include "document.h"
 
@@ -27,6 +28,10 @@ namespace fd {
 class KappaAdvicePanel : public QWidget {
     Q_OBJECT
 public:
+    /// Above this many robots the advice is computed on request (the button reads
+    /// "Advise"), not after every edit: its Theorem 1 sums would delay the checks.
+    static constexpr int kAutoAdviceRobots = 100;
+
     explicit KappaAdvicePanel(Document* doc, QWidget* parent = nullptr);
     ~KappaAdvicePanel() override;
 
@@ -44,7 +49,7 @@ signals:
     void adviceShown();
 
 private:
-    void schedule();
+    void schedule(bool requested = false);
     void start();
     void show(std::uint64_t generation, const std::optional<formation::KappaAdvice>& a, const QString& error);
     formation::KappaTarget currentTarget() const;
@@ -60,6 +65,7 @@ private:
     std::shared_ptr<std::atomic<bool>> cancel_;
     std::optional<formation::KappaAdvice> advice_;
     bool busy_ = false;
+    bool awaitingRequest_ = false;
 };
 
 }  // namespace fd
