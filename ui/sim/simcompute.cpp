@@ -8,6 +8,8 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <mutex>
 
 namespace fd {
 
@@ -84,6 +86,49 @@ void deriveSeries(const Scenario& sc, const History& h, SimSeries& s) {
     }
 }
 
+/// Histories whose storage is handed to the next computation once no result
+/// holds them any more: a fresh History touches all its pages (about 50 MB at
+/// n = 500, N = 1000), which cost this machine more than the run itself; a
+/// recycled one keeps its capacity (History::onFrame clears, then reserves).
+/// Histories above kMaxBytes are freed as usual. Never destroyed (results may
+/// outlive any static).
+class HistoryPool {
+public:
+    static HistoryPool& instance() {
+        static auto* pool = new HistoryPool;
+        return *pool;
+    }
+    std::shared_ptr<History> get() {
+        std::unique_ptr<History> h;
+        {
+            const std::lock_guard lock(mutex_);
+            if (!free_.empty()) {
+                h = std::move(free_.back());
+                free_.pop_back();
+            }
+        }
+        if (!h) h = std::make_unique<History>();
+        return std::shared_ptr<History>(h.release(), [this](History* p) { recycle(p); });
+    }
+
+private:
+    static constexpr double kMaxBytes = 256e6;
+    static constexpr std::size_t kKeep = 2;
+    void recycle(History* p) {
+        const double bytes = 100.0 * p->robotCount() * (p->steps() + 1.0);  // ~12 doubles per robot-step
+        {
+            const std::lock_guard lock(mutex_);
+            if (bytes <= kMaxBytes && free_.size() < kKeep) {
+                free_.emplace_back(p);
+                return;
+            }
+        }
+        delete p;
+    }
+    std::mutex mutex_;
+    std::vector<std::unique_ptr<History>> free_;
+};
+
 QString oneLine(const char* what) {
     QString s = QString::fromStdString(what).simplified();
     return s.isEmpty() ? QStringLiteral("unknown error") : s;
@@ -121,7 +166,7 @@ SimResultPtr computeSimulation(const Scenario& sc, std::uint64_t generation, con
     }
     if (cancel && cancel->load()) throw Cancelled();
     try {
-        auto history = std::make_shared<History>();
+        std::shared_ptr<History> history = HistoryPool::instance().get();
         hooks.observers = {history.get()};
         runStage(sc, rep, hooks);
         hooks.observers.clear();
