@@ -15,7 +15,7 @@ set(FD_PYTHON_DIR ${PROJECT_BINARY_DIR}/python)
 set_target_properties(_formation PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${FD_PYTHON_DIR}/formation)
 
 # The pure-Python part, copied next to the extension at build time.
-set(fd_python_sources formation/__init__.py)
+set(fd_python_sources formation/__init__.py formation/distributed.py)
 foreach(f IN LISTS fd_python_sources)
   add_custom_command(OUTPUT ${FD_PYTHON_DIR}/${f}
                      COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/${f} ${FD_PYTHON_DIR}/${f}
@@ -27,7 +27,7 @@ add_custom_target(formation_python ALL DEPENDS ${fd_python_outputs} _formation)
 set(FD_PYTHON_INSTALL_DIR ${Python3_SITEARCH} CACHE PATH
     "Where cmake --install puts the Python package formation (default: the interpreter's site-packages)")
 install(TARGETS _formation LIBRARY DESTINATION ${FD_PYTHON_INSTALL_DIR}/formation)
-install(FILES formation/__init__.py DESTINATION ${FD_PYTHON_INSTALL_DIR}/formation)
+install(FILES formation/__init__.py formation/distributed.py DESTINATION ${FD_PYTHON_INSTALL_DIR}/formation)
 
 if(FD_BUILD_TESTS)
   add_subdirectory(tests)

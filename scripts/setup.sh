@@ -14,6 +14,7 @@ packages=(
   clang libclang-rt-14-dev clang-format
   libhdf5-dev python3-h5py python3-numpy python3-scipy
   pybind11-dev python3-dev python3-pytest python3-matplotlib
+  python3-distributed
 )
 missing=()
 for p in "${packages[@]}"; do

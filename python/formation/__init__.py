@@ -6,6 +6,7 @@ takes the path of a scenario file, and errors raise ValueError with the
 one-line message of formation-cli.
 """
 
+from . import distributed
 from ._formation import Scenario, Simulation, analyze, estimate, load, save, simulate, sweep
 
-__all__ = ["Scenario", "Simulation", "analyze", "estimate", "load", "save", "simulate", "sweep"]
+__all__ = ["Scenario", "Simulation", "analyze", "distributed", "estimate", "load", "save", "simulate", "sweep"]

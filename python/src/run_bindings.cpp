@@ -108,8 +108,9 @@ py::object analyzePy(const py::handle& scenario, std::optional<long long> stepsO
     return jsonLoads(reportToJson(report));
 }
 
-py::object estimatePy(const py::handle& scenario, long long samples, unsigned long long seed, double spread,
-                      std::pair<long long, long long> shard, int threads, std::optional<double> bound) {
+/// The JSON text of `formation-cli estimate` (a shard's carries what the merge needs).
+std::string estimateJson(const py::handle& scenario, long long samples, unsigned long long seed, double spread,
+                         std::pair<long long, long long> shard, int threads, std::optional<double> bound) {
     if (samples < 1 || samples > kEstimateMaxSamples)
         raiseValueError("samples: must be in 1.." + std::to_string(kEstimateMaxSamples) + ", got " +
                         std::to_string(samples));
@@ -139,6 +140,33 @@ py::object estimatePy(const py::handle& scenario, long long samples, unsigned lo
             raiseValueError(e.path().substr(2) + ": " + e.message());
         }
     });
+    return json;
+}
+
+py::object estimatePy(const py::handle& scenario, long long samples, unsigned long long seed, double spread,
+                      std::pair<long long, long long> shard, int threads, std::optional<double> bound) {
+    return jsonLoads(estimateJson(scenario, samples, seed, spread, shard, threads, bound));
+}
+
+/// `formation-cli estimate --merge`: the shards' JSON texts (any order) combined, then the local search.
+py::object mergeEstimatesPy(const std::vector<std::string>& shardJson, int threads) {
+    if (threads < 0) raiseValueError("threads: must be >= 0 (0: every core), got " + std::to_string(threads));
+    std::vector<std::string> names;
+    for (std::size_t i = 0; i < shardJson.size(); ++i) names.push_back("shard " + std::to_string(i + 1));
+    EstimateOptions options;
+    options.threads = threads;
+    const std::string json = translated("", [&] {
+        std::vector<EstimateResult> shards;
+        for (std::size_t i = 0; i < shardJson.size(); ++i) {
+            try {
+                shards.push_back(estimateFromJson(shardJson[i]));
+            } catch (const InputError& e) {
+                throw InputError(names[i], e.what());
+            }
+        }
+        py::gil_scoped_release release;
+        return estimateToJson(mergeEstimates(std::move(shards), options, names));
+    });
     return jsonLoads(json);
 }
 
@@ -156,6 +184,12 @@ void bindRuns(py::module_& m) {
           py::arg("bound") = py::none(),
           "The estimate of E (19) from below (docs/estimate.md): the dict of `formation-cli estimate`. "
           "shard=(i, k) runs the random phase of shard i (0-based) of k, as --shard i+1/k.");
+    m.def("_estimate_json", &estimateJson, py::arg("scenario"), py::arg("samples"), py::arg("seed") = 1,
+          py::arg("spread") = 1.0, py::arg("shard") = std::pair<long long, long long>{0, 1}, py::arg("threads") = 0,
+          py::arg("bound") = py::none(),
+          "estimate() as the JSON text of `formation-cli estimate` (for a shard: what _merge_estimates reads).");
+    m.def("_merge_estimates", &mergeEstimatesPy, py::arg("shards"), py::arg("threads") = 0,
+          "`formation-cli estimate --merge` of the shards' JSON texts: the dict of the unsharded estimate.");
     m.def(
         "_simulate_only",
         [](const py::handle& scenario) {

@@ -52,8 +52,9 @@ std::vector<SweepAxis> axesOf(const py::dict& grid) {
     return axes;
 }
 
-py::object sweepPy(const py::handle& scenario, const py::dict& grid, bool run, std::optional<long long> steps,
-                   int threads, std::optional<int> maxSettling, std::pair<long long, long long> shard) {
+/// The JSON text of `formation-cli sweep` (a shard's is what mergeSweepShards reads).
+std::string sweepJson(const py::handle& scenario, const py::dict& grid, bool run, std::optional<long long> steps,
+                      int threads, std::optional<int> maxSettling, std::pair<long long, long long> shard) {
     const std::vector<SweepAxis> axes = axesOf(grid);
     if (steps && (*steps < 1 || *steps > Limits::kMaxSteps))
         raiseValueError("steps: must be in 1.." + std::to_string(Limits::kMaxSteps) + ", got " +
@@ -82,6 +83,20 @@ py::object sweepPy(const py::handle& scenario, const py::dict& grid, bool run, s
             raiseValueError("grid: " + e.message());
         }
     });
+    return json;
+}
+
+py::object sweepPy(const py::handle& scenario, const py::dict& grid, bool run, std::optional<long long> steps,
+                   int threads, std::optional<int> maxSettling, std::pair<long long, long long> shard) {
+    return jsonLoads(sweepJson(scenario, grid, run, steps, threads, maxSettling, shard))["points"];
+}
+
+/// `formation-cli sweep --merge` of the shards' JSON texts (any order): the points of the whole sweep.
+py::object mergeSweepShardsPy(const std::vector<std::string>& shardJson) {
+    std::vector<std::pair<std::string, std::string>> named;
+    for (std::size_t i = 0; i < shardJson.size(); ++i)
+        named.emplace_back("shard " + std::to_string(i + 1), shardJson[i]);
+    const std::string json = translated("", [&] { return mergeSweepShards(named); });
     return jsonLoads(json)["points"];
 }
 
@@ -95,6 +110,12 @@ void bindSweep(py::module_& m) {
           "the list of points of `formation-cli sweep` (docs/cli.md), each a dict with the point's values and the "
           "figures of `analyze` (or its one-line error). run=False skips the simulation (--no-run); shard=(i, k) "
           "runs the points with index % k == i (--shard i+1/k).");
+    m.def("_sweep_json", &sweepJson, py::arg("scenario"), py::arg("grid"), py::arg("run") = true,
+          py::arg("steps") = py::none(), py::arg("threads") = 0, py::arg("max_settling") = py::none(),
+          py::arg("shard") = std::pair<long long, long long>{0, 1},
+          "sweep() as the JSON text of `formation-cli sweep` (for a shard: what _merge_sweep_shards reads).");
+    m.def("_merge_sweep_shards", &mergeSweepShardsPy, py::arg("shards"),
+          "`formation-cli sweep --merge` of the shards' JSON texts: the points of the whole sweep.");
 }
 
 }  // namespace formation::python
