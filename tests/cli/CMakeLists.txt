@@ -58,6 +58,13 @@ add_test(NAME cli.estimate
                  ${PROJECT_SOURCE_DIR}/examples/fig07-proposed.json ${out_dir}/estimate)
 set_tests_properties(cli.estimate PROPERTIES TIMEOUT 300)
 
+# scripts/slurm: the array tasks as separate processes, the merge job and submit.sh (no Slurm needed).
+add_test(NAME cli.slurm_shards
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_shards.sh $<TARGET_FILE:formation-cli>
+                 ${PROJECT_SOURCE_DIR}/scripts/slurm ${PROJECT_SOURCE_DIR}/examples/fig07-proposed.json
+                 ${out_dir}/slurm_shards)
+set_tests_properties(cli.slurm_shards PROPERTIES TIMEOUT 300)
+
 add_test(NAME cli.generate
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/generate.sh $<TARGET_FILE:formation-cli> ${out_dir}/generate)
 set_tests_properties(cli.generate PROPERTIES TIMEOUT 300)
