@@ -1,4 +1,4 @@
-add_executable(formation-cli cli_main.cpp cli_common.cpp cli_estimate.cpp cli_sweep.cpp cli_suggest.cpp)
+add_executable(formation-cli cli_main.cpp cli_common.cpp cli_estimate.cpp cli_sweep.cpp cli_suggest.cpp cli_commands.cpp)
 target_link_libraries(formation-cli PRIVATE formation_core)
 install(TARGETS formation-cli RUNTIME DESTINATION bin)
 

@@ -3,7 +3,7 @@
 //   formation-cli analyze  FILE [--steps N]
 //   formation-cli generate --robots N [--seed S] [--degree D]
 //   formation-cli estimate ... (cli_estimate.cpp)
-//   formation-cli sweep ... / suggest ... (cli_sweep.cpp, cli_suggest.cpp)
+//   formation-cli sweep ... / suggest ... / commands ... (cli_sweep.cpp, cli_suggest.cpp, cli_commands.cpp)
 // Exit 0 on success, 2 with one line on stderr for any invalid input or
 // numerical fault, 1 when an output cannot be written.
 
@@ -45,7 +45,8 @@ constexpr const char* kUsage =
     "                           [--param NAME2 ...] [--no-run] [--steps N] [--threads K] [--max-settling T]\n"
     "                           [--shard I/K] [--csv OUT]\n"
     "       formation-cli sweep --merge A.json B.json ...\n"
-    "       formation-cli suggest FILE [--top K] [--max-settling T | --max-bound X] [--threads K]\n";
+    "       formation-cli suggest FILE [--top K] [--max-settling T | --max-bound X] [--threads K]\n"
+    "       formation-cli commands FILE (--csv OUT | --json OUT)... [--steps N]\n";
 
 struct UsageError : std::runtime_error {
     using std::runtime_error::runtime_error;
@@ -215,6 +216,7 @@ int run(int argc, char** argv) {
     if (argc >= 2 && std::string(argv[1]) == "estimate") return runEstimate(argc, argv);
     if (argc >= 2 && std::string(argv[1]) == "sweep") return runSweep(argc, argv);
     if (argc >= 2 && std::string(argv[1]) == "suggest") return runSuggest(argc, argv);
+    if (argc >= 2 && std::string(argv[1]) == "commands") return runCommands(argc, argv);
     Args a;
     try {
         a = parseArgs(argc, argv);

@@ -21,6 +21,7 @@ add_library(formation_core STATIC
   src/neighbour_grid.cpp
   src/simulator.cpp
   src/history.cpp
+  src/commands.cpp
   src/csv_writer.cpp
   src/h5_writer.cpp
   src/analysis.cpp

@@ -58,6 +58,12 @@ add_test(NAME cli.estimate
                  ${PROJECT_SOURCE_DIR}/examples/fig07-proposed.json ${out_dir}/estimate)
 set_tests_properties(cli.estimate PROPERTIES TIMEOUT 300)
 
+# commands: the replay through model (1) equals simulate --csv bit for bit; readings; bad input.
+add_test(NAME cli.commands
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/commands_replay.py $<TARGET_FILE:formation-cli>
+                 ${PROJECT_SOURCE_DIR}/examples ${out_dir}/commands)
+set_tests_properties(cli.commands PROPERTIES TIMEOUT 300)
+
 # scripts/slurm: the array tasks as separate processes, the merge job and submit.sh (no Slurm needed).
 add_test(NAME cli.slurm_shards
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_shards.sh $<TARGET_FILE:formation-cli>

@@ -1,6 +1,7 @@
 find_package(nlohmann_json 3.10 REQUIRED)  # the sweep test reads the JSON it checks
 add_executable(core_tests
   robot_model_test.cpp
+  commands_test.cpp
   controller_test.cpp
   simulator_test.cpp
   csv_writer_test.cpp
