@@ -57,7 +57,8 @@ Args parse(int argc, char** argv) {
     }
     if (a.file.empty()) throw BadArgument("missing scenario FILE");
     if (!a.csv && !a.json) throw BadArgument("needs --csv OUT or --json OUT (- for standard output)");
-    if (a.csv && a.json && *a.csv == *a.json) throw BadArgument("--csv and --json name the same output '" + *a.csv + "'");
+    if (a.csv && a.json && *a.csv == *a.json)
+        throw BadArgument("--csv and --json name the same output '" + *a.csv + "'");
     if ((a.csv && a.csv->empty()) || (a.json && a.json->empty())) throw BadArgument("an output name is empty");
     return a;
 }

@@ -114,6 +114,11 @@ void SimDocks::createMenu() {
     menu->addSeparator();
     menu->addAction(tr("Export trajectories as CSV…"), this, [this] { exportCsv(false); });
     menu->addAction(tr("Export unquantized twin as CSV…"), this, [this] { exportCsv(true); });
+    QAction* commands = menu->addAction(tr("Export robot &commands (CSV or JSON)…"), this, &SimDocks::exportCommands);
+    commands->setObjectName("exportRobotCommands");
+    commands->setToolTip(tr("The inputs u1, u2, u3 of (8) each robot is given each step, with a plain reading "
+                            "(\"rotate +45°, walk lateral 0.05 m\"), as formation-cli commands writes them; "
+                            "JSON when the name ends in .json"));
     menu->addAction(tr("Export current frame as PNG…"), this, &SimDocks::exportFrame);
     menu->addAction(tr("Export frame sequence (PNG per t)…"), this, &SimDocks::exportFrames);
     menu->addAction(tr("Export plot…"), analysis_, &PlotPanel::exportPlot);
@@ -162,6 +167,17 @@ void SimDocks::exportCsv(bool twin) {
     QString error;
     if (!writeTrajectoryCsv(window_->document()->scenario(), file, twin, &error))
         QMessageBox::warning(window_, tr("Export trajectories"), error);
+    else
+        window_->statusBar()->showMessage(tr("Wrote %1").arg(file), 5000);
+}
+
+void SimDocks::exportCommands() {
+    const QString file = QFileDialog::getSaveFileName(window_, tr("Export robot commands"), "commands.csv",
+                                                      tr("CSV (*.csv);;JSON (*.json)"));
+    if (file.isEmpty()) return;
+    QString error;
+    if (!writeRobotCommands(window_->document()->scenario(), file, &error))
+        QMessageBox::warning(window_, tr("Export robot commands"), error);
     else
         window_->statusBar()->showMessage(tr("Wrote %1").arg(file), 5000);
 }

@@ -40,6 +40,7 @@ private:
     void recompute();
     void createMenu();
     void exportCsv(bool twin);
+    void exportCommands();
     void exportFrame();
     void exportFrames();
     void follow();

@@ -74,8 +74,8 @@ void replayEqualsRun(const Scenario& sc) {
         }
         const int t = static_cast<int>(number(f[0])), i = static_cast<int>(number(f[1])) - 1;
         const Input u{number(f[2]), number(f[3]), static_cast<int>(number(f[4]))};
-        ASSERT_EQ(line.substr(start), "\"" + commandReading(u, sc.controller.step, sc.controller.rotationDivisions) +
-                                          "\"");
+        ASSERT_EQ(line.substr(start),
+                  "\"" + commandReading(u, sc.controller.step, sc.controller.rotationDivisions) + "\"");
         const Input h = history.input(t, i);
         ASSERT_TRUE(h.u1 == u.u1 && h.u2 == u.u2 && h.u3 == u.u3) << "t=" << t << " robot " << i + 1;
         ASSERT_TRUE(history.x(t, i) == pose[i].x && history.y(t, i) == pose[i].y &&

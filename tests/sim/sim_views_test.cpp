@@ -6,6 +6,10 @@
 #include "plots/plotpanel.h"
 
 #include "canvas/canvas.h"
+#include "mainwindow.h"
+#include "simdocks.h"
+
+#include "formation/commands.h"
 #include "formation/generate.h"
 #include "formation/history.h"
 #include "formation/robot_model.h"
@@ -18,6 +22,8 @@
 #include <QGraphicsScene>
 #include <QGraphicsView>
 #include <QMainWindow>
+#include <QMenu>
+#include <QMenuBar>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QTemporaryDir>
@@ -157,6 +163,43 @@ private slots:
         QCOMPARE(lines.size() - 2, (sc.steps + 1) * sc.robotCount());  // header + trailing newline
         QVERIFY(!writeTrajectoryCsv(sc, dir.filePath("no/such/dir/run.csv"), false, &error));
         QVERIFY(!error.isEmpty());
+    }
+
+    void robotCommandsAreTheCoresAndInTheSimulationMenu() {
+        QTemporaryDir dir;
+        formation::Scenario sc = formation::paperExample();
+        sc.controller.rotationDivisions = 8;
+        std::ostringstream csv, json;
+        formation::writeCommands(sc, -1, &csv, &json);  // what formation-cli commands writes
+        QString error;
+        for (const auto& [name, want] :
+             {std::pair{QString("c.csv"), csv.str()}, std::pair{QString("c.JSON"), json.str()}}) {
+            QVERIFY2(writeRobotCommands(sc, dir.filePath(name), &error), qPrintable(error));
+            QFile f(dir.filePath(name));
+            QVERIFY(f.open(QIODevice::ReadOnly));
+            QCOMPARE(f.readAll().toStdString(), want);
+        }
+        QVERIFY(csv.str().find("rotate +22.5\u00b0") != std::string::npos);
+        // A failed export keeps the previous file; a bad scenario gives its one-line message.
+        const QString keep = dir.filePath("c.csv");
+        QVERIFY(!writeRobotCommands(sc, dir.filePath("no/such/dir/c.csv"), &error));
+        QVERIFY(!error.isEmpty());
+        sc.controller.step = -1.0;
+        QVERIFY(!writeRobotCommands(sc, keep, &error));
+        QVERIFY2(error.contains("controller.step"), qPrintable(error));
+        QFile f(keep);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QCOMPARE(f.readAll().toStdString(), csv.str());
+
+        MainWindow window(false);
+        new SimDocks(&window);  // as formation-designer assembles it
+        QAction* action = window.findChild<QAction*>("exportRobotCommands");
+        QVERIFY(action);
+        QVERIFY(!action->toolTip().isEmpty());
+        QMenu* simulation = nullptr;
+        for (QAction* a : window.menuBar()->actions())
+            if (a->text() == "&Simulation") simulation = a->menu();
+        QVERIFY(simulation && simulation->actions().contains(action));
     }
 
     void framesExport() {

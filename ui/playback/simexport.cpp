@@ -2,6 +2,7 @@
 
 #include "atomicwrite.h"
 
+#include "formation/commands.h"
 #include "formation/history.h"
 #include "formation/simulator.h"
 
@@ -16,6 +17,24 @@
 
 namespace fd {
 
+namespace {
+
+/// `text` into `path` through QSaveFile: the previous file is kept when writing fails.
+bool saveText(const QString& path, const std::string& text, QString* error) {
+    QSaveFile file(path);
+    // flush() before commit(): Qt 6.4's commit() renames the file even when the buffered write fails.
+    if (!file.open(QIODevice::WriteOnly) ||
+        file.write(text.data(), static_cast<qint64>(text.size())) != static_cast<qint64>(text.size()) ||
+        !file.flush() || !file.commit()) {
+        file.cancelWriting();
+        if (error) *error = QStringLiteral("%1: %2").arg(path, file.errorString());
+        return false;
+    }
+    return true;
+}
+
+}  // namespace
+
 bool writeTrajectoryCsv(const formation::Scenario& scenario, const QString& path, bool twin, QString* error) {
     std::ostringstream out;
     try {
@@ -27,17 +46,19 @@ bool writeTrajectoryCsv(const formation::Scenario& scenario, const QString& path
         if (error) *error = QString::fromStdString(e.what()).simplified();
         return false;
     }
-    QSaveFile file(path);
-    const std::string text = out.str();
-    // flush() before commit(): Qt 6.4's commit() renames the file even when the buffered write fails.
-    if (!file.open(QIODevice::WriteOnly) ||
-        file.write(text.data(), static_cast<qint64>(text.size())) != static_cast<qint64>(text.size()) ||
-        !file.flush() || !file.commit()) {
-        file.cancelWriting();
-        if (error) *error = QStringLiteral("%1: %2").arg(path, file.errorString());
+    return saveText(path, out.str(), error);
+}
+
+bool writeRobotCommands(const formation::Scenario& scenario, const QString& path, QString* error) {
+    std::ostringstream out;
+    const bool json = path.endsWith(QStringLiteral(".json"), Qt::CaseInsensitive);
+    try {
+        formation::writeCommands(scenario, -1, json ? nullptr : &out, json ? &out : nullptr);
+    } catch (const std::exception& e) {
+        if (error) *error = QString::fromStdString(e.what()).simplified();
         return false;
     }
-    return true;
+    return saveText(path, out.str(), error);
 }
 
 QImage renderScene(QGraphicsScene* scene, QRectF area, double scale) {

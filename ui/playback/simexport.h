@@ -1,6 +1,7 @@
 #pragma once
 // Exports of a simulation: trajectories as CSV (the columns of
-// `formation-cli simulate --csv`, written by the core's CsvWriter), the
+// `formation-cli simulate --csv`, written by the core's CsvWriter), the robot
+// commands (`formation-cli commands`, the core's CommandsWriter), the
 // current frame as PNG, and a PNG per t for making videos.
 
 #include "sim/simmodel.h"
@@ -17,6 +18,11 @@ namespace fd {
 /// Runs the scenario again and writes `t,robot,x,y,theta,u1,u2,u3` rows
 /// (twin = true: the unquantized twin, like --unquantized). Atomic (QSaveFile).
 bool writeTrajectoryCsv(const formation::Scenario& scenario, const QString& path, bool twin, QString* error);
+
+/// Runs the scenario again and writes the robot commands of `formation-cli
+/// commands` (formation/commands.h): JSON when `path` ends in .json, else CSV.
+/// Atomic (QSaveFile).
+bool writeRobotCommands(const formation::Scenario& scenario, const QString& path, QString* error);
 
 /// Renders the scene's items (or `area`, when valid) at `scale` pixels per scene unit on white.
 QImage renderScene(QGraphicsScene* scene, QRectF area = {}, double scale = 2.0);
