@@ -15,6 +15,7 @@ packages=(
   libhdf5-dev python3-h5py python3-numpy python3-scipy
   pybind11-dev python3-dev python3-pytest python3-matplotlib
   python3-distributed
+  ffmpeg poppler-utils
 )
 missing=()
 for p in "${packages[@]}"; do

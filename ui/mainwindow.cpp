@@ -142,10 +142,13 @@ void MainWindow::createMenus() {
     file->addAction(files_->saveAction());
     file->addAction(files_->saveAsAction());
     file->addAction(files_->exportAction());
+    exportMenu_ = file->addMenu(tr("E&xport"));
+    exportMenu_->setObjectName("exportMenu");
+    exportMenu_->addAction(files_->exportAction());
     file->addSeparator();
     file->addAction(quit_);
 
-    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    QMenu* edit = editMenu_ = menuBar()->addMenu(tr("&Edit"));
     edit->addAction(undo_);
     edit->addAction(redo_);
     edit->addSeparator();

@@ -39,8 +39,13 @@ public:
     FileController* files() const { return files_; }
     ParameterPanel* parameterPanel() const { return params_; }
     QMenu* viewMenu() const { return viewMenu_; }
+    QMenu* editMenu() const { return editMenu_; }
+    /// False for screenshots and tests: nothing is read from or written to QSettings.
+    bool usesSettings() const { return useSettings_; }
     /// Analysis: where the analysis tools (estimate, sweeps) add their entries.
     QMenu* analysisMenu() const { return analysisMenu_; }
+    /// File > Export: the canvas, and what other modules add (video, report, robot commands).
+    QMenu* exportMenu() const { return exportMenu_; }
     QMenu* docksMenu() const { return docksMenu_; }
 
     /// Adds a dock and lists it in View > Docks (objectName must be set for the saved layout).
@@ -77,7 +82,9 @@ private:
     QAction *formation_ = nullptr, *zoomIn_ = nullptr, *zoomOut_ = nullptr, *fit_ = nullptr;
     QAction *snap_ = nullptr, *quit_ = nullptr, *about_ = nullptr;
     QMenu* viewMenu_ = nullptr;
+    QMenu* editMenu_ = nullptr;
     QMenu* analysisMenu_ = nullptr;
+    QMenu* exportMenu_ = nullptr;
     QMenu* docksMenu_ = nullptr;
     QToolBar* mainBar_ = nullptr;
     QLabel* cursorLabel_ = nullptr;

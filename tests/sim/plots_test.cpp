@@ -2,6 +2,8 @@
 // and the panel's toggle, a legend below the axes (never over the data), a
 // bounded legend for 500 robots, the data as CSV, and vector SVG/PDF exports.
 #include "plots/plotpanel.h"
+#include "sim/comparemodel.h"
+#include "sim/simcompute.h"
 
 #include "formation/generate.h"
 #include "formation/scenario.h"
@@ -13,6 +15,7 @@
 #include <QMenu>
 #include <QRegularExpression>
 #include <QSignalSpy>
+#include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QToolButton>
@@ -137,6 +140,86 @@ private slots:
         QVERIFY(!p->plotLegend()->outerRect().intersects(p->axisRectAt(0)->rect()));
         if (const QString shots = qEnvironmentVariable("FD_SHOTS_DIR"); !shots.isEmpty())
             p->exportTo(shots + "/formation-error-500.png");
+    }
+
+    void comparisonCurvesComeFromThePlotDefs() {
+        // Every plot kind through the same code: the compared curves of both runs, named with their law.
+        const formation::Scenario sc = formation::paperExample();
+        const SimResultPtr main = computeSimulation(sc, 1), other = computeSimulation(withOtherLaw(sc), 2);
+        QCOMPARE(other->scenario.controller.law, formation::Law::Existing);
+        int compared = 0;
+        for (PlotKind kind :
+             {PlotKind::Inputs, PlotKind::FormationError, PlotKind::TwinDeviation, PlotKind::MinDistance}) {
+            const PlotDef& def = plotDef(kind);
+            const HistorySeries hs(*main), ohs(*other);
+            const PlotContent plain = def.build(*main, hs, 1);
+            PlotContent c = plain;
+            addComparison(c, def, *main, *other);
+            if (!def.compared) {
+                QCOMPARE(c.curves.size(), plain.curves.size());
+                continue;
+            }
+            for (const Curve& k : def.compared(*other, ohs)) {
+                ++compared;
+                const auto it = std::find_if(c.curves.begin(), c.curves.end(),
+                                             [&](const Curve& e) { return e.id == "compare_" + k.id; });
+                QVERIFY(it != c.curves.end());
+                QCOMPARE(it->name, "existing (5): " + k.name);
+                QCOMPARE(it->v, k.v);
+                QCOMPARE(it->pen.color(), compareColor());
+                QVERIFY(c.yRanges[it->row].second >= *std::max_element(k.v.begin(), k.v.end()));
+            }
+            for (const Curve& k : def.compared(*main, hs)) {
+                const auto it =
+                    std::find_if(c.curves.begin(), c.curves.end(), [&](const Curve& e) { return e.id == k.id; });
+                QVERIFY(it != c.curves.end());
+                QVERIFY2(it->name.startsWith("proposed (9): "), qPrintable(it->name));
+            }
+        }
+        QCOMPARE(compared, 3);
+        // A SimPlot shows them, in its CSV too, and drops them with the other run.
+        SimPlot plot(PlotKind::TwinDeviation);
+        plot.setResult(main);
+        plot.setCompareResult(other);
+        QVERIFY(plot.graphNamed("compare_deviation"));
+        QVERIFY(plot.csvText().section('\n', 0, 0).contains("existing (5): "));
+        plot.setCompareResult(nullptr);
+        QVERIFY(!plot.graphNamed("compare_deviation"));
+    }
+
+    void legendWrapsToTheWidthAndNeverWidensTheWindow() {
+        // The formation-error legend of a comparison has 8 entries: as many columns (up to 3) as the width
+        // holds, also for a plot resized while it is a hidden tab; its minimum width is the heading's.
+        const formation::Scenario sc = formation::paperExample();
+        const SimResultPtr main = computeSimulation(sc, 1), other = computeSimulation(withOtherLaw(sc), 2);
+        QTabWidget tabs;
+        auto* first = new SimPlot(PlotKind::TwinDeviation);
+        auto* plot = new SimPlot(PlotKind::FormationError);
+        tabs.addTab(first, "first");
+        tabs.addTab(plot, "plot");
+        for (SimPlot* p : {first, plot}) {
+            p->setResult(main);
+            p->setCompareResult(other);
+        }
+        tabs.resize(1400, 320);
+        tabs.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&tabs));
+        tabs.setCurrentIndex(1);
+        QTest::qWait(50);
+        int entries = 0;
+        for (int i = 0; i < plot->plotLegend()->itemCount(); ++i) entries += plot->plotLegend()->item(i) != nullptr;
+        QCOMPARE(entries, 8);
+        QCOMPARE(plot->plotLegend()->columnCount(), 3);
+        QVERIFY(plot->minimumSizeHint().width() < 430);
+        tabs.setCurrentIndex(0);
+        tabs.resize(440, 320);  // the hidden tab gets its size when shown
+        QTest::qWait(50);
+        tabs.setCurrentIndex(1);
+        QTest::qWait(50);
+        QCOMPARE(plot->plotLegend()->columnCount(), 2);
+        // What is drawn is the new layout: the items of the second column start right of the first one's.
+        QVERIFY(plot->plotLegend()->item(1)->outerRect().left() > plot->plotLegend()->item(0)->outerRect().left());
+        QCOMPARE(plot->plotLegend()->item(2)->outerRect().left(), plot->plotLegend()->item(0)->outerRect().left());
     }
 
     void inputsTitleHasNoClippedSubscripts() {

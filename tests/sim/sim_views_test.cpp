@@ -165,7 +165,7 @@ private slots:
         QVERIFY(!error.isEmpty());
     }
 
-    void robotCommandsAreTheCoresAndInTheSimulationMenu() {
+    void robotCommandsAreTheCoresAndInFileExport() {
         QTemporaryDir dir;
         formation::Scenario sc = formation::paperExample();
         sc.controller.rotationDivisions = 8;
@@ -196,10 +196,7 @@ private slots:
         QAction* action = window.findChild<QAction*>("exportRobotCommands");
         QVERIFY(action);
         QVERIFY(!action->toolTip().isEmpty());
-        QMenu* simulation = nullptr;
-        for (QAction* a : window.menuBar()->actions())
-            if (a->text() == "&Simulation") simulation = a->menu();
-        QVERIFY(simulation && simulation->actions().contains(action));
+        QVERIFY(window.exportMenu()->actions().contains(action));  // File > Export
     }
 
     void framesExport() {

@@ -41,8 +41,13 @@ public:
     /// The context menu (the caller owns it).
     QMenu* createContextMenu();
 
+    /// The other law's run shown with the result ("Compare laws"), or null.
+    const SimResultPtr& compareResult() const { return compare_; }
+
 public slots:
     void setResult(const fd::SimResultPtr& result);
+    /// The other law's run to compare with (null: none); its curves come from PlotDef::compared.
+    void setCompareResult(const fd::SimResultPtr& result);
     void setTime(int t);
     void setRobot(int robot);
     void resetRange();
@@ -58,6 +63,15 @@ protected:
     void mouseDoubleClickEvent(QMouseEvent* e) override;
     void contextMenuEvent(QContextMenuEvent* e) override;
     void showEvent(QShowEvent* e) override;
+    void resizeEvent(QResizeEvent* e) override;
+
+public:
+    /// Room for the heading and the axes: the legend wraps into as many columns as fit (fitLegend), so a long legend
+    /// never widens the dock or the window.
+    QSize minimumSizeHint() const override;
+
+private:
+    void fitLegend();
 
 private:
     void rebuild();
@@ -68,6 +82,7 @@ private:
 
     Kind kind_;
     SimResultPtr result_;
+    SimResultPtr compare_;
     PlotContent content_;
     int robot_ = 1;
     int t_ = 0;
