@@ -100,6 +100,13 @@ EdgeRanking rankEdges(const Scenario& sc, int top, int threads, const std::atomi
                       const std::function<void(int, int)>& progress) {
     requireValid(sc);
     const int n = sc.robotCount();
+    if (n > kImproveMaxRobots) {
+        EdgeRanking out;
+        out.computed = false;
+        out.note = "not computed above " + std::to_string(kImproveMaxRobots) + " robots (n = " + std::to_string(n) +
+                   "; one Theorem 1 sum per candidate edge)";
+        return out;
+    }
     std::set<std::pair<int, int>> present;
     for (const Edge& e : sc.edges) present.insert({e.from, e.to});
     std::vector<Edge> additions;

@@ -38,9 +38,10 @@ std::string suggestionsToJson(const Scenario&, const std::vector<Edge>& repair, 
     for (const Edge& e : repair) rep.push_back(edgeJson(e));
     j["c1_repair"] = rep;
     j["theorem1_bound"] = orNull(ranking.theorem1Bound);
-    j["improve"] = effects(ranking.additions);
-    j["remove"] = effects(ranking.removals);
+    j["improve"] = ranking.computed ? effects(ranking.additions) : Json(nullptr);
+    j["remove"] = ranking.computed ? effects(ranking.removals) : Json(nullptr);
     j["candidates"] = ranking.candidates;
+    if (!ranking.computed) j["improve_note"] = ranking.note;
     if (!kappa || !kappa->best) {
         j["kappa"] = nullptr;
         if (kappa && !kappa->note.empty()) j["kappa_note"] = kappa->note;

@@ -3,6 +3,7 @@
 // against the closed form of a graph without follower cycles.
 
 #include "formation/error.h"
+#include "formation/generate.h"
 #include "formation/suggest.h"
 #include "test_support.h"
 
@@ -74,6 +75,15 @@ TEST(RankEdges, EveryFigureIsAnalyzeOfTheChangedGraph) {
         EXPECT_EQ(e.theorem1Bound, quick(changed).theorem1Bound);
     }
     EXPECT_EQ(rankEdges(sc, 2).additions.size(), 2u);
+}
+
+TEST(RankEdges, NotComputedAboveTheLimit) {
+    GenerateOptions g;
+    g.robots = kImproveMaxRobots + 1;
+    const EdgeRanking r = rankEdges(generateScenario(g), 5);
+    EXPECT_FALSE(r.computed);
+    EXPECT_NE(r.note.find("not computed above"), std::string::npos);
+    EXPECT_TRUE(r.additions.empty());
 }
 
 TEST(AdviseKappa, SettleWithinTIsTheClosedFormBoundary) {

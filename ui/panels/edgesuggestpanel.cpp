@@ -183,6 +183,11 @@ void EdgeSuggestPanel::show(std::uint64_t generation, std::optional<formation::E
     setBusy(false);
     ranking_ = std::move(r);
     list_->clear();
+    if (ranking_ && !ranking_->computed) {
+        status_->setText(tr("No edge ranking: %1.").arg(QString::fromStdString(ranking_->note)));
+        emit rankingShown();
+        return;
+    }
     if (!ranking_) {
         status_->setText(tr("No suggestions: %1").arg(error));
         emit rankingShown();

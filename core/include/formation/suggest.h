@@ -36,12 +36,18 @@ struct EdgeRanking {
         additions;  ///< best first (smallest finite bound; then by kappa_max); only those below theorem1Bound
     std::vector<EdgeEffect> removals;  ///< the removals that hurt least, first
     int candidates = 0;  ///< additions tried
+    /// False above kImproveMaxRobots robots (note says why): one Theorem 1 sum
+    /// per candidate would take hours; the lists are then empty.
+    bool computed = true;
+    std::string note;
 };
 
 /// Above this many robots, the candidate additions are the kImproveNearest
 /// robots nearest to each follower in the desired formation, not every pair.
 inline constexpr int kImproveAllPairsRobots = 60;
 inline constexpr int kImproveNearest = 6;
+/// Above this many robots the edges are not ranked (some 6 n Theorem 1 sums of size n).
+inline constexpr int kImproveMaxRobots = 200;
 /// An addition is an improvement when it lowers the bound by more than this (relative).
 inline constexpr double kImproveRelative = 1e-6;
 
