@@ -103,12 +103,7 @@ struct Output {
 
 int runCommands(int argc, char** argv) {
     Args a;
-    try {
-        a = parse(argc, argv);
-    } catch (const BadArgument& e) {
-        std::cerr << "error: commands: " << oneLine(e.what()) << "\n";
-        return 2;
-    }
+    if (!cli::parseArguments("commands", [&] { a = parse(argc, argv); })) return 2;
     try {
         const LoadedScenario loaded = loadScenarioFile(a.file);
         for (const std::string& w : loaded.warnings) std::cerr << "warning: " << oneLine(w) << "\n";

@@ -31,6 +31,16 @@ void takePositional(const std::string& arg, bool merging, std::vector<std::strin
         throw BadArgument("unexpected argument '" + arg + "'");
 }
 
+bool parseArguments(const char* verb, const std::function<void()>& parse) {
+    try {
+        parse();
+        return true;
+    } catch (const BadArgument& e) {
+        std::cerr << "error: " << verb << ": " << oneLine(e.what()) << "\n";
+        return false;
+    }
+}
+
 formation::LoadedScenario loadWithWarnings(const std::string& file) {
     formation::LoadedScenario loaded = formation::loadScenarioFile(file);
     for (const std::string& w : loaded.warnings) std::cerr << "warning: " << oneLine(w) << "\n";

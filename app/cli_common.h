@@ -43,6 +43,10 @@ void parseShard(const std::string& text, int& index, int& count);
 /// --merge, a shard file; BadArgument for an unknown option or a second FILE.
 void takePositional(const std::string& arg, bool merging, std::vector<std::string>& merge, std::string& file);
 
+/// Runs `parse`; a BadArgument becomes one line "error: VERB: message" on
+/// stderr and false (the caller exits with 2).
+bool parseArguments(const char* verb, const std::function<void()>& parse);
+
 /// loadScenarioFile() with its warnings printed on stderr.
 formation::LoadedScenario loadWithWarnings(const std::string& file);
 

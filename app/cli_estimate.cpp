@@ -107,12 +107,7 @@ int report(const EstimateResult& r, const Args& a, const Scenario& sc) {
 
 int runEstimate(int argc, char** argv) {
     Args a;
-    try {
-        a = parse(argc, argv);
-    } catch (const BadArgument& e) {
-        std::cerr << "error: estimate: " << oneLine(e.what()) << "\n";
-        return 2;
-    }
+    if (!cli::parseArguments("estimate", [&] { a = parse(argc, argv); })) return 2;
     std::string current = a.merging ? std::string("--merge") : a.file;
     return cli::guarded(
         current,

@@ -57,12 +57,7 @@ Args parse(int argc, char** argv) {
 
 int runSuggest(int argc, char** argv) {
     Args a;
-    try {
-        a = parse(argc, argv);
-    } catch (const BadArgument& e) {
-        std::cerr << "error: suggest: " << oneLine(e.what()) << "\n";
-        return 2;
-    }
+    if (!cli::parseArguments("suggest", [&] { a = parse(argc, argv); })) return 2;
     return cli::guarded(a.file, [&] {
         const LoadedScenario loaded = cli::loadWithWarnings(a.file);
         const Scenario& sc = loaded.scenario;

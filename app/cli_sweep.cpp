@@ -165,13 +165,11 @@ void warnUnread(const Scenario& sc, const std::vector<SweepAxis>& axes) {
 int runSweep(int argc, char** argv) {
     Args a;
     std::vector<SweepAxis> axes;
-    try {
-        a = parse(argc, argv);
-        if (!a.merging) axes = makeAxes(a.axes);
-    } catch (const BadArgument& e) {
-        std::cerr << "error: sweep: " << oneLine(e.what()) << "\n";
+    if (!cli::parseArguments("sweep", [&] {
+            a = parse(argc, argv);
+            if (!a.merging) axes = makeAxes(a.axes);
+        }))
         return 2;
-    }
     const std::string current = a.merging ? std::string("--merge") : a.file;
     return cli::guarded(
         current,
