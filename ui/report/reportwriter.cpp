@@ -147,6 +147,7 @@ bool writeReport(MainWindow* window, SimDocks* sim, const QString& path, QString
             ".</p>",
         QRectF(kMargin, y, w, 160));
     const QRectF canvas(kMargin, y + 4, w, 280);
+    const int keep = sim->model()->time();  // restored at the end: exporting does not move the playback
     sim->model()->setTime(sim->model()->steps());
     window->scene()->render(&p, canvas, window->scene()->itemsBoundingRect().adjusted(-20, -20, 20, 20),
                             Qt::KeepAspectRatio);
@@ -192,7 +193,7 @@ bool writeReport(MainWindow* window, SimDocks* sim, const QString& path, QString
     }
     p.end();
     buffer.close();
-    sim->model()->setTime(0);
+    sim->model()->setTime(keep);
     QString why;
     if (!writeFileAtomically(path, bytes, &why)) {
         if (error)
