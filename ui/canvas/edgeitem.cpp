@@ -22,7 +22,7 @@ EdgeItem::EdgeItem(int edgeIndex, int from, int to) : edgeIndex_(edgeIndex), fro
                    .arg(to + 1));
 }
 
-void EdgeItem::setEnds(QPointF fromScene, QPointF toScene, bool offset) {
+std::pair<QPointF, QPointF> edgeShaft(QPointF fromScene, QPointF toScene, bool offset) {
     QPointF a = fromScene, b = fromScene;
     const QPointF d = toScene - fromScene;
     const double len = std::hypot(d.x(), d.y());
@@ -34,6 +34,11 @@ void EdgeItem::setEnds(QPointF fromScene, QPointF toScene, bool offset) {
         a = fromScene + u * trim + shift;
         b = toScene - u * trim + shift;
     }
+    return {a, b};
+}
+
+void EdgeItem::setEnds(QPointF fromScene, QPointF toScene, bool offset) {
+    const auto [a, b] = edgeShaft(fromScene, toScene, offset);
     if (placed_ && a == a_ && b == b_) return;  // unchanged: the scene syncs every edge on each edit
     prepareGeometryChange();
     placed_ = true;
@@ -42,14 +47,14 @@ void EdgeItem::setEnds(QPointF fromScene, QPointF toScene, bool offset) {
     cached_ = false;
 }
 
-QPolygonF EdgeItem::arrowHead() const {
-    const QPointF d = b_ - a_;
+QPolygonF arrowHeadOf(QPointF a, QPointF b, double length, double halfWidth) {
+    const QPointF d = b - a;
     const double len = std::hypot(d.x(), d.y());
     if (len < 1e-9) return {};
     const QPointF u = d / len;
     const QPointF n(-u.y(), u.x());
-    const QPointF base = b_ - u * std::min(kHeadLength, len);
-    return QPolygonF({b_, base + n * kHeadWidth, base - n * kHeadWidth});
+    const QPointF base = b - u * std::min(length, len);
+    return QPolygonF({b, base + n * halfWidth, base - n * halfWidth});
 }
 
 QRectF EdgeItem::boundingRect() const {
@@ -67,7 +72,7 @@ QPainterPath EdgeItem::shape() const {
     stroker.setCapStyle(Qt::RoundCap);
     QPainterPath s = stroker.createStroke(line);
     QPainterPath head;
-    head.addPolygon(arrowHead());
+    head.addPolygon(arrowHeadOf(a_, b_, kHeadLength, kHeadWidth));
     head.closeSubpath();
     shape_ = s.united(head);
     bounds_ = shape_.boundingRect().adjusted(-2, -2, 2, 2);
@@ -85,7 +90,7 @@ void EdgeItem::paint(QPainter* p, const QStyleOptionGraphicsItem*, QWidget*) {
     p->drawLine(a_, b_ - d / len * (kHeadLength * 0.8));
     p->setPen(Qt::NoPen);
     p->setBrush(c);
-    p->drawPolygon(arrowHead());
+    p->drawPolygon(arrowHeadOf(a_, b_, kHeadLength, kHeadWidth));
 }
 
 }  // namespace fd::canvas

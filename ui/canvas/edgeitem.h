@@ -8,7 +8,16 @@
 #include <QGraphicsItem>
 #include <QPainterPath>
 
+#include <utility>
+
 namespace fd::canvas {
+
+/// The shaft of an arrow between two robot centres, trimmed to the bodies;
+/// `offset` shifts a two-way pair apart. Both ends equal `from` when the centres meet.
+std::pair<QPointF, QPointF> edgeShaft(QPointF fromScene, QPointF toScene, bool offset);
+/// The arrowhead at the tip b of the shaft a -> b (empty when a == b), `length`
+/// along the shaft and `halfWidth` to each side.
+QPolygonF arrowHeadOf(QPointF a, QPointF b, double length, double halfWidth);
 
 class EdgeItem : public QGraphicsItem {
 public:
@@ -25,7 +34,6 @@ public:
     void paint(QPainter* p, const QStyleOptionGraphicsItem*, QWidget*) override;
 
 private:
-    QPolygonF arrowHead() const;
     int edgeIndex_, from_, to_;
     QPointF a_, b_;  ///< shaft start (near j) and arrow tip (near i)
     bool placed_ = false;

@@ -1,5 +1,7 @@
 #include "canvas/proposededgeitem.h"
 
+#include "canvas/edgeitem.h"
+
 #include <QPainter>
 #include <QPainterPathStroker>
 
@@ -24,17 +26,7 @@ ProposedEdgeItem::ProposedEdgeItem(int from, int to, Kind kind, const QString& w
 }
 
 void ProposedEdgeItem::setEnds(QPointF fromScene, QPointF toScene, bool offset) {
-    QPointF a = fromScene, b = fromScene;
-    const QPointF d = toScene - fromScene;
-    const double len = std::hypot(d.x(), d.y());
-    if (len >= 1e-9) {
-        const QPointF u = d / len;
-        const QPointF n(-u.y(), u.x());
-        const QPointF shift = offset ? n * 4.0 : QPointF();
-        const double trim = std::min(kRobotRadius + 3, len / 2 - 1);
-        a = fromScene + u * trim + shift;
-        b = toScene - u * trim + shift;
-    }
+    const auto [a, b] = edgeShaft(fromScene, toScene, offset);  // the same geometry as the graph's edges
     if (a == a_ && b == b_) return;
     prepareGeometryChange();
     a_ = a;
@@ -73,7 +65,7 @@ void ProposedEdgeItem::paint(QPainter* p, const QStyleOptionGraphicsItem*, QWidg
     p->setPen(Qt::NoPen);
     p->setBrush(kind_ == Kind::Add ? c : Qt::white);
     if (kind_ == Kind::Remove) p->setPen(QPen(c, 1.6));
-    p->drawPolygon(QPolygonF({b_, base + n * kHeadWidth, base - n * kHeadWidth}));
+    p->drawPolygon(arrowHeadOf(a_, b_, kHeadLength, kHeadWidth));
     if (kind_ == Kind::Remove) {  // a cross at the middle: "take this one away"
         const QPointF m = (a_ + b_) / 2;
         p->setPen(QPen(c, 2.4, Qt::SolidLine, Qt::RoundCap));
