@@ -24,6 +24,15 @@
 // (e.g. when the user pauses during a drag): the overlay, plots, Checks dock
 // and toolbar take the new result, then the repaint. Counter: ms/result.
 //
+// BM_EditToQuickChecks/N: an edit until the Checks dock shows (C1) and (C2) of the
+// edited design (the quick result, sent before the run at N x n >= kQuickResultWork).
+//
+// BM_OpenDesign/N: File > Open of a generated N-robot file in a new window until the
+// window with the robots is painted (the run goes on behind it).
+//
+// At N = 10 000 the design is drawn as one image while the run is shown past t = 0
+// (ui/playback/designbackdrop.h); PlayFrame/10000/0's first frame captures it.
+//
 // BM_ExportCanvas/F: File > Export Canvas of the paper's Fig. 7 example
 // (formation::paperExample()) with its result at t = 60 (trails, desired
 // path): F = 0 PNG, 1 SVG, 2 PDF, written through QSaveFile into a temporary
@@ -40,12 +49,14 @@
 #include "filecontroller.h"
 #include "formation/analysis.h"
 #include "formation/generate.h"
+#include "formation/scenario_io.h"
 #include "mainwindow.h"
 #include "sim/simmodel.h"
 #include "simdocks.h"
 
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QFile>
 #include <QFileInfo>
 #include <QMouseEvent>
 #include <QStyleFactory>
@@ -98,6 +109,17 @@ struct Designer {
     fd::canvas::CanvasView* view() const { return window->view(); }
     /// Waits for the complete result (simulation and analysis) and shows t.
     bool settle(int t) { return docks->showTime(t, 120000); }
+    /// Waits for the first result of the latest edit (the run; the bounds may still be computing).
+    bool settleRun(int t, int timeoutMs = 120000) {
+        QElapsedTimer clock;
+        clock.start();
+        while ((model()->isStale() || !model()->result()) && clock.elapsed() < timeoutMs)
+            QApplication::processEvents(QEventLoop::AllEvents, 20);
+        if (!model()->result()) return false;
+        model()->setTime(t);
+        flush();
+        return true;
+    }
     /// Lets the event loop run what is queued, then paints what is still dirty
     /// synchronously (as the next screen update would).
     void flush() {
@@ -110,7 +132,7 @@ struct Designer {
 void BM_PlayFrame(benchmark::State& st) {
     Designer d(static_cast<int>(st.range(0)));
     const int t0 = static_cast<int>(st.range(1));
-    if (!d.settle(t0)) return st.SkipWithError("the simulation did not finish");
+    if (!d.settleRun(t0)) return st.SkipWithError("the simulation did not finish");
     fd::SimModel* m = d.model();
     d.flush();
     const long long paints0 = d.counter.paints;
@@ -139,7 +161,7 @@ void BM_PlayFrame(benchmark::State& st) {
 void BM_DragRobot(benchmark::State& st) {
     const int n = static_cast<int>(st.range(0));
     Designer d(n);
-    if (!d.settle(0)) return st.SkipWithError("the simulation did not finish");
+    if (!d.settleRun(0)) return st.SkipWithError("the simulation did not finish");
     d.window->setTool(0);  // select
     QWidget* vp = d.view()->viewport();
     fd::canvas::RobotItem* robot = d.window->scene()->robotItem(n / 2);
@@ -175,7 +197,7 @@ void BM_DragRobot(benchmark::State& st) {
     st.counters["undo_steps"] = d.window->document()->undoStack()->count();
     st.counters["ms/move"] =
         benchmark::Counter(double(st.iterations()) * 1e-3, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-    d.settle(0);  // let the worker finish before the window goes
+    d.settleRun(0);  // the run of the last move; the window cancels the rest
 }
 
 void BM_ShowResult(benchmark::State& st) {
@@ -211,6 +233,56 @@ void BM_AnalyzeSameScenario(benchmark::State& st) {
     for (auto _ : st) benchmark::DoNotOptimize(formation::analyze(sc).theorem1Bound);
 }
 
+/// An edit (v-bar, alternating) until the Checks dock shows (C1) and (C2) of the edited
+/// design: at N x n >= kQuickResultWork the quick result, before the run (which goes on).
+void BM_EditToQuickChecks(benchmark::State& st) {
+    Designer d(static_cast<int>(st.range(0)));
+    if (!d.settleRun(0)) return st.SkipWithError("the simulation did not finish");
+    long long quick = 0;
+    double inWorker = 0;
+    QObject::connect(d.model(), &fd::SimModel::quickResultChanged, d.model(), [&quick] { ++quick; });
+    bool flip = false;
+    for (auto _ : st) {
+        const long long before = quick;
+        d.window->document()->setParameter(fd::Param::VBar, (flip = !flip) ? 0.16 : 0.15);
+        while (quick == before) QApplication::processEvents(QEventLoop::AllEvents, 5);
+        inWorker += d.model()->quickResult()->elapsedMs;
+        d.flush();  // the Checks dock has its rows: paint them
+    }
+    st.counters["worker_ms"] = inWorker / std::max<double>(1, double(st.iterations()));  // the quick stage itself
+    d.settleRun(0);
+}
+
+/// Opening a generated file (File > Open of a new window): reading and checking it, the
+/// canvas items, the fit and the first paint of the window with the robots.
+void BM_OpenDesign(benchmark::State& st) {
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("generated.json"));
+    {
+        QFile f(path);
+        if (!f.open(QIODevice::WriteOnly)) return st.SkipWithError("cannot write the file");
+        f.write(QByteArray::fromStdString(formation::toJson(Designer::generated(static_cast<int>(st.range(0))))));
+    }
+    for (auto _ : st) {
+        st.PauseTiming();
+        auto window = std::make_unique<fd::MainWindow>(false);
+        new fd::SimDocks(window.get());
+        window->files()->setQuiet(true);
+        window->resize(1280, 800);
+        window->show();
+        QApplication::processEvents();
+        st.ResumeTiming();
+        if (!window->files()->openPath(path)) return st.SkipWithError("the file did not open");
+        QApplication::processEvents();
+        QEvent request(QEvent::UpdateRequest);
+        QApplication::sendEvent(window.get(), &request);
+        st.PauseTiming();
+        window.reset();  // cancels the run
+        QApplication::processEvents();
+        st.ResumeTiming();
+    }
+}
+
 void BM_ExportCanvas(benchmark::State& st) {
     Designer d(formation::paperExample());
     if (!d.settle(60)) return st.SkipWithError("the simulation did not finish");
@@ -232,12 +304,15 @@ BENCHMARK(BM_PlayFrame)
     ->Args({500, 0})
     ->Args({200, 900})
     ->Args({500, 900})
+    ->Args({10000, 0})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
-BENCHMARK(BM_DragRobot)->Arg(200)->Arg(500)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_DragRobot)->Arg(200)->Arg(500)->Arg(10000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_ShowResult)->Arg(200)->Arg(500)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_EditToChecks)->Arg(500)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_AnalyzeSameScenario)->Arg(500)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_EditToQuickChecks)->Arg(10000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_OpenDesign)->Arg(10000)->Iterations(3)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 int main(int argc, char** argv) {
     if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");

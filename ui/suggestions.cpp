@@ -62,7 +62,10 @@ Suggestions::Suggestions(MainWindow* window, ChecksPanel* checks) : QObject(wind
     if (checks) checks->setRepairAction(repair_);
 
     connect(doc, &Document::changed, this, [this](Document::Changes what) {
-        if (what & (Document::Edges | Document::RobotSet | Document::Formation)) updateRepair();
+        // The formation only picks the repair's sources: while (C1) holds there is none to pick.
+        if ((what & (Document::Edges | Document::RobotSet)) ||
+            ((what & Document::Formation) && (!edges_.empty() || invalid_)))
+            updateRepair();
     });
     updateRepair();
 }
@@ -71,8 +74,10 @@ void Suggestions::updateRepair() {
     const formation::Scenario& s = window_->document()->scenario();
     try {
         edges_ = formation::c1Repair(s);
+        invalid_ = false;
     } catch (const std::exception&) {  // an invalid design has no repair to offer
         edges_.clear();
+        invalid_ = true;
     }
     QStringList why;
     for (const formation::Edge& e : edges_) {

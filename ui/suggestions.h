@@ -53,6 +53,7 @@ private:
     QDockWidget* dock_;
     EdgeSuggestPanel* panel_;
     std::vector<formation::Edge> edges_;
+    bool invalid_ = false;  ///< the design was invalid at the last update: any change may fix it
 };
 
 }  // namespace fd

@@ -267,9 +267,11 @@ private slots:
         g.seed = 3;
         formation::Scenario sc = formation::generateScenario(g);
         sc.steps = 50;
-        t.doc()->reset(sc);
+        t.doc()->reset(sc);  // at once: the empty window's advice was still scheduled
         fd::KappaAdvicePanel* adv = t.w.parameterPanel()->kappaAdvice();
         QVERIFY(!adv->isBusy());  // nothing runs behind the checks after an edit
+        QVERIFY(!adv->advice());
+        QTest::qWait(2000);  // well past the scheduling delay: still nothing computed
         QVERIFY(!adv->advice());
         QVERIFY2(adv->adviceLabel()->text().contains("on request"), qPrintable(adv->adviceLabel()->text()));
         QCOMPARE(adv->applyButton()->text(), QString("Advise"));

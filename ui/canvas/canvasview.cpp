@@ -11,8 +11,10 @@
 #include <QMenu>
 #include <QMouseEvent>
 #include <QPainter>
+#include <QPixmapCache>
 #include <QScrollBar>
 #include <QWheelEvent>
+#include <algorithm>
 #include <cmath>
 
 namespace fd::canvas {
@@ -21,8 +23,15 @@ CanvasView::CanvasView(FormationScene* scene, QWidget* parent) : QGraphicsView(s
     setRenderHints(QPainter::Antialiasing | QPainter::TextAntialiasing);
     setTransformationAnchor(QGraphicsView::AnchorUnderMouse);
     setResizeAnchor(QGraphicsView::AnchorViewCenter);
-    setViewportUpdateMode(QGraphicsView::FullViewportUpdate);  // grid labels follow the viewport
+    // Only what changed is repainted (a drag at 10 000 robots touches a few items); the grid
+    // labels and the scale bar, fixed to the viewport, are repainted whole on a scroll
+    // (scrollContentsBy) and on a zoom (QGraphicsView repaints everything then).
+    setViewportUpdateMode(QGraphicsView::MinimalViewportUpdate);
     setMouseTracking(true);
+    // The robots, targets and edges cache their pixmaps (DeviceCoordinateCache). Qt's default
+    // 10 MB holds a few thousand of them: a design of 10 000 robots (40 000 items) would
+    // re-render every item it repaints. 192 MB holds them at the zoom that fits such a design.
+    QPixmapCache::setCacheLimit(std::max(QPixmapCache::cacheLimit(), 192 * 1024));
     setRubberBandSelectionMode(Qt::IntersectsItemShape);
     setToolTip(QString());
     scale(2.0, 2.0);
@@ -165,6 +174,11 @@ double CanvasView::gridStepMetres() const {
     for (double s : {0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0})
         if (s * pxPerMetre >= 28) return s;
     return 100.0;
+}
+
+void CanvasView::scrollContentsBy(int dx, int dy) {
+    QGraphicsView::scrollContentsBy(dx, dy);
+    viewport()->update();  // the labels stay where they are: no scrolled pixels
 }
 
 void CanvasView::drawBackground(QPainter* p, const QRectF& rect) {

@@ -60,6 +60,7 @@ protected:
     void contextMenuEvent(QContextMenuEvent* e) override;
     void drawBackground(QPainter* p, const QRectF& rect) override;
     void drawForeground(QPainter* p, const QRectF& rect) override;
+    void scrollContentsBy(int dx, int dy) override;
 
 private:
     double gridStepMetres() const;

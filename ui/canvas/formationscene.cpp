@@ -4,7 +4,9 @@
 #include "canvas/robotitem.h"
 #include "canvas/targetitem.h"
 
-#include <set>
+#include <algorithm>
+#include <utility>
+#include <vector>
 
 namespace fd::canvas {
 
@@ -78,8 +80,10 @@ void FormationScene::syncEdges() {
             addItem(edges_.back());
         }
     }
-    std::set<std::pair<int, int>> present;
-    for (const auto& e : s.edges) present.insert({e.from, e.to});
+    std::vector<std::pair<int, int>> present;  // sorted: one allocation, not one per edge
+    present.reserve(s.edges.size());
+    for (const auto& e : s.edges) present.push_back({e.from, e.to});
+    std::sort(present.begin(), present.end());
     for (EdgeItem* e : edges_) {
         if (e->from() < 0 || e->to() < 0 || e->from() >= n || e->to() >= n) {
             e->setVisible(false);
@@ -87,7 +91,8 @@ void FormationScene::syncEdges() {
         }
         const auto& a = s.robots[e->from()];
         const auto& b = s.robots[e->to()];
-        e->setEnds(toScene(a.x, a.y), toScene(b.x, b.y), present.count({e->to(), e->from()}) > 0);
+        e->setEnds(toScene(a.x, a.y), toScene(b.x, b.y),
+                   std::binary_search(present.begin(), present.end(), std::pair{e->to(), e->from()}));
     }
 }
 

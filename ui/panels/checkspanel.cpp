@@ -33,9 +33,13 @@ ChecksPanel::ChecksPanel(SimModel* model, QWidget* parent) : QWidget(parent), mo
     layout->addWidget(scroll, 1);
 
     connect(model_, &SimModel::resultChanged, this, &ChecksPanel::showResult);
+    // A large run: (C1), (C2) of the edited design at once, the run's rows when it is done.
+    connect(model_, &SimModel::quickResultChanged, this, [this](const SimResultPtr& quick) {
+        if (quick && model_->isStale()) showResult(quick);
+    });
     connect(model_, &SimModel::staleChanged, this, &ChecksPanel::showStatus);
     connect(model_, &SimModel::progress, this, [this](int pct, const QString& what) {
-        progress_->setValue(pct);
+        if (progress_->value() != pct) progress_->setValue(pct);  // setValue repaints at once
         const bool busy = model_->isStale() || (model_->result() && !model_->result()->complete);
         progress_->setVisible(busy);
         if (busy) status_->setText(tr("Computing… %1").arg(what));
@@ -63,7 +67,11 @@ void ChecksPanel::setRepairAction(QAction* action) {
 void ChecksPanel::showStatus() {
     const SimResultPtr r = model_->result();
     progress_->setVisible(model_->isStale() || (r && !r->complete));
-    if (model_->isStale()) {
+    if (model_->isStale() && model_->quickResult()) {
+        status_->setText(tr("%1 robots, N = %2: (C1) and (C2) checked; simulating…")
+                             .arg(model_->quickResult()->scenario.robotCount())
+                             .arg(model_->quickResult()->report.steps));
+    } else if (model_->isStale()) {
         status_->setText(tr("Computing…"));
     } else if (r && !r->complete) {
         status_->setText(tr("%1 robots, N = %2: simulated; computing the bounds…")

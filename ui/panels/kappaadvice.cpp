@@ -138,6 +138,7 @@ void KappaAdvicePanel::schedule(bool requested) {
     const int n = doc_->scenario().robotCount();
     if (!requested && n > kAutoAdviceRobots) {
         // Some 50 Theorem 1 sums: at this size they would compete with the checks after every edit.
+        delay_.stop();  // a computation scheduled for the smaller design before (e.g. the empty window's)
         busy_ = false;
         awaitingRequest_ = true;
         apply_->setText(tr("Advise"));

@@ -3,6 +3,7 @@
 target_sources(formation_ui PRIVATE
   simoverlayitems.h simoverlayitems.cpp
   simoverlay.h simoverlay.cpp
+  designbackdrop.h designbackdrop.cpp
   compareoverlay.h compareoverlay.cpp
   simcontrols.h simcontrols.cpp
   simexport.h simexport.cpp

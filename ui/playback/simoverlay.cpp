@@ -1,11 +1,18 @@
 #include "playback/simoverlay.h"
 
 #include "canvas/canvas.h"
+#include "playback/designbackdrop.h"
 #include "playback/simoverlayitems.h"
 
+#include <QEvent>
 #include <QGraphicsScene>
+#include <QGraphicsView>
 
 namespace fd {
+
+namespace {
+constexpr double kDimmed = 0.3;  ///< the design's opacity while the run is shown past t = 0
+}  // namespace
 
 SimOverlay::SimOverlay(SimModel* model, QGraphicsScene* scene, QObject* parent)
     : QObject(parent), model_(model), root_(new OverlayRoot) {
@@ -16,6 +23,9 @@ SimOverlay::SimOverlay(SimModel* model, QGraphicsScene* scene, QObject* parent)
     robotsItem_ = new SimRobotsItem(SimRobotsItem::Mode::Robots, root_);
     desiredItem_ = new SimRobotsItem(SimRobotsItem::Mode::Desired, root_);
     marks_ = new SimMarksItem(root_);
+    backdrop_ = new DesignBackdrop(kDimmed);
+    backdrop_->setParentItem(root_);
+    backdrop_->setZValue(0);  // under every overlay item, above the design (the root's z)
     twinItem_->setVisible(twin_);
     scene->addItem(root_);
     connect(scene, &QObject::destroyed, this, [this] { root_ = nullptr; });  // it deleted our items
@@ -56,12 +66,10 @@ void SimOverlay::onResult(const SimResultPtr& r) {
 void SimOverlay::onTime(int t) {
     // Once the run has left t = 0 the design (start poses, graph, targets) is
     // only context: dim it so the simulated robots stand out.
-    if (root_ && root_->scene() && (t > 0) != designDimmed_) {
-        designDimmed_ = t > 0;
-        for (QGraphicsItem* it : root_->scene()->items())
-            if (it->type() == canvas::RobotType || it->type() == canvas::TargetType || it->type() == canvas::EdgeType)
-                it->setOpacity(designDimmed_ ? 0.3 : 1.0);
-    }
+    if (root_ && root_->scene() && (t > 0) != designDimmed_) dimDesign(t > 0);
+    // After a press gave a large design's items back, the next t draws them as one image again.
+    else if (root_ && root_->scene() && designDimmed_ && releasedAt_ >= 0 && t != releasedAt_)
+        dimDesign(true);
     robotsItem_->setTimes({t});
     robotsItem_->update();
     if (desiredPositions_) desiredItem_->setTimes({t});
@@ -72,6 +80,37 @@ void SimOverlay::onTime(int t) {
     if (trails_) trailsItem_->setTime(t);
     marks_->setTime(t);
     snapshotItem_->setTimes(snapshots_);
+}
+
+void SimOverlay::dimDesign(bool dim) {
+    designDimmed_ = dim;
+    releasedAt_ = -1;
+    backdrop_->release();
+    QList<QGraphicsItem*> design;
+    for (QGraphicsItem* it : root_->scene()->items())
+        if (it->type() == canvas::RobotType || it->type() == canvas::TargetType || it->type() == canvas::EdgeType)
+            design.push_back(it);
+    if (dim && design.size() > DesignBackdrop::kMinItems) {
+        for (QGraphicsItem* it : design) it->setOpacity(1.0);  // captured plain, drawn dimmed
+        const QList<QGraphicsView*> views = root_->scene()->views();
+        backdrop_->capture(design, views.isEmpty() ? nullptr : views.front());
+        for (QGraphicsView* v : views) v->viewport()->installEventFilter(this);
+        return;
+    }
+    for (QGraphicsItem* it : design) it->setOpacity(dim ? kDimmed : 1.0);
+}
+
+bool SimOverlay::eventFilter(QObject* watched, QEvent* event) {
+    if (event->type() == QEvent::MouseButtonPress && backdrop_ && backdrop_->isActive()) {
+        backdrop_->release();
+        releasedAt_ = model_->time();
+        if (root_ && root_->scene())
+            for (QGraphicsItem* it : root_->scene()->items())
+                if (it->type() == canvas::RobotType || it->type() == canvas::TargetType ||
+                    it->type() == canvas::EdgeType)
+                    it->setOpacity(kDimmed);
+    }
+    return QObject::eventFilter(watched, event);
 }
 
 void SimOverlay::setShowTrails(bool on) {

@@ -23,6 +23,7 @@ class SimRobotsItem;
 class SimTrailsItem;
 class SimPathItem;
 class SimMarksItem;
+class DesignBackdrop;
 
 class SimOverlay : public QObject {
     Q_OBJECT
@@ -54,9 +55,15 @@ public slots:
     /// Rings around these robots (0-based) at their design positions.
     void setHighlightedRobots(const QVector<int>& robots);
 
+protected:
+    /// A press on a view while the design is an image gives the items back first.
+    bool eventFilter(QObject* watched, QEvent* event) override;
+
 private:
     void onResult(const SimResultPtr& result);
     void onTime(int t);
+    /// Dims the design items (t > 0) or shows them plainly; large designs as one image while playing.
+    void dimDesign(bool dim);
 
     SimModel* model_;
     OverlayRoot* root_;
@@ -68,6 +75,8 @@ private:
     SimRobotsItem* robotsItem_;
     SimRobotsItem* desiredItem_;
     SimMarksItem* marks_;
+    DesignBackdrop* backdrop_;
+    int releasedAt_ = -1;  ///< t at which a press gave the backdrop's items back (-1: none)
     QVector<int> snapshots_;
     QVector<int> highlighted_;
     bool trails_ = true, twin_ = false, desired_ = true, desiredPositions_ = true;

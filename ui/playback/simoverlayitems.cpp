@@ -193,6 +193,8 @@ SimRobotsItem::SimRobotsItem(Mode mode, QGraphicsItem* parent) : QGraphicsItem(p
                 : mode == Mode::Desired ? 11
                 : mode == Mode::Ghost   ? 9
                                         : 4);
+    // exposedRect in paint(): a small repaint (a drag at 10 000 robots) draws only the robots in it.
+    setFlag(ItemUsesExtendedStyleOption);
 }
 
 void SimRobotsItem::setResult(const SimResultPtr& r, const QRectF* trajectory) {
@@ -224,6 +226,9 @@ void SimRobotsItem::paint(QPainter* p, const QStyleOptionGraphicsItem* o, QWidge
     const formation::History& h = *r_->history;
     const int n = h.robotCount();
     const double lod = o->levelOfDetailFromTransform(p->worldTransform());
+    // Robots whose centre lies farther than a body (or a ring) outside the exposed rect are not drawn.
+    const QRectF exposed = o->exposedRect.adjusted(-20, -20, 20, 20);
+    auto outside = [&exposed](QPointF at) { return !exposed.contains(at); };
     p->setRenderHint(QPainter::Antialiasing, n <= 200);
     const QTransform base = p->transform();
     QFont font = p->font();
@@ -235,20 +240,28 @@ void SimRobotsItem::paint(QPainter* p, const QStyleOptionGraphicsItem* o, QWidge
             const auto& f = r_->scenario.formation;
             if (static_cast<int>(f.size()) != n) return;
             QPen pen(QColor(0x2e, 0x8b, 0x57, 220), 1.3, Qt::DashLine);
+            if (n > 100) pen = QPen(QColor(0x2e, 0x8b, 0x57, 150), 0);  // solid 1-pixel rings: the fast path
             pen.setCosmetic(true);
             p->setPen(pen);
             p->setBrush(Qt::NoBrush);
             const formation::Vec2 x1 = h.position(t, 0);
-            for (int i = 1; i < n; ++i) p->drawEllipse(toScene(x1 + (f[i] - f[0])), 16.0, 16.0);
+            for (int i = 1; i < n; ++i) {
+                const QPointF at = toScene(x1 + (f[i] - f[0]));
+                if (!outside(at)) p->drawEllipse(at, 16.0, 16.0);
+            }
             continue;
         }
         if (mode_ == Mode::Twin) {
             if (!h.hasTwin()) return;
             QPen pen(QColor(120, 60, 160, 200), 1.2, Qt::DashLine);
+            if (n > 100) pen = QPen(QColor(120, 60, 160, 170), 0);  // solid 1-pixel rings: the fast path
             pen.setCosmetic(true);
             p->setPen(pen);
             p->setBrush(QColor(150, 90, 200, 40));
-            for (int i = 0; i < n; ++i) p->drawEllipse(toScene(h.twinPosition(t, i)), 8.0, 8.0);
+            for (int i = 0; i < n; ++i) {
+                const QPointF at = toScene(h.twinPosition(t, i));
+                if (!outside(at)) p->drawEllipse(at, 8.0, 8.0);
+            }
             continue;
         }
         const bool snapshot = mode_ == Mode::Snapshots, ghost = mode_ == Mode::Ghost;
@@ -265,12 +278,13 @@ void SimRobotsItem::paint(QPainter* p, const QStyleOptionGraphicsItem* o, QWidge
         followerFill.setAlpha(snapshot ? 70 : ghost ? 60 : 235);
         for (int i = 0; i < n; ++i) {
             const QPointF at = toScene(h.position(t, i));
+            if (i <= 1) p->setBrush(i == 0 ? leaderFill : followerFill);  // one brush change per item
+            if (outside(at)) continue;
             // Rotate the body by -theta (scene y points down) without a painter transform.
             const double c = std::cos(h.theta(t, i)), s = std::sin(h.theta(t, i));
             for (int k = 0; k < body.size(); ++k)
                 poly[k] =
                     QPointF(at.x() + c * body[k].x() + s * body[k].y(), at.y() - s * body[k].x() + c * body[k].y());
-            if (i <= 1) p->setBrush(i == 0 ? leaderFill : followerFill);  // one brush change per item
             p->drawPolygon(poly);
             if (!snapshot && n <= 60 && lod > 0.6) {
                 p->setPen(ghost ? ghostColor.darker(160) : QColor(Qt::white));
@@ -322,6 +336,7 @@ void SimMarksItem::setTime(int t) {
 }
 
 void SimMarksItem::setHighlighted(const QVector<QPointF>& points) {
+    if (points == rings_) return;  // the Checks dock sends its highlights with every result
     rings_ = points;
     updateBounds();
 }

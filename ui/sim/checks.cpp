@@ -36,6 +36,7 @@ namespace {
 
 using State = CheckItem::State;
 const QString kNoRun = QStringLiteral("no simulation: ");
+const QString kBeingSimulated = QStringLiteral("being simulated…");
 
 QString robotList(const std::vector<int>& robots) {
     QStringList names;
@@ -165,6 +166,10 @@ CheckItem lemma2Item(const SimResult& res) {
     it.tooltip = QStringLiteral("Lemma 2, eq. (20): ‖e_i(t)‖ ≤ ē = sqrt((s/2)² + (1 − cos(π/8))(4 v̄² + √2 s v̄)),\n"
                                 "e_i(t) = g(θ_i(t), u_i(t)) − v_i(t), the quantization error.");
     const QString bound = QStringLiteral("ē = %1").arg(formatNumber(r.quantizationErrorBound));
+    if (res.simulating) {
+        it.text = bound + QStringLiteral("; the measured max is being computed…");
+        return it;
+    }
     if (!r.simulated) {
         it.text = bound + QStringLiteral(" (") + kNoRun + res.simError + QStringLiteral(")");
         return it;
@@ -223,6 +228,10 @@ CheckItem saturationItem(const SimResult& res) {
     CheckItem it{CheckId::Saturation, State::Unknown, QStringLiteral("Saturation (Sect. 4)"), {}, {}, {}, {}};
     it.tooltip = QStringLiteral("Sect. 4 assumes sat_v̄ in eq. (6) never acts: every element of its input\n"
                                 "stays within [−v̄, v̄] for all t (and that the avoidance (10)–(11) is off).");
+    if (res.simulating) {
+        it.text = kBeingSimulated;
+        return it;
+    }
     if (!r.simulated) {
         it.text = kNoRun + res.simError;
         return it;
@@ -244,6 +253,10 @@ CheckItem collisionItem(const SimResult& res) {
     it.tooltip = QStringLiteral("min over t and i ≠ j of ‖x_i(t) − x_j(t)‖₂; a collision is a distance below\n"
                                 "the body width w = %1 m. The avoidance of eqs. (10)–(11) acts within radius r.")
                      .arg(formatNumber(kRobotBodyWidth));
+    if (res.simulating) {
+        it.text = kBeingSimulated;
+        return it;
+    }
     if (!r.simulated) {
         it.text = kNoRun + res.simError;
         return it;

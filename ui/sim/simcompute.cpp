@@ -39,7 +39,7 @@ private:
     int last_ = -1;
 };
 
-void deriveSeries(const Scenario& sc, const History& h, SimSeries& s) {
+void deriveSeries(const Scenario& sc, const History& h, SimSeries& s, const std::atomic<bool>* cancel) {
     const int n = h.robotCount(), steps = h.steps();
     const std::size_t count = static_cast<std::size_t>(steps) + 1;
     s.minDistance.resize(count);
@@ -51,6 +51,8 @@ void deriveSeries(const Scenario& sc, const History& h, SimSeries& s) {
         s.maxTwinFormationError.assign(count, 0.0);
     }
     for (int t = 0; t <= steps; ++t) {
+        // Every 64 steps (some 10 ms at n = 10 000): a newer edit cancels this one.
+        if (cancel && (t & 63) == 0 && cancel->load(std::memory_order_relaxed)) throw Cancelled();
         s.minDistance[t] = h.minDistance(t);
         if (s.minDistance[t] < kRobotBodyWidth) s.collisionTimes.push_back(t);
         if (h.hasTwin()) s.twinDeviation[t] = h.twinDeviation(t);
@@ -137,7 +139,8 @@ QString oneLine(const char* what) {
 }  // namespace
 
 SimResultPtr computeSimulation(const Scenario& sc, std::uint64_t generation, const std::atomic<bool>* cancel,
-                               const SimProgress& progress, const std::function<void(SimResultPtr)>& early) {
+                               const SimProgress& progress, const std::function<void(SimResultPtr)>& early,
+                               const std::function<void(SimResultPtr)>& quick) {
     const auto start = std::chrono::steady_clock::now();
     auto elapsed = [&] {
         return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -165,13 +168,20 @@ SimResultPtr computeSimulation(const Scenario& sc, std::uint64_t generation, con
         return r;
     }
     if (cancel && cancel->load()) throw Cancelled();
+    if (quick && static_cast<double>(sc.robotCount()) * rep.steps >= kQuickResultWork) {
+        auto first = std::make_shared<SimResult>(*r);
+        first->complete = false;
+        first->simulating = true;
+        first->elapsedMs = elapsed();
+        quick(first);
+    }
     try {
         std::shared_ptr<History> history = HistoryPool::instance().get();
         hooks.observers = {history.get()};
         runStage(sc, rep, hooks);
         hooks.observers.clear();
         if (progress) progress(42, QStringLiteral("deriving plotted series"));
-        deriveSeries(sc, *history, r->series);
+        deriveSeries(sc, *history, r->series, cancel);
         r->history = std::move(history);
     } catch (const Cancelled&) {
         throw;

@@ -18,9 +18,16 @@ using SimProgress = std::function<void(int, const QString&)>;
 /// formation::Cancelled when *cancel is raised.
 /// `early`, when given, receives a first result (complete = false) as soon
 /// as the simulation, (C1) and (C2) are done, before the bounds of Lemma 1 and
-/// Theorem 1 are computed.
+/// Theorem 1 are computed. `quick`, when given, receives before it the quick
+/// result (simulating = true: (C1), (C2), settling, d-bar_1, e-bar) of a run of at
+/// least kQuickResultWork robot-steps, whose simulation takes long enough to show them first.
 SimResultPtr computeSimulation(const formation::Scenario& scenario, std::uint64_t generation,
                                const std::atomic<bool>* cancel = nullptr, const SimProgress& progress = {},
-                               const std::function<void(SimResultPtr)>& early = {});
+                               const std::function<void(SimResultPtr)>& early = {},
+                               const std::function<void(SimResultPtr)>& quick = {});
+
+/// Robots x steps from which computeSimulation() sends the quick result (200 robots x 1000
+/// steps: a run of some 20 ms; smaller runs show everything at once, without a flicker).
+inline constexpr double kQuickResultWork = 2e5;
 
 }  // namespace fd

@@ -16,6 +16,10 @@ SimModel::SimModel(QObject* parent) : QObject(parent) {
         if (t_ >= steps()) pause();
     });
     connect(&worker_, &SimWorker::resultReady, this, &SimModel::onFinished);
+    connect(&worker_, &SimWorker::quickReady, this, [this](SimResultPtr quick) {
+        quick_ = std::move(quick);
+        emit quickResultChanged(quick_);
+    });
     connect(&worker_, &SimWorker::progress, this,
             [this](quint64, int pct, const QString& what) { emit progress(pct, what); });
 }
@@ -37,6 +41,7 @@ void SimModel::setScenario(const formation::Scenario& scenario) {
 
 void SimModel::onFinished(SimResultPtr result) {
     result_ = std::move(result);
+    quick_.reset();
     t_ = std::clamp(t_, 0, steps());
     const bool wasStale = stale_;
     stale_ = false;

@@ -18,6 +18,9 @@ public:
     SimWorker* worker() { return &worker_; }
     /// The latest finished result (null before the first one).
     SimResultPtr result() const { return result_; }
+    /// The quick result ((C1), (C2) before the run) of the scenario being computed, while
+    /// result() is stale; null otherwise. See SimResult::simulating.
+    SimResultPtr quickResult() const { return quick_; }
     /// True while a newer scenario than result()'s is being computed.
     bool isStale() const { return stale_; }
     int time() const { return t_; }
@@ -43,6 +46,7 @@ public slots:
 
 signals:
     void resultChanged(fd::SimResultPtr result);
+    void quickResultChanged(fd::SimResultPtr quick);
     void timeChanged(int t);
     void playingChanged(bool playing);
     void staleChanged(bool stale);
@@ -54,6 +58,7 @@ private:
 
     SimWorker worker_;
     SimResultPtr result_;
+    SimResultPtr quick_;
     QTimer timer_;
     int t_ = 0;
     double speed_ = 20.0;

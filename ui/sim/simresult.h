@@ -52,6 +52,9 @@ struct SimResult {
     /// False for the early result sent before Lemma 1 and Theorem 1 (the slow
     /// dense parts) are computed; the final result of the same generation follows.
     bool complete = true;
+    /// True for the quick result sent after (C1), (C2) and the other cheap figures of a large
+    /// run, before its simulation: no history yet, the run's rows are being computed.
+    bool simulating = false;
 
     /// Null when the simulation failed; simError says why (e.g. a state that
     /// became non-finite at t).

@@ -10,7 +10,29 @@
 
 #include <chrono>
 
+#ifdef __linux__
+#include <sys/resource.h>
+#include <unistd.h>
+#endif
+
 namespace fd {
+
+namespace {
+
+/// The worker's threads run below the UI thread (nice +10 on Linux, where the
+/// nice value is per thread and threads they start, as Theorem 1's, inherit
+/// it): on a 2-core machine a 10 000-robot analysis would otherwise take the
+/// cores the canvas needs to play and drag. Once per pool thread.
+void yieldToTheUi() {
+#ifdef __linux__
+    thread_local bool done = false;
+    if (done) return;
+    done = true;
+    setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 10);
+#endif
+}
+
+}  // namespace
 
 struct SimWorker::Job {
     std::uint64_t generation = 0;
@@ -20,7 +42,8 @@ struct SimWorker::Job {
 
 SimWorker::SimWorker(QObject* parent) : QObject(parent) {
     qRegisterMetaType<fd::SimResultPtr>("fd::SimResultPtr");
-    pool_.setMaxThreadCount(2);
+    // A new request starts at once even while two cancelled ones are still winding down.
+    pool_.setMaxThreadCount(3);
 }
 
 SimWorker::~SimWorker() {
@@ -41,6 +64,7 @@ std::uint64_t SimWorker::request(const formation::Scenario& scenario) {
     auto cancelFlag = job->cancel;
     QPointer<SimWorker> self(this);
     auto run = [scenario, gen, cancelFlag, self]() -> SimResultPtr {
+        yieldToTheUi();
         auto last = std::chrono::steady_clock::now();
         SimProgress progress = [&](int pct, const QString& what) {
             const auto now = std::chrono::steady_clock::now();
@@ -62,8 +86,16 @@ std::uint64_t SimWorker::request(const formation::Scenario& scenario) {
                 },
                 Qt::QueuedConnection);
         };
+        auto quick = [&](SimResultPtr first) {
+            QMetaObject::invokeMethod(
+                self.data(),
+                [self, first] {
+                    if (self && self->current_ && self->generation_ == first->generation) emit self->quickReady(first);
+                },
+                Qt::QueuedConnection);
+        };
         try {
-            return computeSimulation(scenario, gen, cancelFlag.get(), progress, early);
+            return computeSimulation(scenario, gen, cancelFlag.get(), progress, early, quick);
         } catch (const formation::Cancelled&) {
             return nullptr;
         } catch (const std::exception& e) {  // e.g. bad_alloc: report, never crash

@@ -40,6 +40,8 @@ signals:
     /// A result of the latest request: first an early one (complete = false:
     /// simulation, (C1), (C2)), then the final one. Never an older generation.
     void resultReady(fd::SimResultPtr result);
+    /// The quick result of the current request (SimResult::simulating): (C1), (C2) before the run.
+    void quickReady(fd::SimResultPtr result);
     /// The final result of the latest request (emitted right after its resultReady()).
     void finished(fd::SimResultPtr result);
     void busyChanged(bool busy);
