@@ -16,8 +16,10 @@
 #include "sim/simmodel.h"
 #include "simdocks.h"
 
+#include <QFile>
 #include <QGraphicsItem>
 #include <QSignalSpy>
+#include <QTemporaryDir>
 #include <QtTest>
 
 namespace {
@@ -108,6 +110,15 @@ private slots:
         // The next t draws them as one image again; t = 0 shows them plainly.
         t.sim->model()->setTime(11);
         for (QGraphicsItem* it : design) QCOMPARE(it->opacity(), 0.0);
+        // An SVG export meanwhile is vectors: the items themselves, not the image.
+        QTemporaryDir dir;
+        const QString svg = dir.filePath("large.svg");
+        QVERIFY(t.w.files()->exportCanvas(svg));
+        QFile f(svg);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QByteArray text = f.readAll();
+        QVERIFY(!text.contains("<image"));
+        QVERIFY(text.count("<path") > 800);  // the robots' bodies at least
         t.sim->model()->setTime(0);
         for (QGraphicsItem* it : design) QCOMPARE(it->opacity(), 1.0);
         // A small design is dimmed item by item.

@@ -13,27 +13,27 @@ namespace fd {
 namespace {
 
 /// Paints `item` and its visible children as the scene would (the item's scene transform on
-/// top of `toImage`, children in their z order above or below their parent).
-void paintTree(QPainter& p, QGraphicsItem* item, const QTransform& toImage) {
+/// top of `toImage`, children in their z order above or below their parent), at `opacity`.
+void paintTree(QPainter& p, QGraphicsItem* item, const QTransform& toImage, double opacity) {
     if (!item->isVisible()) return;
     QList<QGraphicsItem*> children = item->childItems();
     std::stable_sort(children.begin(), children.end(),
                      [](const QGraphicsItem* a, const QGraphicsItem* b) { return a->zValue() < b->zValue(); });
     auto below = [item](const QGraphicsItem* c) { return c->flags() & QGraphicsItem::ItemStacksBehindParent; };
     for (QGraphicsItem* c : children)
-        if (below(c)) paintTree(p, c, toImage);
+        if (below(c)) paintTree(p, c, toImage, opacity);
     if (!(item->flags() & QGraphicsItem::ItemHasNoContents)) {
         QStyleOptionGraphicsItem o;
         o.state = item->isSelected() ? QStyle::State_Selected : QStyle::State_None;
         o.exposedRect = item->boundingRect();
         p.save();
         p.setTransform(item->sceneTransform() * toImage);
-        p.setOpacity(item->effectiveOpacity());
+        p.setOpacity(opacity);
         item->paint(&p, &o, nullptr);
         p.restore();
     }
     for (QGraphicsItem* c : children)
-        if (!below(c)) paintTree(p, c, toImage);
+        if (!below(c)) paintTree(p, c, toImage, opacity);
 }
 
 }  // namespace
@@ -56,6 +56,7 @@ void DesignBackdrop::capture(const QList<QGraphicsItem*>& items, const QGraphics
                       std::sqrt(kMaxPixels / (bounds.width() * bounds.height()))});
     const QSize size(std::max(1, int(std::ceil(bounds.width() * scale))),
                      std::max(1, int(std::ceil(bounds.height() * scale))));
+    QList<QGraphicsItem*> sorted;
     QImage image(size, QImage::Format_ARGB32_Premultiplied);
     image.fill(Qt::transparent);
     {
@@ -63,11 +64,12 @@ void DesignBackdrop::capture(const QList<QGraphicsItem*>& items, const QGraphics
         p.setRenderHints(QPainter::Antialiasing | QPainter::TextAntialiasing);
         const QTransform toImage =
             QTransform::fromTranslate(-bounds.left(), -bounds.top()) * QTransform::fromScale(scale, scale);
-        QList<QGraphicsItem*> sorted = items;
+        sorted = items;
         std::stable_sort(sorted.begin(), sorted.end(),
                          [](const QGraphicsItem* a, const QGraphicsItem* b) { return a->zValue() < b->zValue(); });
-        for (QGraphicsItem* it : sorted) paintTree(p, it, toImage);
+        for (QGraphicsItem* it : sorted) paintTree(p, it, toImage, 1.0);
     }
+    sorted_ = std::move(sorted);
     prepareGeometryChange();
     image_ = std::move(image);
     rect_ = bounds;
@@ -88,14 +90,23 @@ void DesignBackdrop::release() {
     for (int k = 0; k < items_.size(); ++k)
         if (std::binary_search(present.begin(), present.end(), items_[k])) items_[k]->setOpacity(opacities_[k]);
     items_.clear();
+    sorted_.clear();
     opacities_.clear();
     prepareGeometryChange();
     image_ = QImage();
     rect_ = QRectF();
 }
 
-void DesignBackdrop::paint(QPainter* p, const QStyleOptionGraphicsItem*, QWidget*) {
+void DesignBackdrop::paint(QPainter* p, const QStyleOptionGraphicsItem*, QWidget* widget) {
     if (image_.isNull()) return;
+    if (!widget) {
+        // scene->render(): an export (SVG, PDF, PNG, video frame) gets the items themselves, as
+        // vectors, each dimmed as on screen (the image is for the views only).
+        const QTransform base = p->worldTransform();
+        for (QGraphicsItem* it : sorted_) paintTree(*p, it, base, dim_);
+        p->setWorldTransform(base);
+        return;
+    }
     p->setOpacity(dim_);
     p->setRenderHint(QPainter::SmoothPixmapTransform, false);  // a blit, even when zoomed
     p->drawImage(rect_, image_);

@@ -7,7 +7,8 @@
 // view's scale, so the image looks as they did), makes them fully transparent
 // (not painted, not hit; selection and everything else kept) and draws the
 // image dimmed instead: a frame then costs one blit. A mouse press on the view
-// gives the items back at once, so that they can be picked and dragged.
+// gives the items back at once, so that they can be picked and dragged; an
+// export (scene->render(), no widget) paints the items themselves, as vectors.
 
 #include <QGraphicsItem>
 #include <QImage>
@@ -39,6 +40,7 @@ public:
 
 private:
     QList<QGraphicsItem*> items_;
+    QList<QGraphicsItem*> sorted_;  ///< items_ in z order, for an export (paint() without a widget)
     QList<qreal> opacities_;
     QImage image_;
     QRectF rect_;

@@ -78,24 +78,21 @@ std::uint64_t SimWorker::request(const formation::Scenario& scenario) {
                 },
                 Qt::QueuedConnection);
         };
-        auto early = [&](SimResultPtr first) {
-            QMetaObject::invokeMethod(
-                self.data(),
-                [self, first] {
-                    if (self && self->current_ && self->generation_ == first->generation) emit self->resultReady(first);
-                },
-                Qt::QueuedConnection);
-        };
-        auto quick = [&](SimResultPtr first) {
-            QMetaObject::invokeMethod(
-                self.data(),
-                [self, first] {
-                    if (self && self->current_ && self->generation_ == first->generation) emit self->quickReady(first);
-                },
-                Qt::QueuedConnection);
+        // The early and the quick result, queued to the worker's thread; dropped when superseded.
+        auto deliver = [&self](void (SimWorker::*signal)(fd::SimResultPtr)) {
+            return [self, signal](SimResultPtr first) {
+                QMetaObject::invokeMethod(
+                    self.data(),
+                    [self, signal, first] {
+                        if (self && self->current_ && self->generation_ == first->generation)
+                            emit(self.data()->*signal)(first);
+                    },
+                    Qt::QueuedConnection);
+            };
         };
         try {
-            return computeSimulation(scenario, gen, cancelFlag.get(), progress, early, quick);
+            return computeSimulation(scenario, gen, cancelFlag.get(), progress, deliver(&SimWorker::resultReady),
+                                     deliver(&SimWorker::quickReady));
         } catch (const formation::Cancelled&) {
             return nullptr;
         } catch (const std::exception& e) {  // e.g. bad_alloc: report, never crash
