@@ -36,6 +36,15 @@ CanvasView::CanvasView(FormationScene* scene, QWidget* parent) : QGraphicsView(s
     setToolTip(QString());
     scale(2.0, 2.0);
     centerOn(0, 0);
+    // The empty design's hint covers the view: it comes and goes with a full repaint.
+    auto hint = [this] {
+        const bool empty = scene_->document()->scenario().robots.empty();
+        if (empty != emptyHint_) viewport()->update();
+        emptyHint_ = empty;
+    };
+    connect(scene_->document(), &Document::changed, this, hint);
+    connect(scene_->document(), &Document::replaced, this, hint);
+    hint();
 }
 
 void CanvasView::setTool(Tool* tool) {

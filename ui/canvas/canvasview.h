@@ -73,6 +73,7 @@ private:
     int wheelDragId_ = -1;
     QElapsedTimer wheelTimer_;
     QList<QAction*> contextActions_;
+    bool emptyHint_ = true;  ///< the empty design's hint is drawn (drawForeground)
 };
 
 }  // namespace fd::canvas
