@@ -4,6 +4,7 @@
 # app/designer_main.cpp is the thin executable.
 find_package(Qt6 6.2 REQUIRED COMPONENTS Widgets Svg PrintSupport Concurrent)
 find_package(QCustomPlotQt6 REQUIRED)
+find_package(TBB REQUIRED)  # the simulation worker's low-priority arena (sim/simworker.cpp)
 
 set(CMAKE_AUTOMOC ON)
 
@@ -33,7 +34,8 @@ add_subdirectory(recovery)  # autosave and the recovery prompt
 
 target_include_directories(formation_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(formation_ui
-  PUBLIC formation_core Qt6::Widgets Qt6::Svg Qt6::PrintSupport Qt6::Concurrent QCustomPlotQt6::QCustomPlotQt6)
+  PUBLIC formation_core Qt6::Widgets Qt6::Svg Qt6::PrintSupport Qt6::Concurrent QCustomPlotQt6::QCustomPlotQt6
+  PRIVATE TBB::tbb)
 # Examples are found next to the installed binary (../share/formation-designer/examples)
 # and, for a build tree, in the source tree (only the file controller needs the path).
 set_source_files_properties(filecontroller.cpp PROPERTIES

@@ -5,12 +5,11 @@
 #include "formation/expression.h"
 #include "formation/scenario_io.h"
 #include "formation/simulator.h"
+#include "parallel.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
-#include <tbb/info.h>
 #include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <cmath>
@@ -173,18 +172,6 @@ struct Partial {
     }
 };
 
-int threadCount(const EstimateOptions& o) {
-    return o.threads > 0 ? o.threads : std::max(1, tbb::info::default_concurrency());
-}
-
-/// Runs `body` on `threads` threads, at most as many as there are cores
-/// (the results do not depend on it).
-template <class F>
-void onThreads(int threads, F&& body) {
-    tbb::task_arena arena(std::min(threads, std::max(1, tbb::info::default_concurrency())));
-    arena.execute(body);
-}
-
 void checkCancel(const EstimateOptions& o) {
     if (o.cancel && o.cancel->load(std::memory_order_relaxed)) throw Cancelled();
 }
@@ -235,7 +222,7 @@ void randomPhase(const Scenario& sc, const EstimateOptions& o, EstimateResult& r
     const int n = sc.robotCount();
     tbb::enumerable_thread_specific<Evaluator> evaluators(sc);  // each thread's Evaluator(sc)
     tbb::enumerable_thread_specific<Partial> partials;
-    onThreads(threadCount(o), [&] {
+    detail::onThreads(o.threads, [&] {
         tbb::parallel_for(tbb::blocked_range<long long>(begin, end, 16), [&](const tbb::blocked_range<long long>& rg) {
             Evaluator& ev = evaluators.local();
             Partial& part = partials.local();
@@ -335,7 +322,7 @@ void finish(const Scenario& sc, const EstimateOptions& o, EstimateResult& r) {
     std::vector<Chain> chains(static_cast<std::size_t>(r.chains));
     if (r.chains > 0 && budget > 0) {
         tbb::enumerable_thread_specific<Evaluator> evaluators(sc);  // each thread's Evaluator(sc)
-        onThreads(threadCount(o), [&] {
+        detail::onThreads(o.threads, [&] {
             tbb::parallel_for(0, r.chains, [&](int c) {
                 const long long steps = budget / r.chains + (c < budget % r.chains ? 1 : 0);
                 chains[c] = climb(sc, r, c, steps, evaluators.local(), o);

@@ -5,12 +5,11 @@
 #include "formation/error.h"
 #include "formation/pipeline.h"
 #include "formation/suggest.h"
+#include "parallel.h"
 
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/strong_components.hpp>
-#include <tbb/info.h>
 #include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <cmath>
@@ -139,11 +138,9 @@ EdgeRanking rankEdges(const Scenario& sc, int top, int threads, const std::atomi
         out.theorem1Bound = r.theorem1Bound;
     }
     std::vector<EdgeEffect> added(additions.size()), removed(removals.size());
-    const int t = threads > 0 ? threads : std::max(1, tbb::info::default_concurrency());
-    tbb::task_arena arena(std::min(t, std::max(1, tbb::info::default_concurrency())));
     const int total = static_cast<int>(additions.size() + removals.size());
     std::atomic<int> done{0};
-    arena.execute([&] {
+    detail::onThreads(threads, [&] {
         tbb::parallel_for(std::size_t{0}, additions.size() + removals.size(), [&](std::size_t k) {
             if (cancel && cancel->load()) throw Cancelled();
             Scenario changed = sc;

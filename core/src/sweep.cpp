@@ -8,10 +8,9 @@
 #include "formation/laws.h"
 #include "formation/pipeline.h"
 #include "formation/rules.h"
+#include "parallel.h"
 
-#include <tbb/info.h>
 #include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <cmath>
@@ -131,11 +130,9 @@ SweepResult sweep(const Scenario& sc, const std::vector<SweepAxis>& axes, const 
         res.points.push_back(std::move(p));
     }
 
-    const int threads = o.threads > 0 ? o.threads : std::max(1, tbb::info::default_concurrency());
-    tbb::task_arena arena(std::min(threads, std::max(1, tbb::info::default_concurrency())));
     std::atomic<int> done{0};
     const int count = static_cast<int>(res.points.size());
-    arena.execute([&] {
+    detail::onThreads(o.threads, [&] {
         tbb::parallel_for(0, count, [&](int k) {
             if (o.cancel && o.cancel->load()) throw Cancelled();
             SweepPoint& p = res.points[static_cast<std::size_t>(k)];

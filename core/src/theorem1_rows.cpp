@@ -17,8 +17,9 @@
 // The maxima over rows feed detail::SeriesStopRule term by term exactly as in
 // the column version. Rows are processed in passes of K terms (their state,
 // a_l and c_{l-1} over the row's ancestors, is kept between passes), in
-// parallel on std::thread (the maximum does not depend on the order, so the
-// result does not depend on the number of threads).
+// parallel on oneTBB in the caller's arena (core/src/parallel.h: a sweep's or
+// an estimate's thread count bounds them too); the maximum does not depend on
+// the order, so the result does not depend on the number of threads.
 //
 // Cost per term: sum over rows of |ancestors| x (degree + 1), against
 // n x 2n x (degree + 1) for the columns: a tree costs n x depth.
@@ -28,15 +29,21 @@
 #include "formation/error.h"
 #include "theorem1_series.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <thread>
 #include <vector>
 
 namespace formation {
 
 namespace {
+
+/// Rows below this many run on the calling thread.
+constexpr std::size_t kParallelRows = 128;
 
 /// B and C of the recurrence in one pattern: row k holds (column j, B_kj, C_kj).
 struct Merged {
@@ -153,111 +160,126 @@ Theorem1Result theorem1Sum(const Scenario& sc, const Theorem1Options& opt) {
     double prevNorm = norm0, prevTopDiff = proposed ? 2.0 : 0.0;
     detail::SeriesStopRule rule(opt, proposed ? 2.0 : norm0);
 
-    const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-    const int threads =
-        static_cast<int>(std::min<std::size_t>({hw, 8u, std::max<std::size_t>(plan.rows.size() / 64, 1)}));
-    std::vector<Scratch> scratch;
-    for (int t = 0; t < threads; ++t) scratch.emplace_back(n);
+    // Per-thread state of a pass: the scratch of one row and the maxima of
+    // its rows (tagged with the pass, so a thread that joins late starts clean).
+    struct Local {
+        Scratch s;
+        std::vector<double> dm, nm;
+        int pass = -1;
+        explicit Local(int robots) : s(robots) {}
+    };
+    tbb::enumerable_thread_specific<Local> locals([n] { return Local(n); });
+    // Few rows run on the calling thread (the parallel loop would cost more than it saves).
+    const bool parallel = plan.rows.size() >= kParallelRows;
 
     int done = 0;  // terms computed so far
     int pass = 64;
+    int passNo = 0;
     std::vector<double> diffMax, normMax;
     while (done < maxTerms) {
         const int count = std::min(pass, maxTerms - done);
-        std::vector<std::vector<double>> dm(static_cast<std::size_t>(threads), std::vector<double>(count, 0.0));
-        std::vector<std::vector<double>> nm(static_cast<std::size_t>(threads), std::vector<double>(count, 0.0));
-        std::atomic<std::size_t> nextRow{0};
         std::atomic<bool> cancelled{false};
-        auto work = [&](int t) {
-            Scratch& s = scratch[static_cast<std::size_t>(t)];
-            double* dmax = dm[static_cast<std::size_t>(t)].data();
-            double* nmax = nm[static_cast<std::size_t>(t)].data();
-            for (std::size_t r; (r = nextRow.fetch_add(1)) < plan.rows.size();) {
+        auto row = [&](std::size_t r, Local& L) {
+            Scratch& s = L.s;
+            double* dmax = L.dm.data();
+            double* nmax = L.nm.data();
+            const int i = plan.rows[r];
+            ancestors(topo, i, s.mark, s.members);
+            const int m = static_cast<int>(s.members.size());
+            // Local pattern of B and C over the ancestors (closed under in-neighbours).
+            s.start.assign(static_cast<std::size_t>(m) + 1, 0);
+            s.col.clear();
+            s.vb.clear();
+            s.vc.clear();
+            int leader = -1;
+            for (int p = 0; p < m; ++p) {
+                const int k = s.members[static_cast<std::size_t>(p)];
+                if (k == 0) leader = p;
+                for (int e = pat.start[static_cast<std::size_t>(k)]; e < pat.start[static_cast<std::size_t>(k) + 1];
+                     ++e) {
+                    s.col.push_back(s.mark[static_cast<std::size_t>(pat.col[static_cast<std::size_t>(e)])]);
+                    s.vb.push_back(pat.vb[static_cast<std::size_t>(e)]);
+                    s.vc.push_back(pat.vc[static_cast<std::size_t>(e)]);
+                }
+                s.start[static_cast<std::size_t>(p) + 1] = static_cast<int>(s.col.size());
+            }
+            for (int k : s.members) s.mark[static_cast<std::size_t>(k)] = -1;
+            double* a = aState.data() + plan.offset[r];
+            double* cPrev = cState.data() + plan.offset[r];
+            s.next.assign(static_cast<std::size_t>(m), 0.0);
+            s.c.assign(static_cast<std::size_t>(m), 0.0);
+            double* next = s.next.data();
+            double* c = s.c.data();
+            const int* st = s.start.data();
+            const int* cl = s.col.data();
+            const double* vb = s.vb.data();
+            const double* vc = s.vc.data();
+            const double leaderOutside = leader < 0 ? 1.0 : 0.0;  // -e_1 outside the row's support
+            for (int l = 0; l < count; ++l) {
+                std::fill_n(next, m, 0.0);
+                if (proposed) std::fill_n(c, m, 0.0);
+                for (int p = 0; p < m; ++p) {
+                    const double ap = a[p];
+                    if (ap == 0.0) continue;
+                    if (proposed)
+                        for (int e = st[p]; e < st[p + 1]; ++e) {
+                            next[cl[e]] += ap * vb[e];
+                            c[cl[e]] += ap * vc[e];
+                        }
+                    else
+                        for (int e = st[p]; e < st[p + 1]; ++e) next[cl[e]] += ap * vb[e];
+                }
+                double diff = 0.0, norm = leaderOutside;
+                for (int q = 0; q < m; ++q) {
+                    const double an = proposed ? next[q] - cPrev[q] : next[q];  // a_{l+1}
+                    diff += std::fabs(an - a[q]);
+                    norm += std::fabs(q == leader ? an - 1.0 : an);
+                    a[q] = an;
+                }
+                if (proposed)
+                    for (int q = 0; q < m; ++q) {
+                        diff += std::fabs(c[q] - cPrev[q]);
+                        norm += std::fabs(c[q]);
+                        cPrev[q] = c[q];
+                    }
+                dmax[l] = std::max(dmax[l], diff);
+                nmax[l] = std::max(nmax[l], norm);
+            }
+        };
+        auto rows = [&](std::size_t begin, std::size_t end) {
+            Local& L = locals.local();
+            if (L.pass != passNo) {
+                L.dm.assign(static_cast<std::size_t>(count), 0.0);
+                L.nm.assign(static_cast<std::size_t>(count), 0.0);
+                L.pass = passNo;
+            }
+            for (std::size_t r = begin; r < end; ++r) {
                 if (opt.cancel && opt.cancel->load(std::memory_order_relaxed)) {
                     cancelled = true;
                     return;
                 }
-                const int i = plan.rows[r];
-                ancestors(topo, i, s.mark, s.members);
-                const int m = static_cast<int>(s.members.size());
-                // Local pattern of B and C over the ancestors (closed under in-neighbours).
-                s.start.assign(static_cast<std::size_t>(m) + 1, 0);
-                s.col.clear();
-                s.vb.clear();
-                s.vc.clear();
-                int leader = -1;
-                for (int p = 0; p < m; ++p) {
-                    const int k = s.members[static_cast<std::size_t>(p)];
-                    if (k == 0) leader = p;
-                    for (int e = pat.start[static_cast<std::size_t>(k)]; e < pat.start[static_cast<std::size_t>(k) + 1];
-                         ++e) {
-                        s.col.push_back(s.mark[static_cast<std::size_t>(pat.col[static_cast<std::size_t>(e)])]);
-                        s.vb.push_back(pat.vb[static_cast<std::size_t>(e)]);
-                        s.vc.push_back(pat.vc[static_cast<std::size_t>(e)]);
-                    }
-                    s.start[static_cast<std::size_t>(p) + 1] = static_cast<int>(s.col.size());
-                }
-                for (int k : s.members) s.mark[static_cast<std::size_t>(k)] = -1;
-                double* a = aState.data() + plan.offset[r];
-                double* cPrev = cState.data() + plan.offset[r];
-                s.next.assign(static_cast<std::size_t>(m), 0.0);
-                s.c.assign(static_cast<std::size_t>(m), 0.0);
-                double* next = s.next.data();
-                double* c = s.c.data();
-                const int* st = s.start.data();
-                const int* cl = s.col.data();
-                const double* vb = s.vb.data();
-                const double* vc = s.vc.data();
-                const double leaderOutside = leader < 0 ? 1.0 : 0.0;  // -e_1 outside the row's support
-                for (int l = 0; l < count; ++l) {
-                    std::fill_n(next, m, 0.0);
-                    if (proposed) std::fill_n(c, m, 0.0);
-                    for (int p = 0; p < m; ++p) {
-                        const double ap = a[p];
-                        if (ap == 0.0) continue;
-                        if (proposed)
-                            for (int e = st[p]; e < st[p + 1]; ++e) {
-                                next[cl[e]] += ap * vb[e];
-                                c[cl[e]] += ap * vc[e];
-                            }
-                        else
-                            for (int e = st[p]; e < st[p + 1]; ++e) next[cl[e]] += ap * vb[e];
-                    }
-                    double diff = 0.0, norm = leaderOutside;
-                    for (int q = 0; q < m; ++q) {
-                        const double an = proposed ? next[q] - cPrev[q] : next[q];  // a_{l+1}
-                        diff += std::fabs(an - a[q]);
-                        norm += std::fabs(q == leader ? an - 1.0 : an);
-                        a[q] = an;
-                    }
-                    if (proposed)
-                        for (int q = 0; q < m; ++q) {
-                            diff += std::fabs(c[q] - cPrev[q]);
-                            norm += std::fabs(c[q]);
-                            cPrev[q] = c[q];
-                        }
-                    dmax[l] = std::max(dmax[l], diff);
-                    nmax[l] = std::max(nmax[l], norm);
-                }
+                row(r, L);
             }
         };
-        if (threads == 1) {
-            work(0);
-        } else {
-            std::vector<std::thread> pool;
-            for (int t = 1; t < threads; ++t) pool.emplace_back(work, t);
-            work(0);
-            for (auto& th : pool) th.join();
-        }
+        // The maxima do not depend on the order, so neither does the result on the threads.
+        if (parallel)
+            tbb::parallel_for(tbb::blocked_range<std::size_t>(0, plan.rows.size(), 1),
+                              [&](const tbb::blocked_range<std::size_t>& rg) { rows(rg.begin(), rg.end()); });
+        else
+            rows(0, plan.rows.size());
         if (cancelled) throw Cancelled();
+        std::vector<double> dm(static_cast<std::size_t>(count), 0.0), nm(static_cast<std::size_t>(count), 0.0);
+        for (const Local& L : locals)
+            if (L.pass == passNo)
+                for (std::size_t t = 0; t < dm.size(); ++t) {
+                    dm[t] = std::max(dm[t], L.dm[t]);
+                    nm[t] = std::max(nm[t], L.nm[t]);
+                }
+        ++passNo;
         // The norms and the stop rule, term by term, as in the column version.
         std::vector<double> terms(static_cast<std::size_t>(count));
         for (int t = 0; t < count; ++t) {
-            double topDiff = 0.0, nextNorm = 0.0;
-            for (int k = 0; k < threads; ++k) {
-                topDiff = std::max(topDiff, dm[static_cast<std::size_t>(k)][static_cast<std::size_t>(t)]);
-                nextNorm = std::max(nextNorm, nm[static_cast<std::size_t>(k)][static_cast<std::size_t>(t)]);
-            }
+            const double topDiff = dm[static_cast<std::size_t>(t)], nextNorm = nm[static_cast<std::size_t>(t)];
             const double term = proposed ? std::max(topDiff, prevTopDiff) : topDiff;
             prevTopDiff = topDiff;
             const double en = proposed ? std::max(nextNorm, prevNorm) : nextNorm;  // ||E_{l+1}||

@@ -83,3 +83,8 @@ add_test(NAME cli.design
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/design.py $<TARGET_FILE:formation-cli>
                  ${PROJECT_SOURCE_DIR}/examples ${out_dir}/design)
 set_tests_properties(cli.design PROPERTIES TIMEOUT 300)
+
+# --threads 1 bounds the nested parallel parts (the Theorem 1 rows): CPU <= 1.2x wall.
+add_test(NAME cli.threads
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/threads.py $<TARGET_FILE:formation-cli> ${out_dir}/threads)
+set_tests_properties(cli.threads PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)

@@ -1,5 +1,6 @@
 #include "sim/simworker.h"
 
+#include "sim/lowpriority.h"
 #include "sim/simcompute.h"
 
 #include "formation/error.h"
@@ -10,29 +11,7 @@
 
 #include <chrono>
 
-#ifdef __linux__
-#include <sys/resource.h>
-#include <unistd.h>
-#endif
-
 namespace fd {
-
-namespace {
-
-/// The worker's threads run below the UI thread (nice +10 on Linux, where the
-/// nice value is per thread and threads they start, as Theorem 1's, inherit
-/// it): on a 2-core machine a 10 000-robot analysis would otherwise take the
-/// cores the canvas needs to play and drag. Once per pool thread.
-void yieldToTheUi() {
-#ifdef __linux__
-    thread_local bool done = false;
-    if (done) return;
-    done = true;
-    setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 10);
-#endif
-}
-
-}  // namespace
 
 struct SimWorker::Job {
     std::uint64_t generation = 0;
@@ -64,7 +43,7 @@ std::uint64_t SimWorker::request(const formation::Scenario& scenario) {
     auto cancelFlag = job->cancel;
     QPointer<SimWorker> self(this);
     auto run = [scenario, gen, cancelFlag, self]() -> SimResultPtr {
-        yieldToTheUi();
+        lowerThisThread();
         auto last = std::chrono::steady_clock::now();
         SimProgress progress = [&](int pct, const QString& what) {
             const auto now = std::chrono::steady_clock::now();
@@ -91,8 +70,12 @@ std::uint64_t SimWorker::request(const formation::Scenario& scenario) {
             };
         };
         try {
-            return computeSimulation(scenario, gen, cancelFlag.get(), progress, deliver(&SimWorker::resultReady),
-                                     deliver(&SimWorker::quickReady));
+            SimResultPtr result;
+            runBelowTheUi([&] {
+                result = computeSimulation(scenario, gen, cancelFlag.get(), progress, deliver(&SimWorker::resultReady),
+                                           deliver(&SimWorker::quickReady));
+            });
+            return result;
         } catch (const formation::Cancelled&) {
             return nullptr;
         } catch (const std::exception& e) {  // e.g. bad_alloc: report, never crash
