@@ -1,6 +1,8 @@
 # The Python module `formation` (pybind11): a package in build/python/formation
-# (the extension _formation plus __init__.py), importable with
-# PYTHONPATH=build/python; `cmake --install` copies it into FD_PYTHON_INSTALL_DIR.
+# (the extension _formation plus the Python files), importable with
+# PYTHONPATH=build/python; `cmake --install` copies it into FD_PYTHON_INSTALL_DIR,
+# relative to the install prefix by default. setup.py (pip install .) builds the
+# target _formation only.
 
 pybind11_add_module(_formation
   src/module.cpp
@@ -14,8 +16,12 @@ target_link_libraries(_formation PRIVATE formation_core)
 set(FD_PYTHON_DIR ${PROJECT_BINARY_DIR}/python)
 set_target_properties(_formation PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${FD_PYTHON_DIR}/formation)
 
-# The pure-Python part, copied next to the extension at build time.
-set(fd_python_sources formation/__init__.py formation/distributed.py)
+# The pure-Python part (and the stubs), copied next to the extension at build time.
+set(fd_python_sources
+    formation/__init__.py formation/_api.py formation/_classes.py formation/_results.py
+    formation/distributed.py formation/_formation.pyi formation/py.typed)
+# formation.__version__: the project's version.
+configure_file(formation/_version.py.in ${FD_PYTHON_DIR}/formation/_version.py @ONLY)
 foreach(f IN LISTS fd_python_sources)
   add_custom_command(OUTPUT ${FD_PYTHON_DIR}/${f}
                      COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/${f} ${FD_PYTHON_DIR}/${f}
@@ -27,7 +33,8 @@ add_custom_target(formation_python ALL DEPENDS ${fd_python_outputs} _formation)
 set(FD_PYTHON_INSTALL_DIR ${Python3_SITEARCH} CACHE PATH
     "Where cmake --install puts the Python package formation (default: the interpreter's site-packages)")
 install(TARGETS _formation LIBRARY DESTINATION ${FD_PYTHON_INSTALL_DIR}/formation)
-install(FILES formation/__init__.py formation/distributed.py DESTINATION ${FD_PYTHON_INSTALL_DIR}/formation)
+install(FILES ${fd_python_sources} ${FD_PYTHON_DIR}/formation/_version.py
+        DESTINATION ${FD_PYTHON_INSTALL_DIR}/formation)
 
 if(FD_BUILD_TESTS)
   add_subdirectory(tests)

@@ -90,7 +90,7 @@ def deviation(sc, law):
 
 
 def random_start(sc, rng, spread):
-    robots = sc.robots
+    robots = sc.robots.copy()  # sc.robots is a read-only copy
     p = sc.formation
     n = len(robots)
     robots[1:, :2] = robots[0, :2] + (p[1:] - p[0]) + rng.uniform(-spread, spread, (n - 1, 2))

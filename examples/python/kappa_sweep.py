@@ -16,10 +16,21 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
+from tqdm import tqdm
 
 import formation
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def tqdm_progress(bar):
+    """A progress(done, total) callback for formation's long calls that moves a tqdm bar."""
+
+    def progress(done, total):
+        bar.total = total
+        bar.update(done - bar.n)
+
+    return progress
 
 
 def main():
@@ -34,7 +45,8 @@ def main():
     if a.quick:
         a.points = 9
     kappas = list(np.geomspace(a.kappa_min, a.kappa_max, a.points))
-    points = formation.sweep(a.scenario, {"kappa": kappas})
+    with tqdm(total=len(kappas), desc="sweep", unit="point") as bar:  # Ctrl-C stops the sweep
+        points = formation.sweep(a.scenario, {"kappa": kappas}, progress=tqdm_progress(bar))
     k, bound, index, guaranteed = [], [], [], []
     for p in points:
         if "error" in p:

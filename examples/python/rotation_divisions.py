@@ -14,6 +14,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
+from tqdm import tqdm
 
 import formation
 
@@ -34,7 +35,9 @@ def main():
     ms, estimates, bounds, ebars = [2, 4, 8], [], [], []
     for m in ms:
         sc.rotation_divisions = m
-        e = formation.estimate(sc, samples=a.samples, seed=a.seed)
+        with tqdm(total=a.samples, desc=f"estimate m = {m}", unit="sample") as bar:  # Ctrl-C stops it
+            e = formation.estimate(sc, samples=a.samples, seed=a.seed,
+                                   progress=lambda done, total: bar.update(done - bar.n))
         an = formation.analyze(sc)
         estimates.append(e["e_estimate"])
         bounds.append(an["theorem1_bound"])

@@ -3,6 +3,9 @@
 #include "formation/printable.h"
 #include "formation/scenario_io.h"
 
+#include <cerrno>
+#include <memory>
+
 namespace formation::python {
 
 std::string pathOf(const py::handle& value) {
@@ -19,8 +22,14 @@ ScenarioArg scenarioArg(const py::handle& value) {
     ScenarioArg arg;
     arg.file = pathOf(value);
     LoadedScenario loaded = translated(arg.file, [&] {
-        py::gil_scoped_release release;
-        return loadScenarioFile(arg.file);
+        try {
+            py::gil_scoped_release release;
+            return loadScenarioFile(arg.file);
+        } catch (const InputError& e) {
+            if (e.message() == "cannot open the file: it does not exist")
+                raiseFileNotFound(cliMessage(e.what(), arg.file));
+            throw;
+        }
     });
     warnAll(loaded.warnings);
     arg.scenario = std::move(loaded.scenario);
@@ -32,6 +41,27 @@ std::string cliMessage(const std::string& what, const std::string& file) {
     return file + ": " + what;
 }
 
+namespace {
+PyObject* fileNotFound = nullptr;  // the module's ScenarioFileNotFoundError (lives as long as the module)
+}
+
+void registerExceptions(py::module_& m) {
+    const py::tuple bases = py::make_tuple(py::handle(PyExc_FileNotFoundError), py::handle(PyExc_ValueError));
+    fileNotFound = PyErr_NewExceptionWithDoc(
+        "formation._formation.ScenarioFileNotFoundError",
+        "A scenario file that does not exist: a FileNotFoundError (errno ENOENT) and, as before, a ValueError.",
+        bases.ptr(), nullptr);
+    if (!fileNotFound) throw py::error_already_set();
+    m.add_object("ScenarioFileNotFoundError", py::handle(fileNotFound));
+}
+
+void raiseFileNotFound(const std::string& message) {
+    const py::object error = py::reinterpret_borrow<py::object>(fileNotFound)(printableLine(message));
+    error.attr("errno") = ENOENT;
+    PyErr_SetObject(fileNotFound, error.ptr());
+    throw py::error_already_set();
+}
+
 void raiseValueError(const std::string& message) { throw py::value_error(printableLine(message)); }
 
 void warn(const std::string& text) {
@@ -41,6 +71,17 @@ void warn(const std::string& text) {
 
 void warnAll(const std::vector<std::string>& warnings) {
     for (const std::string& w : warnings) warn(w);
+}
+
+std::function<void()> progressPoll(const py::object& progress, std::function<std::pair<long long, long long>()> done) {
+    if (progress.is_none()) return {};
+    auto last = std::make_shared<std::pair<long long, long long>>(-1, -1);
+    return [progress, done = std::move(done), last] {
+        const auto now = done();
+        if (now == *last) return;
+        *last = now;
+        progress(now.first, now.second);
+    };
 }
 
 py::object jsonLoads(const std::string& text) { return py::module_::import("json").attr("loads")(text); }

@@ -8,6 +8,11 @@
 
 #include <pybind11/pybind11.h>
 
+#include <atomic>
+#include <chrono>
+#include <functional>
+#include <future>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,6 +36,12 @@ std::string cliMessage(const std::string& what, const std::string& file);
 
 /// Runs f() and turns InputError / NumericalError into ValueError with
 /// cliMessage(e.what(), file). Call it with the GIL held.
+/// Adds ScenarioFileNotFoundError (a FileNotFoundError that is also a
+/// ValueError, as a missing file was before) to the module.
+void registerExceptions(py::module_& m);
+/// Raises ScenarioFileNotFoundError(message) with errno ENOENT.
+[[noreturn]] void raiseFileNotFound(const std::string& message);
+
 /// Throws ValueError with `message` as it is (made one printable line).
 [[noreturn]] void raiseValueError(const std::string& message);
 
@@ -44,6 +55,53 @@ auto translated(const std::string& file, F&& f) -> decltype(f()) {
         raiseValueError(cliMessage(e.what(), file));
     }
 }
+
+/// How often interruptible() looks for Ctrl-C and calls the progress callback.
+inline constexpr std::chrono::milliseconds kPollInterval{20};
+
+/// Runs f() (which must not touch Python) on a helper thread while the
+/// calling thread, which holds the GIL only between waits of kPollInterval,
+/// checks for a signal (PyErr_CheckSignals: Ctrl-C raises KeyboardInterrupt
+/// there, in the main thread) and calls poll() (the progress callback; its
+/// exception stops the run the same way). Either sets `cancel`, which the
+/// core's loops read, waits for f to stop (it throws Cancelled) and raises
+/// the Python exception. f's own exceptions (InputError, ...) propagate.
+/// Call it with the GIL held; poll() runs with the GIL held, in this thread.
+template <class F>
+auto interruptible(std::atomic<bool>& cancel, const std::function<void()>& poll, F&& f) -> decltype(f()) {
+    auto done = std::async(std::launch::async, std::forward<F>(f));
+    std::optional<py::error_already_set> error;
+    for (;;) {
+        std::future_status status;
+        {
+            py::gil_scoped_release release;
+            status = done.wait_for(kPollInterval);
+        }
+        if (status == std::future_status::ready) break;
+        if (error) continue;
+        if (PyErr_CheckSignals() != 0) {
+            error.emplace();
+        } else if (poll) {
+            try {
+                poll();
+            } catch (py::error_already_set& e) {
+                error.emplace(std::move(e));
+            }
+        }
+        if (error) cancel = true;
+    }
+    if (error) {
+        try {
+            done.get();  // Cancelled, or the result of a run that ended just then
+        } catch (...) {}
+        throw *error;
+    }
+    if (poll) poll();
+    return done.get();
+}
+
+/// A progress callback `progress(done, total)` (None: none) polled from `done`.
+std::function<void()> progressPoll(const py::object& progress, std::function<std::pair<long long, long long>()> done);
 
 /// warnings.warn(text) (made one printable line).
 void warn(const std::string& text);

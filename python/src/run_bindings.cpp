@@ -32,6 +32,7 @@ public:
     ArrayRecorder(Columns c, bool twin) : c_(c), twin_(twin) {}
 
     void onFrame(const Frame& f) override {
+        frames_.store(f.t, std::memory_order_relaxed);
         const LoopState& s = twin_ ? *f.twin : *f.state;
         const std::size_t n = static_cast<std::size_t>(s.size());
         const std::size_t row = static_cast<std::size_t>(f.t) * n;
@@ -45,8 +46,11 @@ public:
         std::memcpy(c_.u3 + row, in->u3.data(), n * sizeof(std::int8_t));
     }
     bool needsTwinNorms() const override { return twin_; }
+    /// The last t recorded (read by the progress callback while the run goes on).
+    long long frames() const { return frames_.load(std::memory_order_relaxed); }
 
 private:
+    std::atomic<long long> frames_{0};
     Columns c_;
     bool twin_;
 };
@@ -66,7 +70,8 @@ int stepsOf(const Scenario& sc, std::optional<long long> steps, const std::strin
     return static_cast<int>(*steps);
 }
 
-py::dict simulatePy(const py::handle& scenario, bool quantized, std::optional<long long> stepsOverride) {
+py::dict simulatePy(const py::handle& scenario, bool quantized, std::optional<long long> stepsOverride,
+                    const py::object& progress) {
     const ScenarioArg arg = scenarioArg(scenario);
     const Scenario& sc = arg.scenario;
     const int steps = stepsOf(sc, stepsOverride, arg.file);
@@ -82,10 +87,10 @@ py::dict simulatePy(const py::handle& scenario, bool quantized, std::optional<lo
     SimulationOptions options;
     options.steps = steps;
     options.twin = !quantized;
-    translated(arg.file, [&] {
-        py::gil_scoped_release release;
-        simulate(sc, options, {&recorder});
-    });
+    std::atomic<bool> cancel{false};
+    options.cancel = &cancel;
+    const auto poll = progressPoll(progress, [&] { return std::pair<long long, long long>(recorder.frames(), steps); });
+    translated(arg.file, [&] { interruptible(cancel, poll, [&] { simulate(sc, options, {&recorder}); }); });
     py::dict out;
     out["x"] = x;
     out["y"] = y;
@@ -100,17 +105,19 @@ py::object analyzePy(const py::handle& scenario, std::optional<long long> stepsO
     const ScenarioArg arg = scenarioArg(scenario);
     AnalysisOptions options;
     options.steps = stepsOf(arg.scenario, stepsOverride, arg.file);
-    const Report report = translated(arg.file, [&] {
-        py::gil_scoped_release release;
-        return analyze(arg.scenario, options);
-    });
+    std::atomic<bool> cancel{false};
+    options.cancel = &cancel;
+    options.theorem1.cancel = &cancel;
+    const Report report =
+        translated(arg.file, [&] { return interruptible(cancel, {}, [&] { return analyze(arg.scenario, options); }); });
     if (!report.d1Note.empty()) warn("Lemma 1 does not apply: " + report.d1Note);
     return jsonLoads(reportToJson(report));
 }
 
 /// The JSON text of `formation-cli estimate` (a shard's carries what the merge needs).
 std::string estimateJson(const py::handle& scenario, long long samples, unsigned long long seed, double spread,
-                         std::pair<long long, long long> shard, int threads, std::optional<double> bound) {
+                         std::pair<long long, long long> shard, int threads, std::optional<double> bound,
+                         const py::object& progress) {
     if (samples < 1 || samples > kEstimateMaxSamples)
         raiseValueError("samples: must be in 1.." + std::to_string(kEstimateMaxSamples) + ", got " +
                         std::to_string(samples));
@@ -131,10 +138,15 @@ std::string estimateJson(const py::handle& scenario, long long samples, unsigned
     options.shardCount = static_cast<int>(shard.second);
     options.threads = threads;
     options.bound = bound;
+    std::atomic<bool> cancel{false};
+    std::atomic<long long> evaluated{0};
+    options.cancel = &cancel;
+    options.progress = &evaluated;
+    const auto poll =
+        progressPoll(progress, [&] { return std::pair<long long, long long>(evaluated.load(), samples); });
     const std::string json = translated(arg.file, [&] {
         try {
-            py::gil_scoped_release release;
-            return estimateToJson(estimateE(arg.scenario, options));
+            return interruptible(cancel, poll, [&] { return estimateToJson(estimateE(arg.scenario, options)); });
         } catch (const InputError& e) {  // a check of an option ("--spread"): named by its keyword, as the CLI does
             if (e.path().rfind("--", 0) != 0) throw;
             raiseValueError(e.path().substr(2) + ": " + e.message());
@@ -144,8 +156,9 @@ std::string estimateJson(const py::handle& scenario, long long samples, unsigned
 }
 
 py::object estimatePy(const py::handle& scenario, long long samples, unsigned long long seed, double spread,
-                      std::pair<long long, long long> shard, int threads, std::optional<double> bound) {
-    return jsonLoads(estimateJson(scenario, samples, seed, spread, shard, threads, bound));
+                      std::pair<long long, long long> shard, int threads, std::optional<double> bound,
+                      const py::object& progress) {
+    return jsonLoads(estimateJson(scenario, samples, seed, spread, shard, threads, bound, progress));
 }
 
 /// `formation-cli estimate --merge`: the shards' JSON texts (any order) combined, then the local search.
@@ -155,6 +168,8 @@ py::object mergeEstimatesPy(const std::vector<std::string>& shardJson, int threa
     for (std::size_t i = 0; i < shardJson.size(); ++i) names.push_back("shard " + std::to_string(i + 1));
     EstimateOptions options;
     options.threads = threads;
+    std::atomic<bool> cancel{false};
+    options.cancel = &cancel;
     const std::string json = translated("", [&] {
         std::vector<EstimateResult> shards;
         for (std::size_t i = 0; i < shardJson.size(); ++i) {
@@ -164,8 +179,8 @@ py::object mergeEstimatesPy(const std::vector<std::string>& shardJson, int threa
                 throw InputError(names[i], e.what());
             }
         }
-        py::gil_scoped_release release;
-        return estimateToJson(mergeEstimates(std::move(shards), options, names));
+        return interruptible(cancel, {},
+                             [&] { return estimateToJson(mergeEstimates(std::move(shards), options, names)); });
     });
     return jsonLoads(json);
 }
@@ -174,6 +189,7 @@ py::object mergeEstimatesPy(const std::vector<std::string>& shardJson, int threa
 
 void bindRuns(py::module_& m) {
     m.def("simulate", &simulatePy, py::arg("scenario"), py::arg("quantized") = true, py::arg("steps") = py::none(),
+          py::arg("progress") = py::none(),
           "Runs (1), (6)-(9) for t = 0..N. Returns a dict of numpy arrays: x, y, theta (N+1, n) and u1, u2, u3 "
           "(N, n), the columns of `formation-cli simulate --csv`; quantized=False gives the unquantized twin's "
           "(as --unquantized). steps overrides the horizon like --steps.");
@@ -181,12 +197,12 @@ void bindRuns(py::module_& m) {
           "The dict of `formation-cli analyze` (docs/cli.md).");
     m.def("estimate", &estimatePy, py::arg("scenario"), py::arg("samples"), py::arg("seed") = 1,
           py::arg("spread") = 1.0, py::arg("shard") = std::pair<long long, long long>{0, 1}, py::arg("threads") = 0,
-          py::arg("bound") = py::none(),
+          py::arg("bound") = py::none(), py::arg("progress") = py::none(),
           "The estimate of E (19) from below (docs/estimate.md): the dict of `formation-cli estimate`. "
           "shard=(i, k) runs the random phase of shard i (0-based) of k, as --shard i+1/k.");
     m.def("_estimate_json", &estimateJson, py::arg("scenario"), py::arg("samples"), py::arg("seed") = 1,
           py::arg("spread") = 1.0, py::arg("shard") = std::pair<long long, long long>{0, 1}, py::arg("threads") = 0,
-          py::arg("bound") = py::none(),
+          py::arg("bound") = py::none(), py::arg("progress") = py::none(),
           "estimate() as the JSON text of `formation-cli estimate` (for a shard: what _merge_estimates reads).");
     m.def("_merge_estimates", &mergeEstimatesPy, py::arg("shards"), py::arg("threads") = 0,
           "`formation-cli estimate --merge` of the shards' JSON texts: the dict of the unsharded estimate.");

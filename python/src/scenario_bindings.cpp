@@ -5,6 +5,7 @@
 #include "bindings.h"
 #include "common.h"
 
+#include "formation/expression.h"
 #include "formation/laws.h"
 #include "formation/rules.h"
 #include "formation/scenario_io.h"
@@ -53,6 +54,7 @@ py::array_t<double> robotsArray(const Scenario& sc) {
         m(i, 1) = p.y;
         m(i, 2) = p.theta;
     }
+    a.attr("setflags")(py::arg("write") = false);  // a copy: writing into it would be lost, so it raises
     return a;
 }
 
@@ -76,6 +78,7 @@ py::array_t<double> formationArray(const Scenario& sc) {
         m(i, 0) = sc.formation[static_cast<std::size_t>(i)].x;
         m(i, 1) = sc.formation[static_cast<std::size_t>(i)].y;
     }
+    a.attr("setflags")(py::arg("write") = false);
     return a;
 }
 
@@ -150,6 +153,26 @@ void setEdges(Scenario& sc, const py::handle& value) {
     sc.edges = std::move(edges);
 }
 
+/// d_1(t) as the pair of expressions (x, y); the file's checks (length, compiles, finite for t = 0..N-1).
+void setLeaderVelocity(Scenario& sc, const py::handle& value) {
+    if (py::isinstance<py::str>(value) || !py::isinstance<py::sequence>(value) || py::len(value) != 2)
+        raiseValueError("leader_velocity: expected a pair of expressions in t, e.g. (\"0.02\", \"0.03*sin(0.05*t)\")");
+    const py::sequence seq = py::reinterpret_borrow<py::sequence>(value);
+    std::string text[2];
+    static const char* names[2] = {"leader_velocity.x", "leader_velocity.y"};
+    for (int c = 0; c < 2; ++c) {
+        if (!py::isinstance<py::str>(seq[c]))
+            raiseValueError(std::string(names[c]) + ": expected a string, got " + typeName(seq[c]));
+        text[c] = seq[c].cast<std::string>();
+        if (text[c].size() > static_cast<std::size_t>(Limits::kMaxExpressionLength))
+            raiseValueError(std::string(names[c]) + ": longer than " + std::to_string(Limits::kMaxExpressionLength) +
+                            " characters (" + std::to_string(text[c].size()) + ")");
+        const std::string bad = checkExpression(names[c], text[c], sc.steps);
+        if (!bad.empty()) raiseValueError(bad);
+    }
+    sc.leaderVelocity = {text[0], text[1]};
+}
+
 std::string lawKeys() {
     std::string out;
     const auto laws = allLaws();
@@ -187,6 +210,11 @@ void save(const Scenario& sc, const py::handle& path) {
 void bindScenario(py::module_& m) {
     py::class_<Scenario> cls(m, "Scenario", "A scenario (docs/scenario-format.md). Setters apply the file's rules.");
     cls.def(py::init([] { return paperExample(); }), "The paper's Fig. 7 example.")
+        .def(py::init([](const py::handle& path) {
+                 if (py::isinstance<Scenario>(path)) return path.cast<Scenario>();
+                 return scenarioArg(path).scenario;
+             }),
+             py::arg("path"), "Reads the scenario file at path (or copies a Scenario).")
         .def_static(
             "from_json",
             [](const std::string& text) {
@@ -225,6 +253,18 @@ void bindScenario(py::module_& m) {
         .def_property("robots", &robotsArray, &setRobots, "numpy (n, 3): x, y, theta of each robot (a copy).")
         .def_property("formation", &formationArray, &setFormation, "numpy (n, 2): the desired positions p_i (a copy).")
         .def_property("edges", &edgesList, &setEdges, "List of (j, i), 1-based: robot i observes robot j.")
+        .def_property(
+            "leader_velocity",
+            [](const Scenario& sc) { return py::make_tuple(sc.leaderVelocity.x, sc.leaderVelocity.y); },
+            &setLeaderVelocity, "d_1(t) of (9): the pair of expressions in t (x, y), muparser syntax.")
+        .def_property(
+            "avoidance", [](const Scenario& sc) { return sc.avoidance.enabled; },
+            [](Scenario& sc, const py::handle& v) {
+                if (!py::isinstance<py::bool_>(v))
+                    raiseValueError("collision_avoidance.enabled: expected true or false, got " + typeName(v));
+                sc.avoidance.enabled = v.cast<bool>();
+            },
+            "Collision avoidance (10)-(11) on or off (collision_avoidance.enabled).")
         .def(py::self == py::self)
         .def("__repr__",
              [](const Scenario& sc) {

@@ -9,10 +9,13 @@
 
 #include "formation/controller.h"
 #include "formation/expression.h"
+#include "formation/scenario_io.h"
 
 #include <pybind11/numpy.h>
 
 #include <cmath>
+#include <cstring>
+#include <memory>
 #include <mutex>
 
 namespace formation::python {
@@ -30,8 +33,24 @@ public:
     int n() const { return state_.size(); }
     int t() const { return t_; }
     int steps() const { return scenario_.steps; }
+    bool quantized() const { return quantized_; }
+    const Scenario& scenario() const { return scenario_; }
     const LoopState& state() const { return state_; }
     std::mutex& mutex() { return mutex_; }
+
+    /// The whole state of the loop for pickling: t, then the seven vectors of
+    /// LoopState (robot (1) and the controller memory xi_i0, xi_i1 of (6), (9)).
+    std::vector<const std::vector<double>*> vectors() const {
+        return {&state_.x, &state_.y, &state_.theta, &state_.yx, &state_.yy, &state_.ex, &state_.ey};
+    }
+    /// Restores what vectors() gave (each of n values) at time t.
+    void restoreState(int t, const std::vector<std::vector<double>>& v) {
+        std::vector<double>* to[] = {&state_.x,  &state_.y,  &state_.theta, &state_.yx,
+                                     &state_.yy, &state_.ex, &state_.ey};
+        for (std::size_t k = 0; k < 7; ++k) *to[k] = v[k];
+        saved_ = state_;
+        t_ = t;
+    }
 
     /// u-tilde(t) of the scenario's law into ux, uy (n each).
     void desiredVelocity(double* out) {
@@ -100,11 +119,50 @@ private:
     std::mutex mutex_;  ///< one step at a time (the GIL is released inside)
 };
 
-/// A read-only numpy view of v, kept alive by `owner`.
-py::array view(const std::vector<double>& v, const py::handle& owner) {
-    py::array a(py::dtype::of<double>(), {static_cast<py::ssize_t>(v.size())}, {sizeof(double)}, v.data(), owner);
+/// A read-only numpy copy of v: the state at this t, unchanged by later steps.
+py::array snapshot(const std::vector<double>& v) {
+    py::array_t<double> a(static_cast<py::ssize_t>(v.size()), v.data());
     a.attr("setflags")(py::arg("write") = false);
     return a;
+}
+
+/// A read-only (n, 2) copy of the pairs (a_i, b_i).
+py::array pairs(const std::vector<double>& a, const std::vector<double>& b) {
+    py::array_t<double> out({static_cast<py::ssize_t>(a.size()), py::ssize_t{2}});
+    double* o = out.mutable_data();
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        o[2 * i] = a[i];
+        o[2 * i + 1] = b[i];
+    }
+    out.attr("setflags")(py::arg("write") = false);
+    return out;
+}
+
+/// The pickled state: (scenario JSON, quantized, t, [7 x bytes of n doubles]); the doubles travel as their bytes.
+py::tuple pickleState(Simulation& sim) {
+    std::lock_guard<std::mutex> lock(sim.mutex());
+    py::list vectors;
+    for (const std::vector<double>* v : sim.vectors())
+        vectors.append(py::bytes(reinterpret_cast<const char*>(v->data()), v->size() * sizeof(double)));
+    return py::make_tuple(toJson(sim.scenario()), sim.quantized(), sim.t(), vectors);
+}
+
+Simulation* unpickleState(const py::tuple& state) {
+    if (state.size() != 4) raiseValueError("Simulation: not a pickled Simulation state");
+    const LoadedScenario loaded = translated("", [&] { return parseScenario(state[0].cast<std::string>()); });
+    auto sim = translated("", [&] { return std::make_unique<Simulation>(loaded.scenario, state[1].cast<bool>()); });
+    const auto list = state[3].cast<py::list>();
+    if (list.size() != 7) raiseValueError("Simulation: not a pickled Simulation state");
+    std::vector<std::vector<double>> v(7);
+    for (std::size_t k = 0; k < 7; ++k) {
+        const std::string bytes = list[k].cast<std::string>();
+        if (bytes.size() != static_cast<std::size_t>(sim->n()) * sizeof(double))
+            raiseValueError("Simulation: not a pickled Simulation state");
+        v[k].resize(static_cast<std::size_t>(sim->n()));
+        std::memcpy(v[k].data(), bytes.data(), bytes.size());
+    }
+    sim->restoreState(state[2].cast<int>(), v);
+    return sim.release();
 }
 
 std::string shapeText(const py::array& a) {
@@ -125,14 +183,21 @@ void bindSimulation(py::module_& m) {
              py::arg("scenario"), py::arg("quantized") = true,
              "quantized=False steps the unquantized twin x*(t) (g = v, u1 = ||v||_2, u2 = u3 = 0) instead.")
         .def_property_readonly(
-            "x", [](py::object self) { return view(self.cast<Simulation&>().state().x, self); },
-            "numpy (n,) read-only view of x_i1(t)")
+            "x", [](const Simulation& sim) { return snapshot(sim.state().x); },
+            "numpy (n,) x_i1(t): a read-only copy (later steps do not change it)")
         .def_property_readonly(
-            "y", [](py::object self) { return view(self.cast<Simulation&>().state().y, self); },
-            "numpy (n,) read-only view of x_i2(t)")
+            "y", [](const Simulation& sim) { return snapshot(sim.state().y); }, "numpy (n,) x_i2(t): a read-only copy")
         .def_property_readonly(
-            "theta", [](py::object self) { return view(self.cast<Simulation&>().state().theta, self); },
-            "numpy (n,) read-only view of theta_i(t)")
+            "theta", [](const Simulation& sim) { return snapshot(sim.state().theta); },
+            "numpy (n,) theta_i(t): a read-only copy")
+        .def_property_readonly(
+            "xi0", [](const Simulation& sim) { return pairs(sim.state().yx, sim.state().yy); },
+            "numpy (n, 2) the controller memory xi_i0(t) = y_i(t) of (9): a read-only copy")
+        .def_property_readonly(
+            "xi1", [](const Simulation& sim) { return pairs(sim.state().ex, sim.state().ey); },
+            "numpy (n, 2) the controller memory xi_i1(t) of (6): a read-only copy")
+        .def_property_readonly("quantized", &Simulation::quantized)
+        .def(py::pickle(&pickleState, &unpickleState))
         .def_property_readonly("t", &Simulation::t)
         .def_property_readonly("steps", &Simulation::steps, "The scenario's horizon N (desired_velocity for t < N).")
         .def(

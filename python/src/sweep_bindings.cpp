@@ -54,7 +54,8 @@ std::vector<SweepAxis> axesOf(const py::dict& grid) {
 
 /// The JSON text of `formation-cli sweep` (a shard's is what mergeSweepShards reads).
 std::string sweepJson(const py::handle& scenario, const py::dict& grid, bool run, std::optional<long long> steps,
-                      int threads, std::optional<int> maxSettling, std::pair<long long, long long> shard) {
+                      int threads, std::optional<int> maxSettling, std::pair<long long, long long> shard,
+                      const py::object& progress) {
     const std::vector<SweepAxis> axes = axesOf(grid);
     if (steps && (*steps < 1 || *steps > Limits::kMaxSteps))
         raiseValueError("steps: must be in 1.." + std::to_string(Limits::kMaxSteps) + ", got " +
@@ -73,11 +74,20 @@ std::string sweepJson(const py::handle& scenario, const py::dict& grid, bool run
     options.maxSettling = maxSettling;
     options.shardIndex = static_cast<int>(shard.first);
     options.shardCount = static_cast<int>(shard.second);
+    std::atomic<bool> cancel{false};
+    std::atomic<long long> done{0}, total{0};
+    options.cancel = &cancel;
+    options.progress = [&](int d, int t) {  // from any thread, in any order: keep the largest
+        total.store(t);
+        long long seen = done.load();
+        while (d > seen && !done.compare_exchange_weak(seen, d)) {}
+    };
+    const auto poll =
+        progressPoll(progress, [&] { return std::pair<long long, long long>(done.load(), total.load()); });
     const std::string json = translated(arg.file, [&] {
         try {
             if (options.steps > 0) requireHorizonWithinLimits(arg.scenario, options.steps);
-            py::gil_scoped_release release;
-            return sweepToJson(sweep(arg.scenario, axes, options));
+            return interruptible(cancel, poll, [&] { return sweepToJson(sweep(arg.scenario, axes, options)); });
         } catch (const InputError& e) {  // the grid's own checks ("--param"): not the file's
             if (e.path().rfind("--", 0) != 0) throw;
             raiseValueError("grid: " + e.message());
@@ -87,8 +97,9 @@ std::string sweepJson(const py::handle& scenario, const py::dict& grid, bool run
 }
 
 py::object sweepPy(const py::handle& scenario, const py::dict& grid, bool run, std::optional<long long> steps,
-                   int threads, std::optional<int> maxSettling, std::pair<long long, long long> shard) {
-    return jsonLoads(sweepJson(scenario, grid, run, steps, threads, maxSettling, shard))["points"];
+                   int threads, std::optional<int> maxSettling, std::pair<long long, long long> shard,
+                   const py::object& progress) {
+    return jsonLoads(sweepJson(scenario, grid, run, steps, threads, maxSettling, shard, progress))["points"];
 }
 
 /// `formation-cli sweep --merge` of the shards' JSON texts (any order): the points of the whole sweep.
@@ -105,14 +116,14 @@ py::object mergeSweepShardsPy(const std::vector<std::string>& shardJson) {
 void bindSweep(py::module_& m) {
     m.def("sweep", &sweepPy, py::arg("scenario"), py::arg("grid"), py::arg("run") = true, py::arg("steps") = py::none(),
           py::arg("threads") = 0, py::arg("max_settling") = py::none(),
-          py::arg("shard") = std::pair<long long, long long>{0, 1},
+          py::arg("shard") = std::pair<long long, long long>{0, 1}, py::arg("progress") = py::none(),
           "The analysis at every point of the grid {parameter: [values], ...} (the last parameter varies fastest): "
           "the list of points of `formation-cli sweep` (docs/cli.md), each a dict with the point's values and the "
           "figures of `analyze` (or its one-line error). run=False skips the simulation (--no-run); shard=(i, k) "
           "runs the points with index % k == i (--shard i+1/k).");
     m.def("_sweep_json", &sweepJson, py::arg("scenario"), py::arg("grid"), py::arg("run") = true,
           py::arg("steps") = py::none(), py::arg("threads") = 0, py::arg("max_settling") = py::none(),
-          py::arg("shard") = std::pair<long long, long long>{0, 1},
+          py::arg("shard") = std::pair<long long, long long>{0, 1}, py::arg("progress") = py::none(),
           "sweep() as the JSON text of `formation-cli sweep` (for a shard: what _merge_sweep_shards reads).");
     m.def("_merge_sweep_shards", &mergeSweepShardsPy, py::arg("shards"),
           "`formation-cli sweep --merge` of the shards' JSON texts: the points of the whole sweep.");

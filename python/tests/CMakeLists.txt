@@ -6,15 +6,20 @@ set(fd_python_env
     FORMATION_CLI=$<TARGET_FILE:formation-cli>
     FD_SOURCE_DIR=${PROJECT_SOURCE_DIR}
     MPLBACKEND=Agg
-    PYTHONDONTWRITEBYTECODE=1)
-foreach(suite cli_equality distributed errors setters simulation sweep threads)
+    PYTHONDONTWRITEBYTECODE=1
+    FD_BUILD_DIR=${PROJECT_BINARY_DIR}
+    FD_VERSION=${PROJECT_VERSION}
+    FD_PYTHON_INSTALL_DIR=${FD_PYTHON_INSTALL_DIR})
+foreach(suite cli_equality distributed errors setters simulation sweep threads
+        pickling pitfalls interrupt results stubs)
   add_test(NAME python.${suite}
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_${suite}.py)
   set_tests_properties(python.${suite} PROPERTIES ENVIRONMENT "${fd_python_env}" TIMEOUT 900 LABELS python)
 endforeach()
 # A real LocalCluster of two worker processes (offline, on 127.0.0.1); its workers find the module through
 # PYTHONPATH above.
-set_tests_properties(python.distributed PROPERTIES TIMEOUT 120)
+set_tests_properties(python.distributed python.pickling PROPERTIES TIMEOUT 300)
+
 
 set(fd_example_out ${PROJECT_BINARY_DIR}/python/examples)
 file(GLOB fd_python_examples CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/python/*.py)

@@ -69,7 +69,7 @@ def test_simulate_steps_override_equals_cli(example, tmp_path):
 @pytest.mark.parametrize("example", EXAMPLES, ids=os.path.basename)
 def test_analyze_equals_cli_json(example):
     _, stdout, _ = run_cli("analyze", example)
-    want = json.loads(stdout)
+    want = formation.from_cli_json(stdout)  # the eigenvalues [[re, im], ...] as a complex array
     got = formation.analyze(example)
     assert got == want
     assert formation.analyze(formation.load(example)) == want
@@ -84,7 +84,7 @@ def test_analyze_fig07_theorem1_bound():
 
 def test_analyze_steps_override_equals_cli():
     _, stdout, _ = run_cli("analyze", EXAMPLES[0], "--steps", "30")
-    assert formation.analyze(EXAMPLES[0], steps=30) == json.loads(stdout)
+    assert formation.analyze(EXAMPLES[0], steps=30) == formation.from_cli_json(stdout)
 
 
 @pytest.mark.parametrize("shard", [None, (0, 2), (1, 2)])

@@ -58,3 +58,39 @@ def test_errors(client):
         formation.distributed.sweep(client, FIG07, {"kapa": [0.1]})
     with pytest.raises(ValueError, match=r"^samples: must be in 1\.\.1000000000, got 0$"):
         formation.distributed.estimate(client, FIG07, 0)
+
+
+def test_default_is_one_shard_per_worker_thread():
+    # One worker process with two threads: two shards by default (one per thread), not one per worker.
+    cluster = distributed.LocalCluster(n_workers=1, processes=True, threads_per_worker=2, dashboard_address=None,
+                                       scheduler_port=0, host="127.0.0.1")
+    try:
+        with distributed.Client(cluster) as c:
+            assert sum(c.nthreads().values()) == 2
+            assert formation.distributed._shard_count(c, None) == 2
+            seen = []
+            real_submit = c.submit
+
+            def counting_submit(f, *args, **kwargs):
+                seen.append(getattr(f, "__name__", f))
+                return real_submit(f, *args, **kwargs)
+
+            c.submit = counting_submit
+            got = formation.distributed.estimate(c, FIG07, samples=200, seed=4)
+            assert seen == ["_estimate_shard"] * 2
+            assert got == formation.estimate(FIG07, samples=200, seed=4, threads=1)
+    finally:
+        cluster.close()
+
+
+def test_futures_next_to_the_blocking_calls(client):
+    grid = {"kappa": [0.02, 0.05, 0.1]}
+    f_sweep = formation.distributed.submit_sweep(client, FIG07, grid, steps=60)
+    f_est = formation.distributed.submit_estimate(client, FIG07, samples=300, seed=7)
+    assert isinstance(f_sweep, distributed.Future) and isinstance(f_est, distributed.Future)
+    assert f_est.result(timeout=120) == formation.estimate(FIG07, samples=300, seed=7, threads=1)
+    assert f_sweep.result(timeout=120) == formation.sweep(FIG07, grid, steps=60)
+    assert formation.distributed.submit_estimate(client, FIG07, 100, shards=1).result(timeout=120) == \
+        formation.estimate(FIG07, 100, threads=1)
+    with pytest.raises(ValueError, match=r"^grid: unknown parameter 'kapa'"):
+        formation.distributed.submit_sweep(client, FIG07, {"kapa": [0.1]}).result(timeout=120)

@@ -83,7 +83,7 @@ def test_estimate_argument_errors():
     # estimateE's own checks on the options name the keyword, not the file
     with pytest.raises(ValueError, match=r"^spread: starts of robot \d+ would exceed the limit 1e9$"):
         sc = formation.load(EXAMPLES[0])
-        f = sc.formation
+        f = sc.formation.copy()  # sc.formation is a read-only copy
         f[2, 0] = 9.995e8
         sc.formation = f
         formation.estimate(sc, samples=10, spread=1e6)

@@ -119,7 +119,7 @@ def test_robots_and_formation():
     d = json.load(open(EXAMPLES[0]))
     assert np.array_equal(sc.robots, [[r["x"], r["y"], r["theta"]] for r in d["robots"]])
     assert np.array_equal(sc.formation, d["formation"])
-    r = sc.robots
+    r = sc.robots.copy()  # a read-only copy: change a copy and assign it
     r[2, 1] = 1e10
 
     def mutate(dd):

@@ -90,15 +90,14 @@ def test_non_finite_u_raises_and_leaves_the_state(value):
     assert np.array_equal(bits(sim.x), bits(r["x"][-1]))
 
 
-def test_views_are_read_only_and_follow_the_state():
+def test_state_arrays_are_read_only_copies():
     sim = formation.Simulation(EXAMPLES[0])
     x = sim.x
     with pytest.raises(ValueError):
         x[0] = 1.0
     sim.step(sim.desired_velocity())
-    assert np.array_equal(x, sim.x)  # the view shows the current state
-    del sim
-    assert x.shape == (5,)  # the view keeps the simulation alive
+    assert not np.array_equal(x, sim.x)  # a copy of the state at t = 0: appending it needs no .copy()
+    assert np.array_equal(x, formation.simulate(EXAMPLES[0])["x"][0])
 
 
 def test_desired_velocity_past_the_horizon():

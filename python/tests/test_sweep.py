@@ -1,7 +1,6 @@
 """formation.sweep equals the points of `formation-cli sweep` exactly; each point is analyze of the scenario
 with its values written in; bad grids raise ValueError."""
 
-import json
 import os
 
 import pytest
@@ -13,7 +12,7 @@ from conftest import EXAMPLES, run_cli
 @pytest.mark.parametrize("example", EXAMPLES, ids=os.path.basename)
 def test_sweep_equals_cli(example):
     _, stdout, _ = run_cli("sweep", example, "--param", "kappa", "--values", "0.02,0.05,0.3", "--threads", "1")
-    want = json.loads(stdout)["points"]
+    want = formation.from_cli_json(stdout)["points"]
     assert formation.sweep(example, {"kappa": [0.02, 0.05, 0.3]}, threads=1) == want
     assert formation.sweep(formation.load(example), {"kappa": [0.02, 0.05, 0.3]}) == want
 
@@ -23,9 +22,10 @@ def test_two_axes_options_and_shards_equal_cli():
             "--values", "2,4,8", "--steps", "40", "--max-settling", "300"]
     _, stdout, _ = run_cli(*args)
     grid = {"vbar": [0.1, 0.2], "rotation_divisions": [2, 4, 8]}
-    assert formation.sweep(EXAMPLES[0], grid, steps=40, max_settling=300) == json.loads(stdout)["points"]
+    want = formation.from_cli_json(stdout)["points"]
+    assert formation.sweep(EXAMPLES[0], grid, steps=40, max_settling=300) == want
     _, stdout, _ = run_cli(*args, "--no-run", "--shard", "2/3")
-    assert formation.sweep(EXAMPLES[0], grid, run=False, steps=40, max_settling=300, shard=(1, 3)) == json.loads(
+    assert formation.sweep(EXAMPLES[0], grid, run=False, steps=40, max_settling=300, shard=(1, 3)) == formation.from_cli_json(
         stdout)["points"]
 
 
