@@ -30,8 +30,21 @@ foreach(f IN LISTS fd_python_sources)
 endforeach()
 add_custom_target(formation_python ALL DEPENDS ${fd_python_outputs} _formation)
 
-set(FD_PYTHON_INSTALL_DIR ${Python3_SITEARCH} CACHE PATH
-    "Where cmake --install puts the Python package formation (default: the interpreter's site-packages)")
+# Relative to the prefix (cmake --install build --prefix P puts it under P), in the interpreter's layout:
+# lib/python3.X/dist-packages for Debian's python3 (on its sys.path under /usr and /usr/local),
+# lib/python3.X/site-packages otherwise. An absolute path is used as it is.
+if(Python3_SITEARCH MATCHES "dist-packages")
+  set(fd_python_site dist-packages)
+else()
+  set(fd_python_site site-packages)
+endif()
+set(fd_python_rel lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/${fd_python_site})
+set(FD_PYTHON_INSTALL_DIR ${fd_python_rel} CACHE PATH
+    "Where cmake --install puts the Python package formation (relative: under the install prefix)")
+if(FD_PYTHON_INSTALL_DIR STREQUAL Python3_SITEARCH)  # the old default (an absolute path) in an existing cache
+  set(FD_PYTHON_INSTALL_DIR ${fd_python_rel} CACHE PATH
+      "Where cmake --install puts the Python package formation (relative: under the install prefix)" FORCE)
+endif()
 install(TARGETS _formation LIBRARY DESTINATION ${FD_PYTHON_INSTALL_DIR}/formation)
 install(FILES ${fd_python_sources} ${FD_PYTHON_DIR}/formation/_version.py
         DESTINATION ${FD_PYTHON_INSTALL_DIR}/formation)

@@ -11,7 +11,7 @@ set(fd_python_env
     FD_VERSION=${PROJECT_VERSION}
     FD_PYTHON_INSTALL_DIR=${FD_PYTHON_INSTALL_DIR})
 foreach(suite cli_equality distributed errors setters simulation sweep threads
-        pickling pitfalls interrupt results stubs)
+        pickling pitfalls interrupt results stubs install)
   add_test(NAME python.${suite}
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_${suite}.py)
   set_tests_properties(python.${suite} PROPERTIES ENVIRONMENT "${fd_python_env}" TIMEOUT 900 LABELS python)
@@ -19,6 +19,8 @@ endforeach()
 # A real LocalCluster of two worker processes (offline, on 127.0.0.1); its workers find the module through
 # PYTHONPATH above.
 set_tests_properties(python.distributed python.pickling PROPERTIES TIMEOUT 300)
+# cmake --install writes into the build directory: not beside another install.
+set_tests_properties(python.install PROPERTIES RUN_SERIAL TRUE)
 
 
 set(fd_example_out ${PROJECT_BINARY_DIR}/python/examples)
