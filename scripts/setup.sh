@@ -15,6 +15,8 @@ packages=(
   libhdf5-dev python3-h5py python3-numpy python3-scipy
   pybind11-dev python3-dev python3-pytest python3-matplotlib
   python3-distributed
+  python3-xarray python3-tqdm python3-pandas
+  python3-setuptools python3-wheel python3-pybind11 python3-venv python3-pip
   ffmpeg poppler-utils
 )
 missing=()

@@ -9,7 +9,8 @@ set(fd_python_env
     PYTHONDONTWRITEBYTECODE=1
     FD_BUILD_DIR=${PROJECT_BINARY_DIR}
     FD_VERSION=${PROJECT_VERSION}
-    FD_PYTHON_INSTALL_DIR=${FD_PYTHON_INSTALL_DIR})
+    FD_PYTHON_INSTALL_DIR=${FD_PYTHON_INSTALL_DIR}
+    "FD_PIP_CMAKE_ARGS=-DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE} -DFD_WERROR=${FD_WERROR}")
 foreach(suite cli_equality distributed errors setters simulation sweep threads
         pickling pitfalls interrupt results stubs install)
   add_test(NAME python.${suite}
@@ -22,6 +23,12 @@ set_tests_properties(python.distributed python.pickling PROPERTIES TIMEOUT 300)
 # cmake --install writes into the build directory: not beside another install.
 set_tests_properties(python.install PROPERTIES RUN_SERIAL TRUE)
 
+# pip install . into a venv: configures and builds formation_core and the module again (through ccache
+# when it is configured, -j2): minutes on a cold cache, so it has the label `pip` (ctest -LE pip skips it).
+add_test(NAME python.pip
+         COMMAND ${Python3_EXECUTABLE} -m pytest -q -s -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_pip.py)
+set_tests_properties(python.pip PROPERTIES ENVIRONMENT "${fd_python_env}" TIMEOUT 3600 LABELS "python;pip"
+                     RUN_SERIAL TRUE)
 
 set(fd_example_out ${PROJECT_BINARY_DIR}/python/examples)
 file(GLOB fd_python_examples CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/python/*.py)
