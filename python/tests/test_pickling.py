@@ -56,11 +56,16 @@ def test_process_pool_executor_map_with_timeout(method):
     print(f"ProcessPoolExecutor(2, {method}).map(analyze/simulate): equal to the local calls")
 
 
-distributed = pytest.importorskip("distributed")
+try:
+    import distributed
+except ImportError:  # python3-distributed (scripts/setup.sh); only the Dask idioms need it
+    distributed = None
 
 
 @pytest.fixture(scope="module")
 def client():
+    if distributed is None:
+        pytest.skip("dask.distributed is not installed")
     cluster = distributed.LocalCluster(n_workers=2, processes=True, threads_per_worker=1, dashboard_address=None,
                                        scheduler_port=0, host="127.0.0.1")
     c = distributed.Client(cluster)
@@ -96,9 +101,16 @@ def _unpickle_and_step(data, steps):
     return _step_on(pickle.loads(data), steps)
 
 
+@pytest.fixture(scope="module")
+def elsewhere():
+    """Another process, started afresh (spawn): nothing of this one's state but what the pickle carries."""
+    with concurrent.futures.ProcessPoolExecutor(max_workers=1, mp_context=multiprocessing.get_context("spawn")) as ex:
+        yield ex
+
+
 @pytest.mark.parametrize("example", EXAMPLES, ids=os.path.basename)
 @pytest.mark.parametrize("quantized", [True, False], ids=["quantized", "twin"])
-def test_simulation_pickled_at_step_40_steps_on_identically(example, quantized):
+def test_simulation_pickled_at_step_40_steps_on_identically(example, quantized, elsewhere):
     sc = formation.load(example)
     sim = formation.Simulation(sc, quantized)
     for _ in range(40):
@@ -108,11 +120,10 @@ def test_simulation_pickled_at_step_40_steps_on_identically(example, quantized):
     copies = [pickle.loads(data), copy.deepcopy(sim), copy.copy(sim)]
     for c in copies:
         assert c.t == 40 and c.quantized == quantized
-    with concurrent.futures.ProcessPoolExecutor(max_workers=1, mp_context=multiprocessing.get_context("spawn")) as ex:
-        elsewhere = ex.submit(_unpickle_and_step, data, rest).result(timeout=120)
+    there = elsewhere.submit(_unpickle_and_step, data, rest).result(timeout=120)
     want = _step_on(sim, rest)
     assert len(want) == rest and want[-1][0] == sc.steps
-    for got in [elsewhere] + [_step_on(c, rest) for c in copies]:
+    for got in [there] + [_step_on(c, rest) for c in copies]:
         assert len(got) == len(want)
         for g, w in zip(got, want):
             assert g[0] == w[0] and all(np.array_equal(a, b) for a, b in zip(g[1:], w[1:]))
