@@ -5,6 +5,7 @@ Simulation pickles and deep-copies with its whole state: stepped on elsewhere it
 
 import concurrent.futures
 import copy
+import functools
 import multiprocessing
 import os
 import pickle
@@ -53,7 +54,12 @@ def test_process_pool_executor_map_with_timeout(method):
     with concurrent.futures.ProcessPoolExecutor(max_workers=2, mp_context=ctx) as ex:
         runs = list(ex.map(formation.simulate, EXAMPLES[:2], timeout=120))
     assert runs == [formation.simulate(f) for f in EXAMPLES[:2]]
-    print(f"ProcessPoolExecutor(2, {method}).map(analyze/simulate): equal to the local calls")
+    # estimate on every core here first (TBB's worker threads are up when the workers fork), then in them
+    want = formation.estimate(EXAMPLES[0], 500, seed=3)
+    with concurrent.futures.ProcessPoolExecutor(max_workers=2, mp_context=ctx) as ex:
+        got = list(ex.map(functools.partial(formation.estimate, samples=500, seed=3), EXAMPLES[:1] * 4, timeout=120))
+    assert got == [want] * 4
+    print(f"ProcessPoolExecutor(2, {method}).map(analyze/simulate/estimate): equal to the local calls")
 
 
 try:
