@@ -5,7 +5,7 @@ can be stopped with Ctrl-C (KeyboardInterrupt within tens of milliseconds) and t
 `progress(done, total)` callback, called on the calling thread (docs/python.md)."""
 
 import os
-from typing import Callable, Optional, Sequence, Tuple, Union
+from typing import Callable, Optional, Tuple, Union
 
 from . import _formation
 from ._formation import Scenario

@@ -4,11 +4,8 @@ signatures for inspect.signature() and numpy-style docstrings, Scenario(path) an
 formation.Simulation); only their __init__ and methods are replaced by Python functions that call the
 extension's."""
 
-from typing import Optional
-
 import numpy as np
 
-from . import _formation
 from ._formation import Scenario, Simulation
 
 __all__ = ["Scenario", "Simulation"]
