@@ -6,7 +6,6 @@
 // arguments or input, 1 when an output cannot be written.
 
 #include "cli_common.h"
-#include "cli_design.h"
 
 #include "formation/commands.h"
 #include "formation/error.h"
@@ -26,7 +25,6 @@ namespace {
 using namespace formation;
 using cli::BadArgument;
 using cli::oneLine;
-using cli::parseNumber;
 
 struct Args {
     std::string file;
@@ -34,27 +32,12 @@ struct Args {
     int steps = -1;
 };
 
-Args parse(int argc, char** argv) {
+Args parse(const cli::Args& in) {
     Args a;
-    for (int i = 2; i < argc; ++i) {
-        const std::string arg = argv[i];
-        auto value = [&]() -> std::string {
-            if (i + 1 >= argc) throw BadArgument(arg + " needs a value");
-            return argv[++i];
-        };
-        if (arg == "--csv")
-            a.csv = value();
-        else if (arg == "--json")
-            a.json = value();
-        else if (arg == "--steps")
-            a.steps = parseNumber<int>(arg, value(), 1, Limits::kMaxSteps);
-        else if (!arg.empty() && arg[0] == '-' && arg != "-")
-            throw BadArgument("unknown option '" + arg + "'");
-        else if (a.file.empty())
-            a.file = arg;
-        else
-            throw BadArgument("unexpected argument '" + arg + "'");
-    }
+    a.file = in.file();
+    a.csv = in.text("--csv");
+    a.json = in.text("--json");
+    if (const auto steps = in.integer("--steps")) a.steps = static_cast<int>(*steps);
     if (a.file.empty()) throw BadArgument("missing scenario FILE");
     if (!a.csv && !a.json) throw BadArgument("needs --csv OUT or --json OUT (- for standard output)");
     if (a.csv && a.json && *a.csv == *a.json)
@@ -99,11 +82,8 @@ struct Output {
     }
 };
 
-}  // namespace
-
-int runCommands(int argc, char** argv) {
-    Args a;
-    if (!cli::parseArguments("commands", [&] { a = parse(argc, argv); })) return 2;
+int runCommands(const cli::Args& in) {
+    const Args a = parse(in);
     try {
         const LoadedScenario loaded = loadScenarioFile(a.file);
         for (const std::string& w : loaded.warnings) std::cerr << "warning: " << oneLine(w) << "\n";
@@ -114,6 +94,7 @@ int runCommands(int argc, char** argv) {
                 throw InputError("--steps " + std::to_string(a.steps), e.message());
             }
         }
+        if (in.check) return cli::checked();
         std::optional<Output> csv, json;
         for (auto [name, out] : {std::pair{&a.csv, &csv}, std::pair{&a.json, &json}}) {
             if (!*name) continue;
@@ -141,4 +122,25 @@ int runCommands(int argc, char** argv) {
         std::cerr << "error: " << oneLine(a.file + ": " + e.what()) << "\n";
     }
     return 2;
+}
+
+}  // namespace
+
+const cli::Verb& commandsVerb() {
+    static const cli::Verb verb{
+        "commands",
+        {"commands FILE (--csv OUT | --json OUT)... [--steps N]"},
+        "The inputs of (8) each robot is given each step, with a plain reading of each under model (1) "
+        "(docs/cli.md). OUT may be - for standard output.",
+        {
+            cli::text("--csv", "OUT", "write the commands as CSV"),
+            cli::text("--json", "OUT", "write the commands as JSON"),
+            cli::integer("--steps", "N", 1, Limits::kMaxSteps,
+                         "the horizon (default: the scenario's simulation.steps)"),
+        },
+        1,
+        false,
+        runCommands,
+    };
+    return verb;
 }

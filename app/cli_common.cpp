@@ -1,6 +1,7 @@
 #include "cli_common.h"
 
 #include "formation/error.h"
+#include "formation/printable.h"
 #include "formation/scenario.h"
 
 #include <cstdio>
@@ -12,34 +13,7 @@
 
 namespace cli {
 
-std::string oneLine(const std::string& s) { return formation::escapeControlCharacters(s, "\\x"); }
-
-void parseShard(const std::string& v, int& index, int& count) {
-    const auto slash = v.find('/');
-    if (slash == std::string::npos) throw BadArgument("--shard: expected I/K, got '" + v + "'");
-    count = parseNumber<int>("--shard K", v.substr(slash + 1), 1, 1000000);
-    index = parseNumber<int>("--shard I", v.substr(0, slash), 1, count) - 1;
-}
-
-void takePositional(const std::string& arg, bool merging, std::vector<std::string>& merge, std::string& file) {
-    if (!arg.empty() && arg[0] == '-' && arg != "-") throw BadArgument("unknown option '" + arg + "'");
-    if (merging)
-        merge.push_back(arg);
-    else if (file.empty())
-        file = arg;
-    else
-        throw BadArgument("unexpected argument '" + arg + "'");
-}
-
-bool parseArguments(const char* verb, const std::function<void()>& parse) {
-    try {
-        parse();
-        return true;
-    } catch (const BadArgument& e) {
-        std::cerr << "error: " << verb << ": " << oneLine(e.what()) << "\n";
-        return false;
-    }
-}
+std::string oneLine(const std::string& s) { return formation::printableLine(s); }
 
 formation::LoadedScenario loadWithWarnings(const std::string& file) {
     formation::LoadedScenario loaded = formation::loadScenarioFile(file);

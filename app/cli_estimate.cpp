@@ -5,14 +5,12 @@
 // JSON on stdout; exit 2 with one line on stderr for bad arguments or input,
 // 1 when an output cannot be written or there is no valid start to write.
 
-#include "cli_estimate.h"
 #include "cli_common.h"
 
 #include "formation/error.h"
 #include "formation/estimate.h"
 #include "formation/scenario_io.h"
 
-#include <charconv>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -29,7 +27,6 @@ using namespace formation;
 
 using cli::BadArgument;
 using cli::oneLine;
-using cli::parseNumber;
 using cli::readFile;
 using cli::writeAtomically;
 
@@ -38,48 +35,51 @@ struct Args {
     std::vector<std::string> merge;
     bool merging = false;
     EstimateOptions options;
-    bool samplesGiven = false;
     std::optional<std::string> writeStart;
 };
 
-Args parse(int argc, char** argv) {
+Args parse(const cli::Args& in) {
     Args a;
-    for (int i = 2; i < argc; ++i) {
-        const std::string arg = argv[i];
-        auto value = [&]() -> std::string {
-            if (i + 1 >= argc) throw BadArgument(arg + " needs a value");
-            return argv[++i];
-        };
-        if (arg == "--merge")
-            a.merging = true;
-        else if (arg == "--samples") {
-            a.options.samples = parseNumber<long long>(arg, value(), 1, kEstimateMaxSamples);
-            a.samplesGiven = true;
-        } else if (arg == "--seed")
-            a.options.seed = parseNumber<unsigned long long>(arg, value(), 0, ~0ULL);
-        else if (arg == "--spread")
-            a.options.spread = parseNumber<double>(arg, value(), 0.0, kEstimateMaxSpread);
-        else if (arg == "--threads")
-            a.options.threads = parseNumber<int>(arg, value(), 1, 1024);
-        else if (arg == "--bound")
-            a.options.bound = parseNumber<double>(arg, value(), 0.0, 1e300);
-        else if (arg == "--write-start")
-            a.writeStart = value();
-        else if (arg == "--shard") {
-            cli::parseShard(value(), a.options.shardIndex, a.options.shardCount);
-        } else
-            cli::takePositional(arg, a.merging, a.merge, a.file);
+    a.file = in.file();
+    a.merge = in.merge;
+    a.merging = in.merging;
+    for (const cli::Given& g : in.given) {
+        const std::string name = g.option->name;
+        if (name == "--samples")
+            a.options.samples = g.value.integer;
+        else if (name == "--seed")
+            a.options.seed = g.value.unsignedInteger;
+        else if (name == "--spread")
+            a.options.spread = g.value.real;
+        else if (name == "--threads")
+            a.options.threads = static_cast<int>(g.value.integer);
+        else if (name == "--bound")
+            a.options.bound = g.value.real;
+        else if (name == "--write-start")
+            a.writeStart = g.value.text;
+        else if (name == "--shard") {
+            a.options.shardIndex = g.value.shardIndex;
+            a.options.shardCount = g.value.shardCount;
+        }
     }
     if (a.merging) {
         if (!a.file.empty()) throw BadArgument("--merge takes shard files only, not a scenario FILE");
         if (a.merge.empty()) throw BadArgument("--merge needs shard files");
-        if (a.samplesGiven || a.options.shardCount != 1 || a.options.bound)
+        if (in.has("--samples") || a.options.shardCount != 1 || a.options.bound)
             throw BadArgument("--merge takes the samples, seed, spread, shards and bound from the shard files");
         return a;
     }
     if (a.file.empty()) throw BadArgument("missing scenario FILE");
-    if (!a.samplesGiven) throw BadArgument("estimate needs --samples N");
+    if (!in.has("--samples")) throw BadArgument("estimate needs --samples N");
     return a;
+}
+
+/// What estimateE() checks of the options before it runs (for --check): the
+/// random phase (all but kEstimateLocalPercent of the budget) holds every shard.
+void checkOptions(const EstimateOptions& o) {
+    const long long random = o.samples - o.samples * kEstimateLocalPercent / 100;
+    if (o.shardCount > random)
+        throw InputError("--shard", "needs 1 <= I <= K <= " + std::to_string(random) + " (the random samples)");
 }
 
 int report(const EstimateResult& r, const Args& a, const Scenario& sc) {
@@ -103,15 +103,13 @@ int report(const EstimateResult& r, const Args& a, const Scenario& sc) {
     return rc;
 }
 
-}  // namespace
-
-int runEstimate(int argc, char** argv) {
-    Args a;
-    if (!cli::parseArguments("estimate", [&] { a = parse(argc, argv); })) return 2;
+int runEstimate(const cli::Args& in) {
+    const Args a = parse(in);
     std::string current = a.merging ? std::string("--merge") : a.file;
     return cli::guarded(
         current,
         [&] {
+            if (a.merging && in.check) return cli::checked();  // the shards are read when merging
             if (a.merging) {
                 std::vector<EstimateResult> shards;
                 for (const std::string& name : a.merge) {
@@ -128,7 +126,39 @@ int runEstimate(int argc, char** argv) {
                 return report(r, a, parseScenario(r.scenarioJson).scenario);
             }
             const LoadedScenario loaded = cli::loadWithWarnings(a.file);
+            if (in.check) {
+                checkOptions(a.options);
+                return cli::checked();
+            }
             return report(estimateE(loaded.scenario, a.options), a, loaded.scenario);
         },
         a.merging);
+}
+
+}  // namespace
+
+const cli::Verb& estimateVerb() {
+    static const cli::Verb verb{
+        "estimate",
+        {"estimate FILE --samples N [--seed S] [--spread R] [--threads K] [--shard I/K]",
+         "         [--bound B] [--write-start OUT.json]",
+         "estimate --merge A.json B.json ... [--threads K] [--write-start OUT.json]"},
+        "An estimate of the performance index E (19) from below: random starts, then a local search (docs/estimate.md). "
+        "JSON on stdout.",
+        {
+            cli::integer("--samples", "N", 1, kEstimateMaxSamples,
+                         "the sample budget (random starts and local search)"),
+            cli::unsignedInteger("--seed", "S", "the seed of the random stream (default 1)"),
+            cli::real("--spread", "R", 0.0, kEstimateMaxSpread, "follower offsets uniform in [-R, R]^2 (default 1)"),
+            cli::integer("--threads", "K", 1, 1024, "worker threads (default: every core)"),
+            cli::shard("--shard", "run shard I of K (the random phase of its part only)"),
+            cli::real("--bound", "B", 0.0, 1e300, "compare against B instead of the Theorem 1 bound"),
+            cli::text("--write-start", "OUT.json", "write the scenario with the worst start found"),
+            cli::flag("--merge", "combine the shard files that follow and run the local search"),
+        },
+        1,
+        true,
+        runEstimate,
+    };
+    return verb;
 }

@@ -1,14 +1,10 @@
-// formation-cli: run and analyse scenario files headless.
-//   formation-cli simulate FILE [--steps N] [--unquantized] [--csv OUT] [--h5 OUT]
-//   formation-cli analyze  FILE [--steps N]
-//   formation-cli generate --robots N [--seed S] [--degree D]
-//   formation-cli estimate ... (cli_estimate.cpp)
-//   formation-cli sweep ... / suggest ... / commands ... (cli_sweep.cpp, cli_suggest.cpp, cli_commands.cpp)
+// formation-cli: run and analyse scenario files headless. main() finds the
+// verb in the table (cli_verbs.h, cli_table.cpp) and runs it; this file holds
+// the verbs simulate, analyze and generate.
 // Exit 0 on success, 2 with one line on stderr for any invalid input or
 // numerical fault, 1 when an output cannot be written.
 
-#include "cli_design.h"
-#include "cli_estimate.h"
+#include "cli_common.h"
 
 #include "formation/analysis.h"
 #include "formation/error.h"
@@ -19,7 +15,6 @@
 #include "formation/scenario_io.h"
 #include "formation/simulator.h"
 
-#include <charconv>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -34,80 +29,22 @@ namespace {
 
 using namespace formation;
 
-constexpr const char* kUsage =
-    "usage: formation-cli simulate FILE [--steps N] [--unquantized] [--csv OUT] [--h5 OUT]\n"
-    "       formation-cli analyze FILE [--steps N]\n"
-    "       formation-cli generate --robots N [--seed S] [--degree D]\n"
-    "       formation-cli estimate FILE --samples N [--seed S] [--spread R] [--threads K] [--shard I/K]\n"
-    "                              [--bound B] [--write-start OUT.json]\n"
-    "       formation-cli estimate --merge A.json B.json ... [--threads K] [--write-start OUT.json]\n"
-    "       formation-cli sweep FILE --param NAME (--values a,b,c | --from A --to B --count N [--log])\n"
-    "                           [--param NAME2 ...] [--no-run] [--steps N] [--threads K] [--max-settling T]\n"
-    "                           [--shard I/K] [--csv OUT]\n"
-    "       formation-cli sweep --merge A.json B.json ...\n"
-    "       formation-cli suggest FILE [--top K] [--max-settling T | --max-bound X] [--threads K]\n"
-    "       formation-cli commands FILE (--csv OUT | --json OUT)... [--steps N]\n";
-
-struct UsageError : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
-
 struct Args {
-    std::string command;
     std::string file;
     std::optional<long long> steps;
     bool unquantized = false;
     std::optional<std::string> csv;
     std::optional<std::string> h5;
-    std::optional<long long> robots, seed, degree;
 };
 
-long long parseInt(const std::string& flag, const std::string& text, long long lo, long long hi) {
-    long long v = 0;
-    const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
-    if (r.ec != std::errc() || r.ptr != text.data() + text.size())
-        throw UsageError(flag + ": expected an integer, got '" + text + "'");
-    if (v < lo || v > hi)
-        throw UsageError(flag + ": must be in " + std::to_string(lo) + ".." + std::to_string(hi) + ", got " + text);
-    return v;
-}
-
-Args parseArgs(int argc, char** argv) {
+Args simulateArgs(const cli::Args& in) {
     Args a;
-    if (argc < 2) throw UsageError("missing command");
-    a.command = argv[1];
-    if (a.command == "-h" || a.command == "--help") return a;
-    if (a.command != "simulate" && a.command != "analyze" && a.command != "generate")
-        throw UsageError("unknown command '" + a.command + "'");
-    for (int i = 2; i < argc; ++i) {
-        const std::string arg = argv[i];
-        auto value = [&]() -> std::string {
-            if (i + 1 >= argc) throw UsageError(arg + " needs a value");
-            return argv[++i];
-        };
-        if (arg == "--steps" && a.command != "generate")
-            a.steps = parseInt(arg, value(), 1, Limits::kMaxSteps);
-        else if (arg == "--unquantized" && a.command == "simulate")
-            a.unquantized = true;
-        else if (arg == "--csv" && a.command == "simulate")
-            a.csv = value();
-        else if (arg == "--h5" && a.command == "simulate")
-            a.h5 = value();
-        else if (arg == "--robots" && a.command == "generate")
-            a.robots = parseInt(arg, value(), 1, Limits::kMaxRobots);
-        else if (arg == "--seed" && a.command == "generate")
-            a.seed = parseInt(arg, value(), 0, 1LL << 62);
-        else if (arg == "--degree" && a.command == "generate")
-            a.degree = parseInt(arg, value(), 1, 1000);
-        else if (!arg.empty() && arg[0] == '-' && arg != "-")
-            throw UsageError("unknown option '" + arg + "'");
-        else if (a.file.empty() && a.command != "generate")
-            a.file = arg;
-        else
-            throw UsageError("unexpected argument '" + arg + "'");
-    }
-    if (a.command != "generate" && a.file.empty()) throw UsageError("missing scenario FILE");
-    if (a.command == "generate" && !a.robots) throw UsageError("generate needs --robots N");
+    a.file = in.file();
+    a.steps = in.integer("--steps");
+    a.unquantized = in.has("--unquantized");
+    a.csv = in.text("--csv");
+    a.h5 = in.text("--h5");
+    if (a.file.empty()) throw cli::BadArgument("missing scenario FILE");
     return a;
 }
 
@@ -212,56 +149,133 @@ int runAnalyze(const Args& a, const Scenario& sc) {
     return 0;
 }
 
-int run(int argc, char** argv) {
-    if (argc >= 2 && std::string(argv[1]) == "estimate") return runEstimate(argc, argv);
-    if (argc >= 2 && std::string(argv[1]) == "sweep") return runSweep(argc, argv);
-    if (argc >= 2 && std::string(argv[1]) == "suggest") return runSuggest(argc, argv);
-    if (argc >= 2 && std::string(argv[1]) == "commands") return runCommands(argc, argv);
-    Args a;
-    try {
-        a = parseArgs(argc, argv);
-    } catch (const UsageError& e) {
-        std::cerr << "error: " << printable(e.what()) << "\n" << kUsage;
-        return 2;
-    }
-    if (a.command == "-h" || a.command == "--help") {
-        std::cout << kUsage;
-        return 0;
-    }
-    if (a.command == "generate") {
-        GenerateOptions g;
-        g.robots = static_cast<int>(*a.robots);
-        if (a.seed) g.seed = static_cast<unsigned long long>(*a.seed);
-        if (a.degree) g.degree = static_cast<int>(*a.degree);
-        try {
-            std::cout << toJson(generateScenario(g));
-        } catch (const InputError& e) {
-            std::cerr << "error: generate: " << printable(e.what()) << "\n";
-            return 2;
-        }
-        return std::cout ? 0 : 1;
-    }
-    try {
-        const LoadedScenario loaded = loadScenarioFile(a.file);
-        for (const std::string& w : loaded.warnings) std::cerr << "warning: " << printable(w) << "\n";
+/// The scenario of `a.file` with --steps held to the limits of simulation.steps; then `body`.
+int withScenario(const Args& a, bool check, int (*body)(const Args&, const Scenario&)) {
+    return cli::guarded(a.file, [&] {
+        const LoadedScenario loaded = cli::loadWithWarnings(a.file);
         if (a.steps) {  // the override is held to the limits of simulation.steps before any work
             try {
                 requireHorizonWithinLimits(loaded.scenario, static_cast<int>(*a.steps));
             } catch (const InputError& e) {
-                throw InputError("--steps " + std::to_string(*a.steps), e.message());
+                throw InputError(a.file, "--steps " + std::to_string(*a.steps) + ": " + e.message());
             }
         }
-        return a.command == "simulate" ? runSimulate(a, loaded.scenario) : runAnalyze(a, loaded.scenario);
+        return check ? cli::checked() : body(a, loaded.scenario);
+    });
+}
+
+int simulateVerbRun(const cli::Args& in) { return withScenario(simulateArgs(in), in.check, runSimulate); }
+int analyzeVerbRun(const cli::Args& in) { return withScenario(simulateArgs(in), in.check, runAnalyze); }
+
+int generateVerbRun(const cli::Args& in) {
+    const auto robots = in.integer("--robots");
+    if (!robots) throw cli::BadArgument("generate needs --robots N");
+    GenerateOptions g;
+    g.robots = static_cast<int>(*robots);
+    if (const auto seed = in.integer("--seed")) g.seed = static_cast<unsigned long long>(*seed);
+    if (const auto degree = in.integer("--degree")) g.degree = static_cast<int>(*degree);
+    if (in.check) return cli::checked();
+    try {
+        std::cout << toJson(generateScenario(g));
     } catch (const InputError& e) {
-        const std::string what = e.what();
-        std::cerr << "error: " << printable(what.rfind(a.file, 0) == 0 ? what : a.file + ": " + what) << "\n";
-    } catch (const NumericalError& e) {
-        std::cerr << "error: " << printable(a.file + ": " + e.what()) << "\n";
+        std::cerr << "error: generate: " << printable(e.what()) << "\n";
+        return 2;
     }
-    return 2;
+    return std::cout ? 0 : 1;
+}
+
+int run(int argc, char** argv) {
+    if (argc < 2) {
+        std::cerr << "error: missing command\n" << cli::toolUsage();
+        return 2;
+    }
+    const std::string command = argv[1];
+    if (command == "-h" || command == "--help") {
+        std::cout << cli::toolHelp();
+        return std::cout ? 0 : 1;
+    }
+    if (command == "--version") {
+        std::cout << cli::versionText();
+        return std::cout ? 0 : 1;
+    }
+    if (command == "--bash-completion") {  // for the build (app/CMakeLists.txt); not in --help
+        std::cout << cli::bashCompletion();
+        return std::cout ? 0 : 1;
+    }
+    const cli::Verb* verb = cli::findVerb(command);
+    if (!verb) {
+        std::cerr << "error: unknown command '" << printable(command) << "'\n" << cli::toolUsage();
+        return 2;
+    }
+    try {
+        const cli::Args args = cli::parse(*verb, argc, argv, 2);
+        if (args.help) {
+            std::cout << cli::verbHelp(*verb);
+            return std::cout ? 0 : 1;
+        }
+        return verb->run(args);
+    } catch (const cli::BadArgument& e) {
+        std::cerr << "error: " << verb->name << ": " << cli::oneLine(e.what()) << "\n";
+        return 2;
+    }
 }
 
 }  // namespace
+
+const cli::Verb& simulateVerb() {
+    static const cli::Verb verb{
+        "simulate",
+        {"simulate FILE [--steps N] [--unquantized] [--csv OUT] [--h5 OUT]"},
+        "Runs the scenario (the quantized system (8) and its unquantized twin) and prints its figures; writes the "
+        "trajectory as CSV or HDF5 (docs/cli.md).",
+        {
+            cli::integer("--steps", "N", 1, Limits::kMaxSteps,
+                         "the horizon (default: the scenario's simulation.steps)"),
+            cli::flag("--unquantized", "write the unquantized twin to the CSV instead"),
+            cli::text("--csv", "OUT", "write the trajectory as CSV (- for standard output)"),
+            cli::text("--h5", "OUT", "write the trajectory and its twin as HDF5"),
+        },
+        1,
+        false,
+        simulateVerbRun,
+    };
+    return verb;
+}
+
+const cli::Verb& analyzeVerb() {
+    static const cli::Verb verb{
+        "analyze",
+        {"analyze FILE [--steps N]"},
+        "The analysis of the scenario: (C1), (C2), Lemma 1, the Theorem 1 bound and a run's figures, as JSON on "
+        "stdout (docs/cli.md).",
+        {
+            cli::integer("--steps", "N", 1, Limits::kMaxSteps,
+                         "the horizon (default: the scenario's simulation.steps)"),
+        },
+        1,
+        false,
+        analyzeVerbRun,
+    };
+    return verb;
+}
+
+const cli::Verb& generateVerb() {
+    static const cli::Verb verb{
+        "generate",
+        {"generate --robots N [--seed S] [--degree D]"},
+        "A random scenario with N robots, each follower observing 1..D robots of smaller index (so (C1) holds), as "
+        "JSON on stdout.",
+        {
+            cli::integer("--robots", "N", 1, Limits::kMaxRobots, "the number of robots"),
+            cli::integer("--seed", "S", 0, 1LL << 62, "the seed (default 1)"),
+            cli::integer("--degree", "D", 1, 1000, "each follower observes up to D earlier robots (default 2)"),
+        },
+        0,
+        false,
+        generateVerbRun,
+    };
+    return verb;
+}
 
 int main(int argc, char** argv) {
     try {

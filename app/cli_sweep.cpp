@@ -7,7 +7,6 @@
 // 1 when an output cannot be written.
 
 #include "cli_common.h"
-#include "cli_design.h"
 
 #include "formation/error.h"
 #include "formation/scenario_io.h"
@@ -23,7 +22,6 @@ namespace {
 using namespace formation;
 using cli::BadArgument;
 using cli::oneLine;
-using cli::parseNumber;
 
 struct AxisArgs {
     const SweepParameter* parameter = nullptr;
@@ -48,16 +46,10 @@ std::string parameterNames() {
     return names;
 }
 
-std::vector<double> parseList(const std::string& flag, const std::string& text) {
-    std::vector<double> out;
-    std::size_t start = 0;
-    while (true) {
-        const std::size_t comma = text.find(',', start);
-        out.push_back(parseNumber<double>(flag, text.substr(start, comma - start), -1e300, 1e300));
-        if (comma == std::string::npos) break;
-        start = comma + 1;
-    }
-    return out;
+std::vector<std::string> parameterList() {
+    std::vector<std::string> names;
+    for (const SweepParameter& p : sweepParameters()) names.emplace_back(p.key);
+    return names;
 }
 
 std::vector<SweepAxis> makeAxes(std::vector<AxisArgs>& in) {
@@ -84,49 +76,45 @@ std::vector<SweepAxis> makeAxes(std::vector<AxisArgs>& in) {
     return out;
 }
 
-Args parse(int argc, char** argv) {
+Args parse(const cli::Args& in) {
     Args a;
-    for (int i = 2; i < argc; ++i) {
-        const std::string arg = argv[i];
-        auto value = [&]() -> std::string {
-            if (i + 1 >= argc) throw BadArgument(arg + " needs a value");
-            return argv[++i];
-        };
+    a.file = in.file();
+    a.merging = in.merging;
+    a.merge = in.merge;
+    for (const cli::Given& g : in.given) {
+        const std::string arg = g.option->name;
         auto axis = [&]() -> AxisArgs& {
             if (a.axes.empty()) throw BadArgument(arg + " must follow --param NAME");
             return a.axes.back();
         };
-        if (arg == "--merge")
-            a.merging = true;
-        else if (arg == "--param") {
-            const std::string name = value();
+        if (arg == "--param") {
+            const std::string& name = g.value.text;
             const SweepParameter* p = findSweepParameter(name);
             if (!p) throw BadArgument("--param: unknown parameter '" + name + "' (one of " + parameterNames() + ")");
             a.axes.push_back({p, {}, {}, {}, {}, false});
         } else if (arg == "--values")
-            axis().values = parseList(arg, value());
+            axis().values = g.value.list;
         else if (arg == "--from")
-            axis().from = parseNumber<double>(arg, value(), -1e300, 1e300);
+            axis().from = g.value.real;
         else if (arg == "--to")
-            axis().to = parseNumber<double>(arg, value(), -1e300, 1e300);
+            axis().to = g.value.real;
         else if (arg == "--count")
-            axis().count = parseNumber<int>(arg, value(), 1, kMaxSweepPoints);
+            axis().count = static_cast<int>(g.value.integer);
         else if (arg == "--log")
             axis().log = true;
         else if (arg == "--no-run")
             a.options.run = false;
         else if (arg == "--steps")
-            a.options.steps = parseNumber<int>(arg, value(), 1, Limits::kMaxSteps);
+            a.options.steps = static_cast<int>(g.value.integer);
         else if (arg == "--threads")
-            a.options.threads = parseNumber<int>(arg, value(), 1, 1024);
+            a.options.threads = static_cast<int>(g.value.integer);
         else if (arg == "--max-settling")
-            a.options.maxSettling = parseNumber<int>(arg, value(), 1, 2000000000);
-        else if (arg == "--shard")
-            cli::parseShard(value(), a.options.shardIndex, a.options.shardCount);
-        else if (arg == "--csv")
-            a.csv = value();
-        else
-            cli::takePositional(arg, a.merging, a.merge, a.file);
+            a.options.maxSettling = static_cast<int>(g.value.integer);
+        else if (arg == "--shard") {
+            a.options.shardIndex = g.value.shardIndex;
+            a.options.shardCount = g.value.shardCount;
+        } else if (arg == "--csv")
+            a.csv = g.value.text;
     }
     if (a.merging) {
         if (!a.file.empty() || !a.axes.empty() || a.csv)
@@ -160,20 +148,15 @@ void warnUnread(const Scenario& sc, const std::vector<SweepAxis>& axes) {
     }
 }
 
-}  // namespace
-
-int runSweep(int argc, char** argv) {
-    Args a;
+int runSweep(const cli::Args& in) {
+    Args a = parse(in);
     std::vector<SweepAxis> axes;
-    if (!cli::parseArguments("sweep", [&] {
-            a = parse(argc, argv);
-            if (!a.merging) axes = makeAxes(a.axes);
-        }))
-        return 2;
+    if (!a.merging) axes = makeAxes(a.axes);
     const std::string current = a.merging ? std::string("--merge") : a.file;
     return cli::guarded(
         current,
         [&] {
+            if (a.merging && in.check) return cli::checked();  // the shards are read when merging
             if (a.merging) {
                 std::vector<std::pair<std::string, std::string>> shards;
                 for (const std::string& name : a.merge) shards.emplace_back(name, cli::readFile(name));
@@ -183,6 +166,7 @@ int runSweep(int argc, char** argv) {
             const LoadedScenario loaded = cli::loadWithWarnings(a.file);
             if (a.options.steps > 0) requireHorizonWithinLimits(loaded.scenario, a.options.steps);
             warnUnread(loaded.scenario, axes);
+            if (in.check) return cli::checked();
             const SweepResult result = sweep(loaded.scenario, axes, a.options);
             if (a.csv && !cli::writeAtomically(*a.csv, sweepToCsv(result))) {
                 std::cerr << "error: " << oneLine(*a.csv) << ": cannot write (the previous file is unchanged)\n";
@@ -192,4 +176,43 @@ int runSweep(int argc, char** argv) {
             return std::cout ? 0 : 1;
         },
         a.merging);
+}
+
+cli::Option withChoices(cli::Option o, std::vector<std::string> (*choices)()) {
+    o.choices = choices;
+    return o;
+}
+
+}  // namespace
+
+const cli::Verb& sweepVerb() {
+    static const cli::Verb verb{
+        "sweep",
+        {"sweep FILE --param NAME (--values a,b,c | --from A --to B --count N [--log])",
+         "      [--param NAME2 ...] [--no-run] [--steps N] [--threads K] [--max-settling T]",
+         "      [--shard I/K] [--csv OUT]", "sweep --merge A.json B.json ..."},
+        "The analysis (and a run) at every point of a grid of parameters (docs/cli.md). JSON on stdout.",
+        {
+            withChoices(
+                cli::text("--param", "NAME", "a parameter to sweep; the --values or range options that follow are its"),
+                parameterList),
+            cli::realList("--values", "a,b,c", "the values of the last --param"),
+            cli::real("--from", "A", -1e300, 1e300, "the first value of a range of the last --param"),
+            cli::real("--to", "B", -1e300, 1e300, "the last value of the range"),
+            cli::integer("--count", "N", 1, kMaxSweepPoints, "the number of values of the range"),
+            cli::flag("--log", "space the range logarithmically"),
+            cli::flag("--no-run", "the analysis only, no simulation at each point"),
+            cli::integer("--steps", "N", 1, Limits::kMaxSteps,
+                         "the horizon (default: the scenario's simulation.steps)"),
+            cli::integer("--threads", "K", 1, 1024, "worker threads (default: every core)"),
+            cli::integer("--max-settling", "T", 1, 2000000000, "pick the best point that settles within T steps"),
+            cli::shard("--shard", "run shard I of K of the grid points"),
+            cli::text("--csv", "OUT", "also write the sweep as CSV"),
+            cli::flag("--merge", "combine the shard files that follow"),
+        },
+        1,
+        true,
+        runSweep,
+    };
+    return verb;
 }

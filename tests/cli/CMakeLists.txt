@@ -83,3 +83,9 @@ add_test(NAME cli.design
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/design.py $<TARGET_FILE:formation-cli>
                  ${PROJECT_SOURCE_DIR}/examples ${out_dir}/design)
 set_tests_properties(cli.design PROPERTIES TIMEOUT 300)
+
+# The verb table: --version, --help of every verb, --check of every verb.
+add_test(NAME cli.verbs
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verbs.sh $<TARGET_FILE:formation-cli>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/good.json ${out_dir}/verbs ${PROJECT_VERSION} ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.verbs PROPERTIES TIMEOUT 120)

@@ -53,7 +53,7 @@ check() {  # expected-text args...
 check "needs --samples" "$sc"
 check "missing scenario FILE" --samples 10
 check "--samples: must be in 1..1000000000, got 0" "$sc" --samples 0
-check "--samples: expected a number" "$sc" --samples ten
+check "--samples: expected an integer, got 'ten'" "$sc" --samples ten
 check "--spread: must be in 0..1e+06, got -1" "$sc" --samples 10 --spread -1
 check "--spread: must be in 0..1e+06, got nan" "$sc" --samples 10 --spread nan
 check "--threads: must be in 1..1024" "$sc" --samples 10 --threads 0
