@@ -18,6 +18,7 @@ if(FD_WERROR)
   add_compile_options(-Werror)
 endif()
 
+include(GNUInstallDirs)  # CMAKE_INSTALL_BINDIR, _LIBDIR, _INCLUDEDIR, _DATADIR, _MANDIR
 enable_testing()
 add_subdirectory(core)
 if(FD_BUILD_GUI)
@@ -54,3 +55,10 @@ endif()
 if(FD_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# Installed with the programs: the Python examples, the Slurm scripts
+# (docs/cli.md "Installing").
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/examples/python DESTINATION ${CMAKE_INSTALL_DATADIR}/formation-designer/examples
+        COMPONENT data FILES_MATCHING PATTERN "*.py")
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/scripts/slurm/ DESTINATION ${CMAKE_INSTALL_DATADIR}/formation-designer/slurm
+        USE_SOURCE_PERMISSIONS COMPONENT cli)

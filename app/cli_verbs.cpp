@@ -196,15 +196,29 @@ std::string toolUsage() {
 }
 
 std::string toolHelp() {
-    std::string out = toolUsage() + "\n" +
-                      wrapped("Runs and analyses Formation Designer scenario files (docs/cli.md). Exit status 0 on "
-                              "success, 2 with one line on stderr for invalid input or a numerical fault, 1 when an "
-                              "output cannot be written.",
-                              "") +
-                      "\nOptions:\n  --help                  print this help and exit\n"
-                      "  --version               print the version and the git commit and exit\n";
+    // GNU style (help2man makes the man page of it): "Usage:" and "  or:" lines, one per usage.
+    std::string out;
+    bool first = true;
     for (const Verb* v : verbs()) {
-        out += std::string("\n") + v->name + ":\n" + wrapped(v->summary, "  ");
+        for (const char* line : v->usage) {
+            if (line[0] == ' ') {  // a continuation of the usage before
+                out.pop_back();
+                out += std::string(line).substr(std::string(line).find_first_not_of(' ') - 1) + "\n";
+                continue;
+            }
+            out += std::string(first ? "Usage: formation-cli " : "  or:  formation-cli ") + line + "\n";
+            first = false;
+        }
+    }
+    out += "\n" +
+           wrapped("Runs and analyses Formation Designer scenario files (docs/cli.md). Exit status 0 on success, 2 "
+                   "with one line on stderr for invalid input or a numerical fault, 1 when an output cannot be "
+                   "written. \"formation-cli VERB --help\" lists the options of one verb.",
+                   "") +
+           "\nOptions:\n  --help                  print this help and exit\n"
+           "  --version               print the version and the git commit and exit\n";
+    for (const Verb* v : verbs()) {
+        out += std::string("\n") + v->name + ":\n" + wrapped(v->summary, "") + "\n";
         for (const Option& o : v->options) out += optionLine(o);
     }
     out += "\nEvery verb also takes:\n";

@@ -43,7 +43,8 @@ add_library(formation_core STATIC
   src/estimate_json.cpp
   src/printable.cpp
 )
-target_include_directories(formation_core PUBLIC include)
+target_include_directories(formation_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                 $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 
 # formation::toolVersion() from the project version (configure time) and
 # formation::gitCommit() from git (build time, cmake/GitCommit.cmake, rewritten
@@ -71,3 +72,28 @@ set_source_files_properties(src/theorem1.cpp PROPERTIES COMPILE_OPTIONS "-O3")
 set_source_files_properties(src/theorem1_rows.cpp PROPERTIES COMPILE_OPTIONS "-O3")
 set_source_files_properties(src/fast_stepper.cpp PROPERTIES COMPILE_OPTIONS "-O3")
 set_source_files_properties(src/step_kernels.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
+
+# The C++ SDK (install component "sdk", docs/cli.md "C++"): the headers, the
+# static library, a CMake package (find_package(FormationDesigner) gives
+# FormationDesigner::core with its dependencies found by find_dependency) and
+# a pkg-config file (formation-designer.pc, relative to its own directory).
+set_target_properties(formation_core PROPERTIES EXPORT_NAME core)
+install(TARGETS formation_core EXPORT FormationDesignerTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT sdk)
+install(DIRECTORY include/formation DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT sdk)
+set(fd_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/FormationDesigner)
+install(EXPORT FormationDesignerTargets NAMESPACE FormationDesigner:: DESTINATION ${fd_cmake_dir} COMPONENT sdk)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/FormationDesignerConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/FormationDesignerConfig.cmake INSTALL_DESTINATION ${fd_cmake_dir})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/FormationDesignerConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/FormationDesignerConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/FormationDesignerConfigVersion.cmake
+        DESTINATION ${fd_cmake_dir} COMPONENT sdk)
+file(RELATIVE_PATH fd_pc_up /${CMAKE_INSTALL_LIBDIR}/pkgconfig /)  # "../.." up to the prefix
+string(REGEX REPLACE "/$" "" fd_pc_up "${fd_pc_up}")
+configure_file(${PROJECT_SOURCE_DIR}/cmake/formation-designer.pc.in ${CMAKE_CURRENT_BINARY_DIR}/formation-designer.pc
+               @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/formation-designer.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig
+        COMPONENT sdk)

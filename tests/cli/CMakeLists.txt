@@ -89,3 +89,10 @@ add_test(NAME cli.verbs
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verbs.sh $<TARGET_FILE:formation-cli>
                  ${CMAKE_CURRENT_SOURCE_DIR}/good.json ${out_dir}/verbs ${PROJECT_VERSION} ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.verbs PROPERTIES TIMEOUT 120)
+
+# cmake --install (components cli, data): man page, bash completion, examples, Slurm scripts, MIME type.
+add_test(NAME cli.install
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${out_dir}/install)
+set_tests_properties(cli.install PROPERTIES TIMEOUT 120)
+add_test(NAME cli.citation
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/citation.py ${PROJECT_SOURCE_DIR}/CITATION.cff ${PROJECT_VERSION})
