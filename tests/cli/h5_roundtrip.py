@@ -1,5 +1,7 @@
 """`formation-cli simulate --h5`: read back with h5py and compared with the
-CSV of the same run, value for value and bit for bit (docs/cli.md).
+CSV of the same run, value for value and bit for bit (docs/cli.md); the
+dataset t, the units and descriptions of every dataset, and datasets above
+1 MiB chunked and compressed (the others contiguous).
 
     h5_roundtrip.py CLI SCENARIO.json OUTDIR
 """
@@ -62,21 +64,50 @@ def compare(group, cols, steps, n, where):
         check(same_bits(d[()], cols[name]), f"{where}/{name}: differs from the CSV")
 
 
-def roundtrip(scenario, tag):
+UNITS = {"x": "m", "y": "m", "theta": "rad", "u1": "m", "u2": "rad", "u3": "1"}
+
+
+def text(attr):
+    return attr.decode() if isinstance(attr, bytes) else attr
+
+
+def check_layout(f, steps, n, where):
+    """t, units, descriptions, chunking and compression of one file."""
+    t = f["t"]
+    check(t.dtype == np.int64 and t.shape == (steps + 1,), f"{where}: t is {t.dtype} {t.shape}")
+    check(np.array_equal(t[()], np.arange(steps + 1)), f"{where}: t is not 0..N")
+    check(text(t.attrs["units"]) == "step", f"{where}: t units {t.attrs.get('units')!r}")
+    for group in (f, f["twin"]):
+        for name, units in UNITS.items():
+            d = group[name]
+            check(text(d.attrs.get("units", "")) == units, f"{where}{d.name}: units {d.attrs.get('units')!r}")
+            desc = text(d.attrs.get("description", ""))
+            check(len(desc) > 20, f"{where}{d.name}: description {desc!r}")
+            check(("twin" in desc) == (group.name == "/twin"), f"{where}{d.name}: description {desc!r}")
+            big = d.size * d.dtype.itemsize > (1 << 20)
+            check((d.chunks is not None) == big, f"{where}{d.name}: {d.size * d.dtype.itemsize} bytes, chunks {d.chunks}")
+            check((d.compression == "gzip") == big, f"{where}{d.name}: compression {d.compression}")
+            if big:
+                check(d.shuffle and d.chunks[1] == n, f"{where}{d.name}: shuffle {d.shuffle}, chunks {d.chunks}")
+    return any(f[name].chunks is not None for name in UNITS)
+
+
+def roundtrip(scenario, tag, steps="120"):
     h5 = os.path.join(outdir, tag + ".h5")
     qcsv = os.path.join(outdir, tag + ".quantized.csv")
     ucsv = os.path.join(outdir, tag + ".unquantized.csv")
     for f in (h5, qcsv, ucsv):
         if os.path.exists(f):
             os.remove(f)
-    p = run("simulate", scenario, "--steps", "120", "--csv", qcsv, "--h5", h5)
+    p = run("simulate", scenario, "--steps", steps, "--csv", qcsv, "--h5", h5)
     check(f"wrote {h5}" in p.stdout, "the summary names the HDF5 file")
-    run("simulate", scenario, "--steps", "120", "--unquantized", "--csv", ucsv)
+    run("simulate", scenario, "--steps", steps, "--unquantized", "--csv", ucsv)
     steps, n, q = read_csv(qcsv)
     _, _, u = read_csv(ucsv)
     with h5py.File(h5, "r") as f:
         compare(f, q, steps, n, "")
         compare(f["twin"], u, steps, n, "twin")
+        chunked[tag] = check_layout(f, steps, n, tag)
         sc = json.loads(f.attrs["scenario"])
         check(len(sc["robots"]) == n, "the scenario attribute has the run's robots")
         a = json.loads(f.attrs["analysis"])
@@ -89,11 +120,14 @@ def roundtrip(scenario, tag):
     return h5
 
 
+chunked = {}
 generated = os.path.join(outdir, "generated.json")
 with open(generated, "w") as f:
     f.write(run("generate", "--robots", "200", "--seed", "9").stdout)
 roundtrip(generated, "generated")
+roundtrip(generated, "large", steps="1000")  # x: 1001 x 200 doubles = 1.6 MB, chunked; u3 0.2 MB, not
 h5 = roundtrip(scenario, "run")
+check(chunked == {"generated": False, "large": True, "run": False}, f"chunked datasets: {chunked}")
 
 # Failures leave the previous file intact and say so in one line naming the file.
 with open(h5, "wb") as f:

@@ -1,8 +1,9 @@
 #pragma once
 // The HDF5 output of `formation-cli simulate --h5` (layout in docs/cli.md):
 // x, y, theta as (N+1) x n arrays, u1, u2, u3 as N x n, the same for the
-// unquantized twin in the group "twin", the scenario and the run's figures as
-// JSON string attributes.
+// unquantized twin in the group "twin", t = 0..N, the scenario and the run's
+// figures as JSON string attributes; each dataset has "units" and
+// "description" attributes, and those above 1 MiB are chunked and compressed.
 
 #include "formation/simulator.h"
 
@@ -32,6 +33,9 @@ public:
 
     void onFrame(const Frame& frame) override;
     bool needsTwinNorms() const override { return true; }
+
+    /// A UTF-8 string attribute of the file (e.g. "provenance"); throws OutputError.
+    void addAttribute(const std::string& name, const std::string& text);
 
     /// After the last frame: stores `analysisJson`, closes and renames (throws OutputError).
     void commit(const std::string& analysisJson);
