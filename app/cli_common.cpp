@@ -3,11 +3,13 @@
 #include "formation/error.h"
 #include "formation/printable.h"
 #include "formation/scenario.h"
+#include "formation/version.h"
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <thread>
 
 #include <unistd.h>
 
@@ -63,6 +65,46 @@ bool writeAtomically(const std::string& name, const std::string& text) {
     std::filesystem::rename(tmp, name, ec);
     if (ec) std::remove(tmp.c_str());
     return !ec;
+}
+
+namespace {
+
+int threadsOf(int threads) { return threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency()); }
+
+}  // namespace
+
+formation::Provenance provenance(const Args& in, const formation::Scenario& scenario, int threads,
+                                 std::optional<std::uint64_t> seed) {
+    return formation::makeProvenance(scenario, in.command, threadsOf(threads), seed);
+}
+
+formation::Provenance mergedProvenance(const Args& in, const std::vector<std::pair<std::string, std::string>>& named,
+                                       int threads, std::optional<std::uint64_t> seed) {
+    using formation::InputError;
+    const std::string version(formation::toolVersion()), commit(formation::gitCommit());
+    std::string first;
+    formation::ProvenanceKey firstKey;
+    for (const auto& [name, text] : named) {
+        const std::optional<std::string> line = formation::provenanceOf(text);
+        if (!line)
+            throw InputError(name, "has no provenance (not written by this formation-cli); run that shard again");
+        const formation::ProvenanceKey k = formation::provenanceKey(*line);
+        if (k.version != version || k.commit != commit)
+            throw InputError(name, "was written by formation-cli " + k.version + " (commit " + k.commit + "), not by " +
+                                       version + " (commit " + commit + ") as this merge; run that shard again");
+        if (first.empty()) {
+            first = *line;
+            firstKey = k;
+        } else if (k.scenarioSha256 != firstKey.scenarioSha256) {
+            throw InputError(name, "is a shard of another scenario (sha256 " + k.scenarioSha256.substr(0, 12) +
+                                       "...) than " + named.front().first + " (sha256 " +
+                                       firstKey.scenarioSha256.substr(0, 12) + "...)");
+        }
+    }
+    formation::Provenance p =
+        formation::makeProvenance(firstKey.scenarioName, firstKey.scenarioSha256, in.command, threadsOf(threads), seed);
+    p.firstShardJson = first;
+    return p;
 }
 
 }  // namespace cli

@@ -4,6 +4,7 @@
 
 #include "cli_verbs.h"
 
+#include "formation/provenance.h"
 #include "formation/scenario_io.h"
 
 #include <functional>
@@ -30,5 +31,17 @@ std::string readFile(const std::string& name);
 /// Writes `text` to `name` through a temporary file in the same directory and
 /// a rename: false (and the previous file untouched) when that fails.
 bool writeAtomically(const std::string& name, const std::string& text);
+
+/// The provenance of this run of `scenario` (docs/cli.md, "Provenance"): the
+/// command line of `in`, `threads` (0: the cores of the machine), `seed`.
+formation::Provenance provenance(const Args& in, const formation::Scenario& scenario, int threads,
+                                 std::optional<std::uint64_t> seed = std::nullopt);
+
+/// The provenance of a merge of the shards `named` (file name, text): each must
+/// have one, written by this version and commit, and all of one scenario;
+/// InputError naming the first shard that does not. The result carries the
+/// first shard's provenance.
+formation::Provenance mergedProvenance(const Args& in, const std::vector<std::pair<std::string, std::string>>& named,
+                                       int threads, std::optional<std::uint64_t> seed);
 
 }  // namespace cli

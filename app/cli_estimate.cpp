@@ -82,8 +82,8 @@ void checkOptions(const EstimateOptions& o) {
         throw InputError("--shard", "needs 1 <= I <= K <= " + std::to_string(random) + " (the random samples)");
 }
 
-int report(const EstimateResult& r, const Args& a, const Scenario& sc) {
-    std::cout << estimateToJson(r) << std::flush;
+int report(const EstimateResult& r, const Args& a, const Scenario& sc, const Provenance& provenance) {
+    std::cout << withProvenance(estimateToJson(r), provenance) << std::flush;
     int rc = std::cout ? 0 : 1;
     if (r.violations() > 0)
         std::cerr << "warning: VIOLATION: " << r.violations() << " valid sample(s) exceed the "
@@ -112,25 +112,30 @@ int runEstimate(const cli::Args& in) {
             if (a.merging && in.check) return cli::checked();  // the shards are read when merging
             if (a.merging) {
                 std::vector<EstimateResult> shards;
+                std::vector<std::pair<std::string, std::string>> texts;
                 for (const std::string& name : a.merge) {
                     current = name;
                     try {
-                        shards.push_back(estimateFromJson(readFile(name)));
+                        texts.emplace_back(name, readFile(name));
+                        shards.push_back(estimateFromJson(texts.back().second));
                     } catch (const InputError& e) {
                         const std::string what = e.what();
                         throw InputError(what.rfind(name, 0) == 0 ? "" : name, what);
                     }
                 }
                 current = "--merge";
+                const std::uint64_t seed = shards.front().seed;
+                const Provenance provenance = cli::mergedProvenance(in, texts, a.options.threads, seed);
                 const EstimateResult r = mergeEstimates(std::move(shards), a.options, a.merge);
-                return report(r, a, parseScenario(r.scenarioJson).scenario);
+                return report(r, a, parseScenario(r.scenarioJson).scenario, provenance);
             }
             const LoadedScenario loaded = cli::loadWithWarnings(a.file);
             if (in.check) {
                 checkOptions(a.options);
                 return cli::checked();
             }
-            return report(estimateE(loaded.scenario, a.options), a, loaded.scenario);
+            const Provenance provenance = cli::provenance(in, loaded.scenario, a.options.threads, a.options.seed);
+            return report(estimateE(loaded.scenario, a.options), a, loaded.scenario, provenance);
         },
         a.merging);
 }

@@ -30,6 +30,7 @@ namespace {
 using namespace formation;
 
 struct Args {
+    const cli::Args* in = nullptr;
     std::string file;
     std::optional<long long> steps;
     bool unquantized = false;
@@ -39,6 +40,7 @@ struct Args {
 
 Args simulateArgs(const cli::Args& in) {
     Args a;
+    a.in = &in;
     a.file = in.file();
     a.steps = in.integer("--steps");
     a.unquantized = in.has("--unquantized");
@@ -57,6 +59,7 @@ std::string fmt(double v) {
 }
 
 int runSimulate(const Args& a, const Scenario& sc) {
+    const Provenance provenance = cli::provenance(*a.in, sc, 0);
     const int steps = a.steps ? static_cast<int>(*a.steps) : sc.steps;
     FiguresObserver figures(sc.formation);
     std::vector<SimulationObserver*> observers{&figures};
@@ -75,6 +78,8 @@ int runSimulate(const Args& a, const Scenario& sc) {
                 return 1;
             }
         }
+        // The provenance as a comment line before the header (docs/cli.md, "Provenance").
+        (csvToStdout ? std::cout : file) << "# " << provenanceToJson(provenance) << "\n";
         csv.emplace(csvToStdout ? std::cout : file, a.unquantized);
         observers.push_back(&*csv);
     }
@@ -82,6 +87,7 @@ int runSimulate(const Args& a, const Scenario& sc) {
     if (a.h5) {
         try {
             h5.emplace(*a.h5, toJson(sc));
+            h5->addAttribute("provenance", provenanceToJson(provenance));
         } catch (const OutputError& e) {
             std::cerr << "error: " << printable(e.what()) << "\n";
             return 1;
@@ -145,7 +151,7 @@ int runAnalyze(const Args& a, const Scenario& sc) {
     if (a.steps) opt.steps = static_cast<int>(*a.steps);
     const Report report = analyze(sc, opt);
     if (!report.d1Note.empty()) std::cerr << "warning: Lemma 1 does not apply: " << printable(report.d1Note) << "\n";
-    std::cout << reportToJson(report);
+    std::cout << withProvenance(reportToJson(report), cli::provenance(*a.in, sc, 0));
     return 0;
 }
 

@@ -46,7 +46,8 @@ int runSuggest(const cli::Args& in) {
         const EdgeRanking ranking = rankEdges(sc, a.top, a.threads);
         std::optional<KappaAdvice> kappa;
         if (a.target.maxSettling || a.target.maxBound) kappa = adviseKappa(sc, a.target);
-        std::cout << suggestionsToJson(sc, repair, ranking, kappa) << std::flush;
+        std::cout << withProvenance(suggestionsToJson(sc, repair, ranking, kappa), cli::provenance(in, sc, a.threads))
+                  << std::flush;
         return std::cout ? 0 : 1;
     });
 }

@@ -160,19 +160,23 @@ int runSweep(const cli::Args& in) {
             if (a.merging) {
                 std::vector<std::pair<std::string, std::string>> shards;
                 for (const std::string& name : a.merge) shards.emplace_back(name, cli::readFile(name));
-                std::cout << mergeSweepShards(shards) << std::flush;
+                const std::string merged = mergeSweepShards(shards);
+                const Provenance provenance = cli::mergedProvenance(in, shards, a.options.threads, std::nullopt);
+                std::cout << withProvenance(merged, provenance) << std::flush;
                 return std::cout ? 0 : 1;
             }
             const LoadedScenario loaded = cli::loadWithWarnings(a.file);
             if (a.options.steps > 0) requireHorizonWithinLimits(loaded.scenario, a.options.steps);
             warnUnread(loaded.scenario, axes);
             if (in.check) return cli::checked();
+            const Provenance provenance = cli::provenance(in, loaded.scenario, a.options.threads);
             const SweepResult result = sweep(loaded.scenario, axes, a.options);
-            if (a.csv && !cli::writeAtomically(*a.csv, sweepToCsv(result))) {
+            if (a.csv &&
+                !cli::writeAtomically(*a.csv, "# " + provenanceToJson(provenance) + "\n" + sweepToCsv(result))) {
                 std::cerr << "error: " << oneLine(*a.csv) << ": cannot write (the previous file is unchanged)\n";
                 return 1;
             }
-            std::cout << sweepToJson(result) << std::flush;
+            std::cout << withProvenance(sweepToJson(result), provenance) << std::flush;
             return std::cout ? 0 : 1;
         },
         a.merging);

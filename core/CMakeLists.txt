@@ -6,6 +6,7 @@ find_package(Threads REQUIRED)  # the rows of the Theorem 1 sum run on std::thre
 pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)  # the C library (libhdf5-dev)
 pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
 find_package(TBB REQUIRED)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # SHA-256 of the scenario in the provenance (libssl-dev)
 
 add_library(formation_core STATIC
   src/robot_model.cpp
@@ -42,6 +43,7 @@ add_library(formation_core STATIC
   src/estimate.cpp
   src/estimate_json.cpp
   src/printable.cpp
+  src/provenance.cpp
 )
 target_include_directories(formation_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
@@ -61,7 +63,7 @@ target_sources(formation_core PRIVATE ${fd_generated}/version.cpp ${fd_generated
 add_dependencies(formation_core fd_git_commit)
 target_link_libraries(formation_core
   PUBLIC Eigen3::Eigen Threads::Threads
-  PRIVATE Boost::boost nlohmann_json::nlohmann_json PkgConfig::MUPARSER PkgConfig::HDF5 TBB::tbb)
+  PRIVATE Boost::boost nlohmann_json::nlohmann_json PkgConfig::MUPARSER PkgConfig::HDF5 TBB::tbb OpenSSL::Crypto)
 set_target_properties(formation_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The hot loops (simulation step, Theorem 1 blocks) vectorise at -O3; the
 # arithmetic is the same (no fast-math, no FMA contraction in ISO mode;

@@ -16,7 +16,7 @@ packages=(
   pybind11-dev python3-dev python3-pytest python3-matplotlib
   python3-distributed
   ffmpeg poppler-utils
-  help2man bash-completion shared-mime-info python3-yaml
+  help2man bash-completion libssl-dev shared-mime-info python3-yaml
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -19,6 +19,7 @@ def read_csv(path, n, steps):
     cols = {k: np.zeros((steps + 1, n)) for k in ("x", "y", "theta", "u1", "u2", "u3")}
     rows = 0
     with open(path, newline="") as f:
+        assert f.readline().startswith("# ")  # the provenance comment line (docs/cli.md)
         reader = csv.reader(f)
         assert next(reader) == ["t", "robot", "x", "y", "theta", "u1", "u2", "u3"]
         for t, robot, x, y, theta, u1, u2, u3 in reader:
@@ -70,6 +71,7 @@ def test_simulate_steps_override_equals_cli(example, tmp_path):
 def test_analyze_equals_cli_json(example):
     _, stdout, _ = run_cli("analyze", example)
     want = json.loads(stdout)
+    assert want.pop("provenance")["command"][1:] == ["analyze", example]  # how it was made, not a figure
     got = formation.analyze(example)
     assert got == want
     assert formation.analyze(formation.load(example)) == want
@@ -84,7 +86,9 @@ def test_analyze_fig07_theorem1_bound():
 
 def test_analyze_steps_override_equals_cli():
     _, stdout, _ = run_cli("analyze", EXAMPLES[0], "--steps", "30")
-    assert formation.analyze(EXAMPLES[0], steps=30) == json.loads(stdout)
+    want = json.loads(stdout)
+    want.pop("provenance")
+    assert formation.analyze(EXAMPLES[0], steps=30) == want
 
 
 @pytest.mark.parametrize("shard", [None, (0, 2), (1, 2)])
@@ -95,4 +99,6 @@ def test_estimate_equals_cli_json(shard):
         args += ["--shard", f"{shard[0] + 1}/{shard[1]}"]
         kwargs["shard"] = shard
     _, stdout, _ = run_cli(*args)
-    assert formation.estimate(EXAMPLES[0], samples=60, seed=3, spread=0.5, threads=1, **kwargs) == json.loads(stdout)
+    want = json.loads(stdout)
+    assert want.pop("provenance")["seed"] == 3
+    assert formation.estimate(EXAMPLES[0], samples=60, seed=3, spread=0.5, threads=1, **kwargs) == want

@@ -96,3 +96,9 @@ add_test(NAME cli.install
 set_tests_properties(cli.install PROPERTIES TIMEOUT 120)
 add_test(NAME cli.citation
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/citation.py ${PROJECT_SOURCE_DIR}/CITATION.cff ${PROJECT_VERSION})
+
+# Provenance in every output; --merge refuses shards of another version or scenario.
+add_test(NAME cli.provenance
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/provenance.py $<TARGET_FILE:formation-cli>
+                 ${PROJECT_SOURCE_DIR}/examples ${out_dir}/provenance)
+set_tests_properties(cli.provenance PROPERTIES TIMEOUT 300)

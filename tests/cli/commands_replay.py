@@ -106,7 +106,7 @@ for k, (name, path) in enumerate(scenarios()):
             ok = False
     if not ok:
         continue
-    traj = list(csv.reader(open(traj_path, newline="")))
+    traj = list(csv.reader(line for line in open(traj_path, newline="") if not line.startswith("#")))  # provenance
     cmds = list(csv.reader(open(c_path, newline="", encoding="utf-8")))
     doc = json.load(open(j_path, encoding="utf-8"))
     if cmds[0] != ["t", "robot", "u1", "u2", "u3", "reading"]:

@@ -31,6 +31,12 @@ def run(*args, code=0):
     return p
 
 
+def bare(text):
+    """The output without its provenance member (the last one, docs/cli.md "Provenance"), as printed."""
+    at = text.rfind(',\n "provenance": {')
+    return text[:at] + "\n}\n" if at >= 0 else "(no provenance) " + text
+
+
 def write(doc, name):
     path = os.path.join(out, name)
     with open(path, "w") as f:
@@ -68,6 +74,7 @@ for example, key, values in CASES:
             doc["version"] = 2  # m != 4 needs the version-2 format
         a = run("analyze", write(doc, f"point-{key}.json"))
         expect = json.loads(a.stdout)
+        expect.pop("provenance", None)  # how the output was made, not a figure
         got = {k: v for k, v in point.items() if k != "values"}
         if got != expect:
             diff = [k for k in set(got) | set(expect) if got.get(k) != expect.get(k)]
@@ -79,7 +86,7 @@ grid = ["--param", "kappa", "--from", "0.01", "--to", "0.3", "--count", "5", "--
         "--values", "0.03,0.05"]
 t1 = run("sweep", fig07, *grid, "--threads", "1").stdout
 t2 = run("sweep", fig07, *grid, "--threads", "2", "--csv", os.path.join(out, "grid.csv")).stdout
-if t1 != t2:
+if bare(t1) != bare(t2):
     fail("--threads 1 and 2 differ")
 g = json.loads(t1)
 if len(g["points"]) != 10 or g["points"][1]["values"] != {"kappa": 0.01, "step": 0.05}:
@@ -88,6 +95,9 @@ if g["points"][0]["values"]["kappa"] != 0.01 or g["points"][-1]["values"]["kappa
     fail("the range's ends are not exact")
 with open(os.path.join(out, "grid.csv")) as f:
     rows = f.read().splitlines()
+if not rows or not rows[0].startswith('# {"tool":"formation-cli"'):
+    fail(f"CSV: no provenance comment line first: {rows[:1]}")
+rows = [r for r in rows if not r.startswith("#")]
 if len(rows) != 11 or not rows[0].startswith("point,kappa,step,"):
     fail(f"CSV: {len(rows)} lines, header {rows[0] if rows else None}")
 best = g["best"]
@@ -98,7 +108,7 @@ shards = []
 for i in (1, 2, 3):
     shards.append(write(json.loads(run("sweep", fig07, *grid, "--shard", f"{i}/3").stdout), f"shard{i}.json"))
 merged = run("sweep", "--merge", *reversed(shards)).stdout
-if merged != t1:
+if bare(merged) != bare(t1):
     fail("--merge of 3 shards differs from one run")
 run("sweep", "--merge", *shards[:2], code=2)
 

@@ -8,13 +8,15 @@ cli=$1 sc=$2 out=$3
 mkdir -p "$out"
 fails=0
 fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+here=$(dirname "$0")
+same() { cmp -s <(python3 "$here/strip_provenance.py" "$1") <(python3 "$here/strip_provenance.py" "$2"); }  # but the provenance
 run() { "$cli" estimate "$sc" --samples 400 --seed 99 "$@"; }
 
 run --threads 1 >"$out/t1.json" || fail "threads 1"
 run --threads 2 >"$out/t2.json" || fail "threads 2"
 run --threads 3 --write-start "$out/worst.json" >"$out/t3.json" || fail "threads 3"
-cmp -s "$out/t1.json" "$out/t2.json" || fail "--threads 1 and 2 differ"
-cmp -s "$out/t1.json" "$out/t3.json" || fail "--threads 1 and 3 differ"
+same "$out/t1.json" "$out/t2.json" || fail "--threads 1 and 2 differ"
+same "$out/t1.json" "$out/t3.json" || fail "--threads 1 and 3 differ"
 for k in 2 3; do
   files=()
   for ((i = 1; i <= k; i++)); do
@@ -22,7 +24,7 @@ for k in 2 3; do
     files=("$out/s$i-$k.json" "${files[@]}")  # merged in reverse order
   done
   "$cli" estimate --merge "${files[@]}" >"$out/m$k.json" || fail "merge of $k"
-  cmp -s "$out/t1.json" "$out/m$k.json" || fail "--merge of $k shards differs from one run"
+  same "$out/t1.json" "$out/m$k.json" || fail "--merge of $k shards differs from one run"
 done
 # The written start gives exactly e_estimate, without saturation; the histogram sums to valid.
 "$cli" analyze "$out/worst.json" >"$out/worst-analyze.json" || fail "analyze of the written start"

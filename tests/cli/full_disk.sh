@@ -27,7 +27,7 @@ left=$(find "$outdir" -name 'out.csv.tmp*' | wc -l)
 [ "$left" = 0 ] || { echo "FAIL: $left temporary files left behind"; fails=$((fails + 1)); }
 # Without the limit the same run replaces the file.
 "$cli" simulate "$good" --csv "$out" >/dev/null 2>&1 || { echo "FAIL: unlimited run"; fails=$((fails + 1)); }
-head -1 "$out" | grep -q '^t,' || { echo "FAIL: the CSV was not replaced"; fails=$((fails + 1)); }
+grep -v '^#' "$out" | head -1 | grep -q '^t,' || { echo "FAIL: the CSV was not replaced"; fails=$((fails + 1)); }
 [ "$(find "$outdir" -name 'out.csv.tmp*' | wc -l)" = 0 ] || { echo "FAIL: temporary file left"; fails=$((fails + 1)); }
 echo "full-disk failures: $fails"
 [ "$fails" = 0 ]

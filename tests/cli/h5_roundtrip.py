@@ -5,6 +5,7 @@ dataset t, the units and descriptions of every dataset, and datasets above
 
     h5_roundtrip.py CLI SCENARIO.json OUTDIR
 """
+import hashlib
 import json
 import os
 import subprocess
@@ -34,6 +35,9 @@ def read_csv(path):
     """Columns x, y, theta, u1, u2, u3 as (t, robot) arrays; Python's float()
     rounds correctly, so the shortest texts read back to the same doubles."""
     with open(path) as f:
+        comment = f.readline()
+        check(comment.startswith("# ") and json.loads(comment[2:])["tool"] == "formation-cli",
+              f"{path}: no provenance comment line first: {comment!r}")
         header = f.readline().strip()
         check(header == "t,robot,x,y,theta,u1,u2,u3", f"{path}: header {header!r}")
         rows = [line.rstrip("\n").split(",") for line in f]
@@ -110,6 +114,11 @@ def roundtrip(scenario, tag, steps="120"):
         chunked[tag] = check_layout(f, steps, n, tag)
         sc = json.loads(f.attrs["scenario"])
         check(len(sc["robots"]) == n, "the scenario attribute has the run's robots")
+        prov = json.loads(f.attrs["provenance"])
+        check(prov["scenario"]["sha256"] == hashlib.sha256(text(f.attrs["scenario"]).encode()).hexdigest(),
+              "the provenance's sha256 is that of the scenario attribute (toJson)")
+        check(prov["command"][1:3] == ["simulate", scenario] and "--h5" in prov["command"], f"command {prov['command']}")
+        check(prov["version"] and prov["commit"] and prov["date"].endswith("Z"), f"provenance {prov}")
         a = json.loads(f.attrs["analysis"])
         line = next(l for l in p.stdout.splitlines() if "min distance" in l)
         check(f"min distance {a['min_distance']:.6g} (robots {a['min_distance_robots'][0]} and "

@@ -11,6 +11,8 @@ cli=$1 dir=$2 sc=$3 out=$4
 rm -rf "$out" && mkdir -p "$out"
 fails=0
 fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+strip=$(dirname "$0")/strip_provenance.py
+same() { cmp -s <(python3 "$strip" "$1") <(python3 "$strip" "$2"); }  # byte for byte but the provenance member
 export FORMATION_CLI=$cli
 command -v sbatch >/dev/null && fail "sbatch on PATH: the test must not submit anything"
 command -v srun >/dev/null && fail "srun on PATH"
@@ -32,9 +34,9 @@ array() {  # verb K outdir args...: the K tasks as separate processes at once, t
 }
 for k in 3 4; do
   array estimate $k "$out/e$k" "$sc" "${est[@]}"
-  cmp -s "$out/estimate-whole.json" "$out/e$k/estimate.json" || fail "estimate: merge of $k tasks differs from one run"
+  same "$out/estimate-whole.json" "$out/e$k/estimate.json" || fail "estimate: merge of $k tasks differs from one run"
   array sweep $k "$out/s$k" "$sc" "${swp[@]}"
-  cmp -s "$out/sweep-whole.json" "$out/s$k/sweep.json" || fail "sweep: merge of $k tasks differs from one run"
+  same "$out/sweep-whole.json" "$out/s$k/sweep.json" || fail "sweep: merge of $k tasks differs from one run"
   for ((i = 1; i <= k; i++)); do
     grep -q "\"count\": $k" "$out/s$k/shard-$i.json" || fail "sweep shard $i/$k: not a shard of $k"
   done
@@ -82,8 +84,8 @@ PATH="$out/bin:$PATH" bash "$dir/submit.sh" estimate 3 "$out/submit-e" "$sc" "${
   fail "submit.sh estimate"
 PATH="$out/bin:$PATH" bash "$dir/submit.sh" sweep 2 "$out/submit-s" "$sc" "${swp[@]}" >>"$out/submit.out" ||
   fail "submit.sh sweep"
-cmp -s "$out/estimate-whole.json" "$out/submit-e/estimate.json" || fail "submit.sh estimate: differs from one run"
-cmp -s "$out/sweep-whole.json" "$out/submit-s/sweep.json" || fail "submit.sh sweep: differs from one run"
+same "$out/estimate-whole.json" "$out/submit-e/estimate.json" || fail "submit.sh estimate: differs from one run"
+same "$out/sweep-whole.json" "$out/submit-s/sweep.json" || fail "submit.sh sweep: differs from one run"
 grep -q -- "--array=1-3 $dir/estimate.sbatch 3 $out/submit-e $sc --samples 300" "$SBATCH_LOG" || fail "no array job"
 grep -q -- "--dependency=afterok:1001 .*estimate.sbatch --merge 3 $out/submit-e" "$SBATCH_LOG" ||
   fail "no dependent merge job: $(cat "$SBATCH_LOG")"

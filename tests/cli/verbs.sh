@@ -25,7 +25,7 @@ got_commit=$(sed -n 2p "$out/version.txt")
 verbs=(simulate analyze generate estimate sweep suggest commands)
 "$cli" --help >"$out/help.txt" || fail "--help"
 for v in "${verbs[@]}"; do
-  grep -q "^usage: formation-cli $v \|^       formation-cli $v " "$out/help.txt" || fail "--help lacks $v"
+  grep -q "^Usage: formation-cli $v \|^  or:  formation-cli $v " "$out/help.txt" || fail "--help lacks $v"
   "$cli" "$v" --help >"$out/$v.help" 2>"$out/$v.help.err" || fail "$v --help exits $?"
   [ -s "$out/$v.help.err" ] && fail "$v --help wrote to stderr"
   grep -q "^usage: formation-cli $v" "$out/$v.help" || fail "$v --help: no usage line"

@@ -35,6 +35,7 @@ Table readCsv(const std::string& path) {
     Table t;
     std::string line;
     while (std::getline(in, line)) {
+        if (!line.empty() && line[0] == '#') continue;  // the provenance comment (docs/cli.md)
         std::vector<std::string> cells;
         std::stringstream ss(line);
         std::string cell;
