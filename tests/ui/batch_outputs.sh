@@ -35,6 +35,19 @@ for want in "(C1) graph" "(C2) gain" "Lemma 1 bound" "Lemma 2 bound" "Theorem 1 
   "Settling" "Parameters" "Graph" "1→2"; do
   grep -qF -- "$want" <<<"$text" || fail "the report lacks '$want'"
 done
+# Its provenance: version, commit, the scenario's SHA-256 (as formation-cli computes it), command line, date.
+cli="$(dirname "$designer")/formation-cli"
+flat=$(tr '\n' ' ' <<<"$text")
+if [ -x "$cli" ]; then
+  version=$("$cli" --version | sed -n '1s/.* //p') commit=$("$cli" --version | sed -n '2s/^commit //p')
+  sha=$("$cli" analyze "$sc" | python3 -c 'import json, sys; print(json.load(sys.stdin)["provenance"]["scenario"]["sha256"])')
+  for want in "Formation Designer $version (commit $commit)" "Scenario SHA-256 $sha" "Command line: " \
+    "Seed: none"; do
+    grep -qF -- "$want" <<<"$flat" || fail "the report lacks '$want'"
+  done
+  pdfinfo "$out/report.pdf" | grep -q "^Creator: *Formation Designer $version (commit $commit)" || fail "PDF Creator"
+fi
+grep -qE "Threads: [0-9]+\. Seed: .*[0-9]{4}-[0-9]{2}-[0-9]{2}T[0-9:]{8}Z\." <<<"$flat" || fail "the report lacks threads/date"
 pages=$(pdfinfo "$out/report.pdf" | awk '/^Pages:/ {print $2}')
 [ "${pages:-0}" -ge 4 ] || fail "report: $pages pages, expected at least 4"
 # Pages 3.. are the plots: vector graphics only.

@@ -13,15 +13,19 @@
 #include "sim/simmodel.h"
 #include "simdocks.h"
 
+#include "formation/estimate.h"
 #include "formation/laws.h"
+#include "formation/provenance.h"
 
 #include <QBuffer>
+#include <QCoreApplication>
 #include <QDateTime>
 #include <QFileInfo>
 #include <QGraphicsScene>
 #include <QPainter>
 #include <QPdfWriter>
 #include <QTextDocument>
+#include <QThread>
 #include <qcustomplot.h>
 
 namespace fd {
@@ -32,6 +36,19 @@ constexpr double kPageW = 595, kPageH = 842, kMargin = 40;  // A4 in points (72 
 
 QString esc(const QString& s) { return s.toHtmlEscaped(); }
 QString num(double v) { return formatNumber(v, 6); }
+
+/// Where the report came from (docs/cli.md, "Provenance"): version, commit,
+/// scenario SHA-256, command line, threads, the estimate's seed, date (UTC).
+QString provenanceHtml(const formation::Provenance& p) {
+    QStringList command;
+    for (const std::string& a : p.command) command << QString::fromStdString(a);
+    return "<p><small>Formation Designer " + esc(QString::fromStdString(p.version)) + " (commit " +
+           esc(QString::fromStdString(p.commit)) + "). Scenario SHA-256 " +
+           esc(QString::fromStdString(p.scenarioSha256)) + ". Command line: " + esc(command.join(' ')) +
+           ". Threads: " + QString::number(p.threads) +
+           ". Seed: " + (p.seed ? QString::number(*p.seed) : QString("none (no estimate of E)")) + ". " +
+           esc(QString::fromStdString(p.date)) + ".</small></p>";
+}
 
 /// Draws HTML into the rectangle; returns its height.
 double drawHtml(QPainter& p, const QString& html, QRectF r) {
@@ -116,7 +133,15 @@ bool writeReport(MainWindow* window, SimDocks* sim, const QString& path, QString
     pdf.setPageSize(QPageSize(QPageSize::A4));
     pdf.setPageMargins(QMarginsF());
     pdf.setTitle(QStringLiteral("Formation Designer report: %1").arg(QString::fromStdString(sc.name)));
-    pdf.setCreator(QStringLiteral("Formation Designer"));
+    std::vector<std::string> command;
+    for (const QString& a : QCoreApplication::arguments()) command.push_back(a.toStdString());
+    const auto* estimateDialog = window->findChild<EstimateDialog*>();
+    const formation::Provenance provenance = formation::makeProvenance(
+        sc, command, QThread::idealThreadCount(),
+        estimateDialog && estimateDialog->result() ? std::optional<std::uint64_t>(estimateDialog->result()->seed)
+                                                   : std::nullopt);
+    pdf.setCreator(QStringLiteral("Formation Designer %1 (commit %2)")
+                       .arg(QString::fromStdString(provenance.version), QString::fromStdString(provenance.commit)));
     QCPPainter p(&pdf);
     if (!p.isActive()) {
         if (error) *error = QStringLiteral("%1: cannot render the PDF").arg(path);
@@ -144,8 +169,8 @@ bool writeReport(MainWindow* window, SimDocks* sim, const QString& path, QString
             esc(QString::fromStdString(sc.name.empty() ? std::string("Untitled design") : sc.name)) + "</b></p><p>" +
             QDateTime::currentDateTime().toString(Qt::ISODate) + ". File: " +
             esc(window->document()->fileName().isEmpty() ? QString("(unsaved)") : window->document()->fileName()) +
-            ".</p>",
-        QRectF(kMargin, y, w, 160));
+            ".</p>" + provenanceHtml(provenance),
+        QRectF(kMargin, y, w, 220));
     const QRectF canvas(kMargin, y + 4, w, 280);
     const int keep = sim->model()->time();  // restored at the end: exporting does not move the playback
     sim->model()->setTime(sim->model()->steps());
