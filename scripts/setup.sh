@@ -18,6 +18,7 @@ packages=(
   python3-xarray python3-tqdm python3-pandas
   python3-setuptools python3-wheel python3-pybind11 python3-venv python3-pip
   ffmpeg poppler-utils
+  help2man bash-completion libssl-dev shared-mime-info python3-yaml
 )
 missing=()
 for p in "${packages[@]}"; do
