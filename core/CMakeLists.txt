@@ -42,6 +42,7 @@ add_library(formation_core STATIC
   src/estimate.cpp
   src/estimate_json.cpp
   src/printable.cpp
+  src/atomic_file.cpp
 )
 target_include_directories(formation_core PUBLIC include)
 target_link_libraries(formation_core

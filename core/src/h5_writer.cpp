@@ -1,13 +1,12 @@
 #include "formation/h5_writer.h"
 
+#include "formation/atomic_file.h"
+
 #include <hdf5.h>
 
 #include <algorithm>
-#include <cerrno>
-#include <cstdio>
 #include <cstring>
-#include <sys/stat.h>
-#include <unistd.h>
+#include <memory>
 #include <vector>
 
 namespace formation {
@@ -29,7 +28,8 @@ constexpr std::size_t kBufferBytes = 1u << 20;
 }  // namespace
 
 struct H5Writer::Impl {
-    std::string path, temp;
+    std::string path;
+    std::unique_ptr<AtomicFile> out;  // the file HDF5 writes, the target once committed
     hid_t file = -1;
     bool committed = false;
     int n = 0;
@@ -112,21 +112,14 @@ H5Writer::H5Writer(std::string path, const std::string& scenarioJson) : impl_(st
     Impl& im = *impl_;
     im.path = std::move(path);
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported by the return values
-    // The temporary file next to the target, so that rename() replaces it in one step.
-    std::vector<char> name(im.path.begin(), im.path.end());
-    const char suffix[] = ".partial-XXXXXX";
-    name.insert(name.end(), suffix, suffix + sizeof suffix);
-    const int fd = mkstemp(name.data());
-    if (fd < 0) im.fail(std::string("cannot create the HDF5 file (") + std::strerror(errno) + ")");
-    im.temp = name.data();
-    const mode_t mask = umask(0);  // mkstemp gives 0600; the output gets the usual mode
-    umask(mask);
-    fchmod(fd, 0666 & ~mask);
-    ::close(fd);
-    im.file = H5Fcreate(im.temp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    // HDF5 opens the file by name and resolves it (H5F__build_actual_name), which an unnamed file's
+    // /proc/self/fd/N does not survive: a named temporary file, removed on failure and by the CLI's
+    // SIGINT/SIGTERM handler (removeUncommittedFiles), though not after SIGKILL.
+    im.out = std::make_unique<AtomicFile>(im.path, AtomicFile::Kind::Named);
+    if (!im.out->ok()) im.fail("cannot create the HDF5 file: " + im.out->error());
+    im.file = H5Fcreate(im.out->writePath().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
     if (im.file < 0) {
-        std::remove(im.temp.c_str());
-        im.temp.clear();
+        im.out->discard();
         im.fail("cannot create the HDF5 file");
     }
     im.stringAttribute("scenario", scenarioJson);
@@ -135,7 +128,7 @@ H5Writer::H5Writer(std::string path, const std::string& scenarioJson) : impl_(st
 H5Writer::~H5Writer() {
     Impl& im = *impl_;
     im.close();
-    if (!im.committed && !im.temp.empty()) std::remove(im.temp.c_str());
+    if (!im.committed && im.out) im.out->discard();
 }
 
 void H5Writer::onFrame(const Frame& f) {
@@ -190,8 +183,8 @@ void H5Writer::commit(const std::string& analysisJson) {
     const herr_t r = H5Fclose(im.file);
     im.file = -1;
     im.check(r, "closing the file");
-    if (std::rename(im.temp.c_str(), im.path.c_str()) != 0)
-        im.fail(std::string("cannot replace the file (") + std::strerror(errno) + ")");
+    const std::string failed = im.out->commit();
+    if (!failed.empty()) im.fail(failed);
     im.committed = true;
 }
 

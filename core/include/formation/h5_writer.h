@@ -18,9 +18,9 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-/// Streams a run into a temporary file next to `path` (rows buffered, about
-/// 1 MiB per array per write); commit() adds the analysis and renames the file
-/// over `path`. Until then (and if anything fails) `path` is untouched; the
+/// Streams a run into a temporary file for `path` (an AtomicFile: unnamed
+/// where the filesystem allows; rows buffered, about 1 MiB per array per
+/// write); commit() adds the analysis and makes the file `path`. Until then (and if anything fails) `path` is untouched; the
 /// destructor removes an uncommitted temporary file.
 class H5Writer : public SimulationObserver {
 public:
