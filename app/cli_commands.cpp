@@ -2,23 +2,20 @@
 // plain reading of each under model (1) (docs/cli.md, `commands`).
 //   formation-cli commands FILE (--csv OUT | --json OUT)... [--steps N]
 // OUT may be - for standard output (one of them). Each file is written to a
-// temporary file and renamed once complete. Exit 2 with one line for bad
+// AtomicFile (formation/atomic_file.h), made OUT once complete. Exit 2 with one line for bad
 // arguments or input, 1 when an output cannot be written.
 
 #include "cli_common.h"
 
+#include "formation/atomic_file.h"
 #include "formation/commands.h"
 #include "formation/error.h"
 #include "formation/scenario_io.h"
 
-#include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <optional>
 #include <string>
-
-#include <unistd.h>
 
 namespace {
 
@@ -46,9 +43,10 @@ Args parse(const cli::Args& in) {
     return a;
 }
 
-/// An output: standard output, or a temporary file next to OUT renamed over it once complete.
+/// An output: standard output, or an AtomicFile made OUT once complete.
 struct Output {
-    std::string name, tmp;
+    std::string name;
+    std::optional<AtomicFile> tmp;
     std::ofstream file;
     std::ostream* stream = nullptr;
 
@@ -57,28 +55,16 @@ struct Output {
             stream = &std::cout;
             return;
         }
-        tmp = name + ".tmp" + std::to_string(::getpid());
-        file.open(tmp, std::ios::binary | std::ios::trunc);
+        tmp.emplace(name);
+        if (tmp->ok()) file.open(tmp->writePath(), std::ios::binary | std::ios::trunc);
         stream = &file;
     }
-    ~Output() {
-        if (!tmp.empty() && file.is_open()) {  // not committed: drop the temporary file
-            file.close();
-            std::remove(tmp.c_str());
-        }
-    }
     bool opened() const { return name == "-" || file.is_open(); }
-    /// Closes and renames; false (and the previous OUT untouched) when writing failed.
+    /// Closes and commits; false (and the previous OUT untouched) when writing failed.
     bool commit() {
         if (name == "-") return static_cast<bool>(std::cout.flush());
         file.close();
-        std::error_code ec;
-        if (file) std::filesystem::rename(tmp, name, ec);
-        if (!file || ec) {
-            std::remove(tmp.c_str());
-            return false;
-        }
-        return true;
+        return file && tmp->commit().empty();
     }
 };
 

@@ -1,5 +1,6 @@
 #include "cli_common.h"
 
+#include "formation/atomic_file.h"
 #include "formation/error.h"
 #include "formation/printable.h"
 #include "formation/scenario.h"
@@ -8,8 +9,6 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-
-#include <unistd.h>
 
 namespace cli {
 
@@ -48,21 +47,7 @@ std::string readFile(const std::string& name) {
 }
 
 bool writeAtomically(const std::string& name, const std::string& text) {
-    const std::string tmp = name + ".tmp" + std::to_string(::getpid());
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out) return false;
-        out << text;
-        out.close();
-        if (!out) {
-            std::remove(tmp.c_str());
-            return false;
-        }
-    }
-    std::error_code ec;
-    std::filesystem::rename(tmp, name, ec);
-    if (ec) std::remove(tmp.c_str());
-    return !ec;
+    return formation::writeFileAtomically(name, text).empty();
 }
 
 }  // namespace cli

@@ -27,8 +27,8 @@ int guarded(const std::string& where, const std::function<int()>& body, bool nam
 /// The whole file (a regular file within Limits::kMaxFileBytes); InputError naming it.
 std::string readFile(const std::string& name);
 
-/// Writes `text` to `name` through a temporary file in the same directory and
-/// a rename: false (and the previous file untouched) when that fails.
+/// Writes `text` to `name` through an AtomicFile (formation/atomic_file.h):
+/// false (and the previous file untouched) when that fails.
 bool writeAtomically(const std::string& name, const std::string& text);
 
 }  // namespace cli

@@ -6,6 +6,7 @@
 // 1 when an output cannot be written or there is no valid start to write.
 
 #include "cli_common.h"
+#include "cli_signals.h"
 
 #include "formation/error.h"
 #include "formation/estimate.h"
@@ -130,7 +131,13 @@ int runEstimate(const cli::Args& in) {
                 checkOptions(a.options);
                 return cli::checked();
             }
-            return report(estimateE(loaded.scenario, a.options), a, loaded.scenario);
+            EstimateOptions options = a.options;  // a stop by a signal says how many samples were evaluated
+            options.progress = &cli::progress().done;
+            const long long random = a.options.samples - a.options.samples * kEstimateLocalPercent / 100;
+            cli::progress().total = options.shardCount > 1 ? random * (options.shardIndex + 1) / options.shardCount -
+                                                                 random * options.shardIndex / options.shardCount
+                                                           : options.samples;
+            return report(estimateE(loaded.scenario, options), a, loaded.scenario);
         },
         a.merging);
 }

@@ -5,8 +5,10 @@
 // numerical fault, 1 when an output cannot be written.
 
 #include "cli_common.h"
+#include "cli_signals.h"
 
 #include "formation/analysis.h"
+#include "formation/atomic_file.h"
 #include "formation/error.h"
 #include "formation/generate.h"
 #include "formation/h5_writer.h"
@@ -63,14 +65,14 @@ int runSimulate(const Args& a, const Scenario& sc) {
     std::ofstream file;
     std::optional<CsvWriter> csv;
     const bool csvToStdout = a.csv && *a.csv == "-";
-    // The CSV goes to a temporary file next to OUT, renamed over OUT once complete: a failed run (a full
-    // disk, a numerical fault) leaves the previous OUT as it was and no partial file.
-    std::string tmp;
+    // The CSV goes to an AtomicFile, made OUT once complete: a failed or stopped run (a full disk, a
+    // numerical fault, a signal) leaves the previous OUT as it was and no partial file.
+    std::optional<AtomicFile> tmp;
     if (a.csv) {
         if (!csvToStdout) {
-            tmp = *a.csv + ".tmp" + std::to_string(::getpid());
-            file.open(tmp, std::ios::binary | std::ios::trunc);
-            if (!file) {
+            tmp.emplace(*a.csv);
+            if (tmp->ok()) file.open(tmp->writePath(), std::ios::binary | std::ios::trunc);
+            if (!file.is_open()) {
                 std::cerr << "error: " << printable(*a.csv) << ": cannot open for writing\n";
                 return 1;
             }
@@ -96,30 +98,28 @@ int runSimulate(const Args& a, const Scenario& sc) {
     } catch (const OutputError& e) {
         if (file.is_open()) {  // the previous OUT is untouched: drop the temporary file only
             file.close();
-            std::remove(tmp.c_str());
+            tmp->discard();
         }
         std::cerr << "error: " << printable(e.what()) << "\n";
         return 1;
     } catch (...) {
         if (file.is_open()) {  // never leave a truncated CSV behind
             file.close();
-            std::remove(tmp.c_str());
+            tmp->discard();
         }
         throw;
     }
     if (file.is_open()) {
         file.close();
         if (!file) {
-            std::remove(tmp.c_str());
+            tmp->discard();
             std::cerr << "error: " << printable(*a.csv) << ": writing failed (disk full?); the previous file is "
                       << "unchanged\n";
             return 1;
         }
-        std::error_code ec;
-        std::filesystem::rename(tmp, *a.csv, ec);
-        if (ec) {
-            std::remove(tmp.c_str());
-            std::cerr << "error: " << printable(*a.csv) << ": cannot replace the file: " << ec.message() << "\n";
+        const std::string failed = tmp->commit();
+        if (!failed.empty()) {
+            std::cerr << "error: " << printable(*a.csv) << ": " << printable(failed) << "\n";
             return 1;
         }
     }
@@ -278,6 +278,7 @@ const cli::Verb& generateVerb() {
 }
 
 int main(int argc, char** argv) {
+    cli::installSignalHandlers(argc >= 2 ? argv[1] : nullptr);
     try {
         return run(argc, argv);
     } catch (const std::bad_alloc&) {

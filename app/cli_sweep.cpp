@@ -2,11 +2,12 @@
 //   formation-cli sweep FILE --param NAME (--values a,b,c | --from A --to B --count N [--log])
 //                       [--param NAME2 ...] [--no-run] [--steps N] [--threads K] [--max-settling T]
 //                       [--shard I/K] [--csv OUT]
-//   formation-cli sweep --merge A.json B.json ...
+//   formation-cli sweep --merge A.json B.json ... [--csv OUT]
 // JSON on stdout (docs/cli.md); exit 2 with one line for bad arguments or input,
 // 1 when an output cannot be written.
 
 #include "cli_common.h"
+#include "cli_signals.h"
 
 #include "formation/error.h"
 #include "formation/scenario_io.h"
@@ -117,8 +118,8 @@ Args parse(const cli::Args& in) {
             a.csv = g.value.text;
     }
     if (a.merging) {
-        if (!a.file.empty() || !a.axes.empty() || a.csv)
-            throw BadArgument("--merge takes shard files only (the grid and options come from them; no --csv)");
+        if (!a.file.empty() || !a.axes.empty())
+            throw BadArgument("--merge takes shard files only (the grid and options come from them)");
         if (a.merge.empty()) throw BadArgument("--merge needs shard files");
         return a;
     }
@@ -160,14 +161,28 @@ int runSweep(const cli::Args& in) {
             if (a.merging) {
                 std::vector<std::pair<std::string, std::string>> shards;
                 for (const std::string& name : a.merge) shards.emplace_back(name, cli::readFile(name));
-                std::cout << mergeSweepShards(shards) << std::flush;
+                const std::string merged = mergeSweepShards(shards);
+                if (a.csv && !cli::writeAtomically(*a.csv, sweepCsvFromJson(merged))) {
+                    std::cerr << "error: " << oneLine(*a.csv) << ": cannot write (the previous file is unchanged)\n";
+                    return 1;
+                }
+                std::cout << merged << std::flush;
                 return std::cout ? 0 : 1;
             }
             const LoadedScenario loaded = cli::loadWithWarnings(a.file);
             if (a.options.steps > 0) requireHorizonWithinLimits(loaded.scenario, a.options.steps);
             warnUnread(loaded.scenario, axes);
             if (in.check) return cli::checked();
-            const SweepResult result = sweep(loaded.scenario, axes, a.options);
+            SweepOptions options = a.options;  // a stop by a signal says how many points were done
+            cli::progress().unit = "points";
+            long long points = 1;
+            for (const SweepAxis& axis : axes) points *= static_cast<long long>(axis.values.size());
+            cli::progress().total = (points - options.shardIndex + options.shardCount - 1) / options.shardCount;
+            options.progress = [](int done, int total) {
+                cli::progress().total = total;
+                cli::progress().done = done;
+            };
+            const SweepResult result = sweep(loaded.scenario, axes, options);
             if (a.csv && !cli::writeAtomically(*a.csv, sweepToCsv(result))) {
                 std::cerr << "error: " << oneLine(*a.csv) << ": cannot write (the previous file is unchanged)\n";
                 return 1;
@@ -190,7 +205,7 @@ const cli::Verb& sweepVerb() {
         "sweep",
         {"sweep FILE --param NAME (--values a,b,c | --from A --to B --count N [--log])",
          "      [--param NAME2 ...] [--no-run] [--steps N] [--threads K] [--max-settling T]",
-         "      [--shard I/K] [--csv OUT]", "sweep --merge A.json B.json ..."},
+         "      [--shard I/K] [--csv OUT]", "sweep --merge A.json B.json ... [--csv OUT]"},
         "The analysis (and a run) at every point of a grid of parameters (docs/cli.md). JSON on stdout.",
         {
             withChoices(

@@ -61,7 +61,8 @@ AtomicFile::AtomicFile(std::string target, Kind kind) : target_(std::move(target
     const std::string dir = directoryOf(target_);
 #ifdef O_TMPFILE
     // Mode 0666 less the umask, as open(O_CREAT) would give the target.
-    if (kind == Kind::Unnamed && !std::getenv("FD_ATOMIC_FILE_NAMED")) fd_ = ::open(dir.c_str(), O_TMPFILE | O_RDWR | O_CLOEXEC, 0666);
+    if (kind == Kind::Unnamed && !std::getenv("FD_ATOMIC_FILE_NAMED"))
+        fd_ = ::open(dir.c_str(), O_TMPFILE | O_RDWR | O_CLOEXEC, 0666);
     if (fd_ >= 0) {
         writePath_ = "/proc/self/fd/" + std::to_string(fd_);
         if (::access(writePath_.c_str(), W_OK) == 0) {

@@ -173,4 +173,39 @@ std::string mergeSweepShards(const std::vector<std::pair<std::string, std::strin
     return wholeJson(params, std::move(all), maxSettling, run).dump(1) + "\n";
 }
 
+std::string sweepCsvFromJson(const std::string& json) {
+    // The columns of sweepToCsv() from the printed figures: the JSON holds each double in its shortest
+    // round-trip form, so number() prints the same text as from the SweepResult.
+    const Json j = Json::parse(json);
+    auto field = [](const Json& p, const char* key) -> std::string {
+        if (!p.contains(key) || p[key].is_null()) return "";
+        const Json& v = p[key];
+        if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
+        if (v.is_number_integer()) return std::to_string(v.get<long long>());
+        return number(v.get<double>());
+    };
+    std::string out = "point";
+    for (const Json& key : j["params"]) out += "," + key.get<std::string>();
+    out += ",error,c1,c2,kappa_max,rho_m,settling_steps,lemma1_bound,quantization_error_bound,theorem1_bound,"
+           "theorem1_guaranteed,performance_index,final_formation_error,min_distance,saturated\n";
+    long long index = 0;
+    for (const Json& p : j["points"]) {
+        out += std::to_string(++index);
+        for (const Json& key : j["params"]) out += "," + number(p["values"][key.get<std::string>()].get<double>());
+        if (p.contains("error")) {
+            std::string q = "\"";
+            for (char c : p["error"].get<std::string>()) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+            out += "," + q + "\"" + std::string(14, ',') + "\n";
+            continue;
+        }
+        out += ",";
+        for (const char* key : {"c1", "c2", "kappa_max", "rho_m", "settling_steps", "lemma1_bound",
+                                "quantization_error_bound", "theorem1_bound", "theorem1_guaranteed",
+                                "performance_index", "final_formation_error", "min_distance", "saturated"})
+            out += "," + field(p, key);
+        out += "\n";
+    }
+    return out;
+}
+
 }  // namespace formation

@@ -89,3 +89,9 @@ add_test(NAME cli.verbs
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verbs.sh $<TARGET_FILE:formation-cli>
                  ${CMAKE_CURRENT_SOURCE_DIR}/good.json ${out_dir}/verbs ${PROJECT_VERSION} ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.verbs PROPERTIES TIMEOUT 120)
+
+# SIGINT/SIGTERM mid-run: exit 128+n, one line, no temporary file, the previous output kept; SIGKILL leaves nothing.
+add_test(NAME cli.signals
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/signals.sh $<TARGET_FILE:formation-cli>
+                 ${PROJECT_SOURCE_DIR}/examples/fig07-proposed.json ${out_dir}/signals)
+set_tests_properties(cli.signals PROPERTIES TIMEOUT 300)

@@ -20,7 +20,7 @@ public:
     enum class Kind {
         Unnamed,  ///< unnamed where the filesystem allows, else named
         Named,  ///< always TARGET.partial-XXXXXX: for libraries that resolve the name they are given (HDF5
-                ///< turns /proc/self/fd/N into its target, which an unnamed file does not have)
+        ///< turns /proc/self/fd/N into its target, which an unnamed file does not have)
     };
     /// Creates the temporary file for `target`; when that fails, ok() is false and error() says why.
     explicit AtomicFile(std::string target, Kind kind = Kind::Unnamed);

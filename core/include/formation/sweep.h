@@ -98,5 +98,8 @@ std::string sweepToCsv(const SweepResult& result);
 /// Merges the JSON of every shard of one sweep into the JSON of the whole
 /// sweep (as one run without --shard). Throws InputError naming the file.
 std::string mergeSweepShards(const std::vector<std::pair<std::string, std::string>>& namedShardJson);
+/// The CSV of a whole sweep (sweepToCsv's columns) from its JSON, e.g. a
+/// merge of shards: equal byte for byte to sweepToCsv() of the one run.
+std::string sweepCsvFromJson(const std::string& wholeSweepJson);
 
 }  // namespace formation
