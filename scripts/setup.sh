@@ -16,6 +16,7 @@ packages=(
   pybind11-dev python3-dev python3-pytest python3-matplotlib
   python3-distributed
   ffmpeg poppler-utils
+  slurm-wlm munge
 )
 missing=()
 for p in "${packages[@]}"; do
