@@ -109,4 +109,7 @@ writable "$logs" || die "submit directory $logs: cannot create files here (the t
 mkdir -p "$out" 2>/dev/null || die "$out: cannot create the output directory; nothing submitted"
 out=$(realpath -- "$out")
 writable "$out" || die "$out: cannot create files in the output directory; nothing submitted"
+if ((${#mergeargs[@]})); then
+  writable "$(dirname "${mergeargs[1]}")" || die "--csv ${mergeargs[1]}: cannot create files in its directory; nothing submitted"
+fi
 submit "1-$k"

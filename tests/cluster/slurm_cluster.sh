@@ -4,7 +4,8 @@
 # on PATH and SBATCH_EXPORT=NONE, as the README runs it:
 #   - the merged estimate and sweep (and the sweep's --csv) equal one run byte for byte;
 #   - a task that fails cancels the merge job (no DependencyNeverSatisfied
-#     wait), its log says what failed and how to resume, and `submit.sh resume`
+#     wait), its log says what failed and how to resume (a requeue appends
+#     its attempt, the first is kept), and `submit.sh resume`
 #     runs only the missing shard and the merge, giving the same bytes;
 #   - a misspelt option or an unwritable submit directory fails at submit time.
 # Exit 77 (ctest SKIP) with the reason when the daemons cannot start here.
@@ -103,6 +104,15 @@ grep -q "task 2/2: FAILED with exit 2 .*merge job is cancelled.*submit.sh resume
   fail "the failed task's log does not say what happened and how to resume"
 [ -e "$work/f/shard-2.json" ] && fail "a failed task left its shard"
 ls "$work/f" | grep -q partial && fail "a temporary file left in $work/f: $(ls "$work/f")"
+# A requeued task (scontrol requeue; Slurm does it after a node failure) appends its attempt to the log.
+scontrol requeue "${fj}_2" || fail "scontrol requeue ${fj}_2"
+# A requeued job waits for its old credential to expire (cred_expire, 120 s): start it now.
+scontrol update JobId="${fj}_2" StartTime=now || fail "scontrol update ${fj}_2 StartTime=now"
+sleep 1
+wait_jobs "$fj"
+grep -q "task 2/2: .*attempt 2, host" "$flog" && grep -q "task 2/2: .*attempt 1, host" "$flog" ||
+  fail "the requeued task's log does not keep both attempts: $(cat "$flog")"
+echo "after scontrol requeue ${fj}_2: $(grep -c 'FAILED with exit' "$flog") failed attempts in its log"
 rm -f "$work/fail-2"
 bash "$dir/submit.sh" resume "$work/f" >"$work/r.out" 2>&1 || fail "submit.sh resume: $(cat "$work/r.out")"
 echo "resume: $(tr '\n' ' ' <"$work/r.out")"
