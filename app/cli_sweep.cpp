@@ -2,11 +2,12 @@
 //   formation-cli sweep FILE --param NAME (--values a,b,c | --from A --to B --count N [--log])
 //                       [--param NAME2 ...] [--no-run] [--steps N] [--threads K] [--max-settling T]
 //                       [--shard I/K] [--csv OUT]
-//   formation-cli sweep --merge A.json B.json ...
+//   formation-cli sweep --merge A.json B.json ... [--csv OUT]
 // JSON on stdout (docs/cli.md); exit 2 with one line for bad arguments or input,
 // 1 when an output cannot be written.
 
 #include "cli_common.h"
+#include "cli_signals.h"
 
 #include "formation/error.h"
 #include "formation/scenario_io.h"
@@ -117,8 +118,8 @@ Args parse(const cli::Args& in) {
             a.csv = g.value.text;
     }
     if (a.merging) {
-        if (!a.file.empty() || !a.axes.empty() || a.csv)
-            throw BadArgument("--merge takes shard files only (the grid and options come from them; no --csv)");
+        if (!a.file.empty() || !a.axes.empty())
+            throw BadArgument("--merge takes shard files only (the grid and options come from them)");
         if (a.merge.empty()) throw BadArgument("--merge needs shard files");
         return a;
     }
@@ -162,6 +163,11 @@ int runSweep(const cli::Args& in) {
                 for (const std::string& name : a.merge) shards.emplace_back(name, cli::readFile(name));
                 const std::string merged = mergeSweepShards(shards);
                 const Provenance provenance = cli::mergedProvenance(in, shards, a.options.threads, std::nullopt);
+                if (a.csv && !cli::writeAtomically(*a.csv, "# " + provenanceToJson(provenance) + "\n" +
+                                                               sweepCsvFromJson(merged))) {
+                    std::cerr << "error: " << oneLine(*a.csv) << ": cannot write (the previous file is unchanged)\n";
+                    return 1;
+                }
                 std::cout << withProvenance(merged, provenance) << std::flush;
                 return std::cout ? 0 : 1;
             }
@@ -170,7 +176,16 @@ int runSweep(const cli::Args& in) {
             warnUnread(loaded.scenario, axes);
             if (in.check) return cli::checked();
             const Provenance provenance = cli::provenance(in, loaded.scenario, a.options.threads);
-            const SweepResult result = sweep(loaded.scenario, axes, a.options);
+            SweepOptions options = a.options;  // a stop by a signal says how many points were done
+            cli::progress().unit = "points";
+            long long points = 1;
+            for (const SweepAxis& axis : axes) points *= static_cast<long long>(axis.values.size());
+            cli::progress().total = (points - options.shardIndex + options.shardCount - 1) / options.shardCount;
+            options.progress = [](int done, int total) {
+                cli::progress().total = total;
+                cli::progress().done = done;
+            };
+            const SweepResult result = sweep(loaded.scenario, axes, options);
             if (a.csv &&
                 !cli::writeAtomically(*a.csv, "# " + provenanceToJson(provenance) + "\n" + sweepToCsv(result))) {
                 std::cerr << "error: " << oneLine(*a.csv) << ": cannot write (the previous file is unchanged)\n";
@@ -194,7 +209,7 @@ const cli::Verb& sweepVerb() {
         "sweep",
         {"sweep FILE --param NAME (--values a,b,c | --from A --to B --count N [--log])",
          "      [--param NAME2 ...] [--no-run] [--steps N] [--threads K] [--max-settling T]",
-         "      [--shard I/K] [--csv OUT]", "sweep --merge A.json B.json ..."},
+         "      [--shard I/K] [--csv OUT]", "sweep --merge A.json B.json ... [--csv OUT]"},
         "The analysis (and a run) at every point of a grid of parameters (docs/cli.md). JSON on stdout.",
         {
             withChoices(

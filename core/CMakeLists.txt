@@ -44,6 +44,7 @@ add_library(formation_core STATIC
   src/estimate_json.cpp
   src/printable.cpp
   src/provenance.cpp
+  src/atomic_file.cpp
 )
 target_include_directories(formation_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

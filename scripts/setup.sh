@@ -19,6 +19,7 @@ packages=(
   python3-setuptools python3-wheel python3-pybind11 python3-venv python3-pip
   ffmpeg poppler-utils
   help2man bash-completion libssl-dev shared-mime-info python3-yaml
+  slurm-wlm munge
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -106,3 +106,8 @@ add_test(NAME cli.provenance
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/provenance.py $<TARGET_FILE:formation-cli>
                  ${PROJECT_SOURCE_DIR}/examples ${out_dir}/provenance)
 set_tests_properties(cli.provenance PROPERTIES TIMEOUT 300)
+# SIGINT/SIGTERM mid-run: exit 128+n, one line, no temporary file, the previous output kept; SIGKILL leaves nothing.
+add_test(NAME cli.signals
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/signals.sh $<TARGET_FILE:formation-cli>
+                 ${PROJECT_SOURCE_DIR}/examples/fig07-proposed.json ${out_dir}/signals)
+set_tests_properties(cli.signals PROPERTIES TIMEOUT 300)
