@@ -55,7 +55,9 @@ def test_eigenvalues_are_a_complex_array():
 
     want = json.loads(stdout)["eigenvalues"]
     assert [[z.real, z.imag] for z in eig] == want
-    assert a == formation.from_cli_json(stdout) and a == formation.analyze(FIG07)
+    cli = formation.from_cli_json(stdout)
+    cli.pop("provenance")  # how the CLI's output was made, not a figure
+    assert a == cli and a == formation.analyze(FIG07)
     assert a != formation.analyze(FIG07, steps=30) or a["eigenvalues"].size == 0
     assert pickle.loads(pickle.dumps(a)) == a
 

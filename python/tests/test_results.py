@@ -37,11 +37,11 @@ def test_to_xarray(quantized):
 def test_csv_read_with_round_trip_equals_to_pandas(example, tmp_path):
     out = tmp_path / "run.csv"
     run_cli("simulate", example, "--csv", str(out))
-    exact = pd.read_csv(out, float_precision="round_trip")
+    exact = pd.read_csv(out, comment="#", float_precision="round_trip")
     df = formation.simulate(example).to_pandas()
     assert list(df.columns) == list(exact.columns) == ["t", "robot", "x", "y", "theta", "u1", "u2", "u3"]
     assert df.equals(exact)  # every value, NaN where the CSV is empty (u at t = N)
-    default = pd.read_csv(out)
+    default = pd.read_csv(out, comment="#")
     cols = ["x", "y", "theta", "u1", "u2"]
     differ = int((default[cols].to_numpy() != exact[cols].to_numpy()).sum() - np.isnan(exact[cols].to_numpy()).sum())
     print(f"{os.path.basename(example)}: the default parser differs on {differ} of {exact[cols].size} values")
