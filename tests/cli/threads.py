@@ -38,12 +38,18 @@ def main():
     print(f"the same point on every core: at most {every_threads} threads")
     point = json.loads(one)["points"][0]
     assert point.get("theorem1_bound") is not None, point.get("theorem1_note", point)
-    if one != every:
+    if strip_provenance(one) != strip_provenance(every):  # the provenance records the command and threads
         sys.exit("FAIL: the sweep's output depends on --threads")
     if one_threads > 1:
         sys.exit(f"FAIL: --threads 1 ran {one_threads} threads")
     if ratio > 1.2:
         sys.exit(f"FAIL: --threads 1 used {ratio:.2f}x its wall time in CPU (at most 1.2x)")
+
+
+def strip_provenance(text):
+    """The JSON without its provenance member (docs/cli.md, "Provenance")."""
+    at = text.rfind(',\n "provenance": {')
+    return text[:at] if at >= 0 else text
 
 
 def run(command):
