@@ -3,7 +3,11 @@ include(GoogleTest)
 add_subdirectory(core)
 add_subdirectory(golden)
 add_subdirectory(cli)
-add_subdirectory(sdk)
+# The installed SDK links a plain consumer: not in sanitizer builds (scripts/ci-sanitize.sh),
+# whose static library needs the sanitizer runtimes the consumer does not link.
+if(NOT FD_SANITIZED)
+  add_subdirectory(sdk)
+endif()
 add_subdirectory(cluster)
 if(FD_BUILD_GUI)
   add_subdirectory(sim)
