@@ -14,14 +14,7 @@ import struct
 import subprocess
 import sys
 
-cli, examples, out = sys.argv[1:4]
-os.makedirs(out, exist_ok=True)
-failures = []
-
-
-def fail(msg):
-    print("FAIL:", msg)
-    failures.append(msg)
+from cli_check import cli, examples, fail, failures, out  # noqa: E402
 
 
 def run(*args):

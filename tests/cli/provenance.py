@@ -11,24 +11,9 @@ import hashlib
 import json
 import os
 import re
-import subprocess
 import sys
 
-cli, examples, out = sys.argv[1:4]
-os.makedirs(out, exist_ok=True)
-failures = []
-
-
-def fail(msg):
-    print("FAIL:", msg)
-    failures.append(msg)
-
-
-def run(*args, code=0):
-    p = subprocess.run([cli, *args], capture_output=True, text=True)
-    if p.returncode != code:
-        fail(f"{' '.join(args)}: exit {p.returncode}, expected {code}: {p.stderr.strip()}")
-    return p
+from cli_check import cli, examples, fail, failures, out, run  # noqa: E402
 
 
 version_line, commit_line = run("--version").stdout.splitlines()[:2]
