@@ -16,6 +16,7 @@
 #include "formation/printable.h"
 #include "formation/scenario_io.h"
 #include "formation/simulator.h"
+#include "formation/threads.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -38,6 +39,7 @@ struct Args {
     bool unquantized = false;
     std::optional<std::string> csv;
     std::optional<std::string> h5;
+    int threads = 0;  ///< --threads: 0 = every core
 };
 
 Args simulateArgs(const cli::Args& in) {
@@ -48,6 +50,7 @@ Args simulateArgs(const cli::Args& in) {
     a.unquantized = in.has("--unquantized");
     a.csv = in.text("--csv");
     a.h5 = in.text("--h5");
+    if (const auto threads = in.integer("--threads")) a.threads = static_cast<int>(*threads);
     if (a.file.empty()) throw cli::BadArgument("missing scenario FILE");
     return a;
 }
@@ -166,7 +169,10 @@ int withScenario(const Args& a, bool check, int (*body)(const Args&, const Scena
                 throw InputError(a.file, "--steps " + std::to_string(*a.steps) + ": " + e.message());
             }
         }
-        return check ? cli::checked() : body(a, loaded.scenario);
+        if (check) return cli::checked();
+        int status = 0;
+        runOnThreads(a.threads, [&] { status = body(a, loaded.scenario); });
+        return status;
     });
 }
 
@@ -231,7 +237,7 @@ int run(int argc, char** argv) {
 const cli::Verb& simulateVerb() {
     static const cli::Verb verb{
         "simulate",
-        {"simulate FILE [--steps N] [--unquantized] [--csv OUT] [--h5 OUT]"},
+        {"simulate FILE [--steps N] [--unquantized] [--csv OUT] [--h5 OUT] [--threads K]"},
         "Runs the scenario (the quantized system (8) and its unquantized twin) and prints its figures; writes the "
         "trajectory as CSV or HDF5 (docs/cli.md).",
         {
@@ -240,6 +246,9 @@ const cli::Verb& simulateVerb() {
             cli::flag("--unquantized", "write the unquantized twin to the CSV instead"),
             cli::text("--csv", "OUT", "write the trajectory as CSV (- for standard output)"),
             cli::text("--h5", "OUT", "write the trajectory and its twin as HDF5"),
+            cli::integer("--threads", "K", 1, 1024,
+                         "threads (default: every core; a run of 512 robots or more overlaps the quantized system, "
+                         "its twin and the figures)"),
         },
         1,
         false,
@@ -251,12 +260,13 @@ const cli::Verb& simulateVerb() {
 const cli::Verb& analyzeVerb() {
     static const cli::Verb verb{
         "analyze",
-        {"analyze FILE [--steps N]"},
+        {"analyze FILE [--steps N] [--threads K]"},
         "The analysis of the scenario: (C1), (C2), Lemma 1, the Theorem 1 bound and a run's figures, as JSON on "
         "stdout (docs/cli.md).",
         {
             cli::integer("--steps", "N", 1, Limits::kMaxSteps,
                          "the horizon (default: the scenario's simulation.steps)"),
+            cli::integer("--threads", "K", 1, 1024, "threads (default: every core)"),
         },
         1,
         false,

@@ -66,7 +66,7 @@ void BM_StepFast(benchmark::State& st) { oneStep<FastStepper>(st); }
 /// A whole run of 1000 steps through simulate() (no observer, no twin), or
 /// with the twin and the FiguresObserver when range(2) = 1 (what
 /// `formation-cli simulate` does without --csv).
-void wholeRun(benchmark::State& st, bool reference) {
+void wholeRun(benchmark::State& st, bool reference, bool concurrent = true) {
     const int n = static_cast<int>(st.range(0));
     const Scenario sc = scenario(n, st.range(1) != 0);
     const bool cli = st.range(2) != 0;
@@ -74,6 +74,7 @@ void wholeRun(benchmark::State& st, bool reference) {
     o.steps = 1000;
     o.twin = cli;
     o.reference = reference;
+    o.concurrent = concurrent;
     for (auto _ : st) {
         FiguresObserver figures(sc.formation);
         std::vector<SimulationObserver*> obs;
@@ -86,6 +87,7 @@ void wholeRun(benchmark::State& st, bool reference) {
 
 void BM_RunReference(benchmark::State& st) { wholeRun(st, true); }
 void BM_RunFast(benchmark::State& st) { wholeRun(st, false); }
+void BM_RunOneThread(benchmark::State& st) { wholeRun(st, false, false); }
 
 }  // namespace
 
@@ -240,5 +242,25 @@ BENCHMARK(BM_CsvFormat)
     ->Args({10000, 0})
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime();
+
+// The run's three streams concurrently (n >= kConcurrentRobots, the default)
+// against the same run on one thread, interleaved; wall time, since the point
+// is to use the second core.
+BENCHMARK(BM_RunOneThread)
+    ->Name("BM_StreamsOneThread")
+    ->ArgNames({"n", "avoid", "twin+figures"})
+    ->Args({10000, 0, 1})
+    ->Args({2000, 0, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Repetitions(3);
+BENCHMARK(BM_RunFast)
+    ->Name("BM_StreamsConcurrent")
+    ->ArgNames({"n", "avoid", "twin+figures"})
+    ->Args({10000, 0, 1})
+    ->Args({2000, 0, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Repetitions(3);
 
 BENCHMARK_MAIN();

@@ -2,7 +2,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(PkgConfig REQUIRED)
-find_package(Threads REQUIRED)  # the rows of the Theorem 1 sum run on std::thread
+find_package(Threads REQUIRED)  # the CSV writer formats rows on a thread of its own
 pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)  # the C library (libhdf5-dev)
 pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
 find_package(TBB REQUIRED)
@@ -34,9 +34,7 @@ add_library(formation_core STATIC
   src/suggest_graph.cpp
   src/suggest_kappa.cpp
   src/suggest_json.cpp
-  src/theorem1.cpp
   src/theorem1_rows.cpp
-  src/theorem1_reference.cpp
   src/theorem1_series.cpp
   src/report_json.cpp
   src/generate.cpp
@@ -45,6 +43,7 @@ add_library(formation_core STATIC
   src/printable.cpp
   src/provenance.cpp
   src/atomic_file.cpp
+  src/threads.cpp
 )
 target_include_directories(formation_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
@@ -72,7 +71,6 @@ set_target_properties(formation_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # -fno-math-errno and -fno-trapping-math only drop errno and exception-flag
 # semantics so that sqrt is one instruction and selects need no branch:
 # every value stays the same, which the equality tests check).
-set_source_files_properties(src/theorem1.cpp PROPERTIES COMPILE_OPTIONS "-O3")
 set_source_files_properties(src/theorem1_rows.cpp PROPERTIES COMPILE_OPTIONS "-O3")
 set_source_files_properties(src/fast_stepper.cpp PROPERTIES COMPILE_OPTIONS "-O3")
 set_source_files_properties(src/step_kernels.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno;-fno-trapping-math;-ffp-contract=off")

@@ -115,6 +115,7 @@ public:
         so.twin = true;
         so.cancel = &observer_.stop;
         so.leaderVelocity = &d1_;
+        so.concurrent = false;  // the samples already run in parallel
         try {
             simulate(scenario_, so, {&observer_});
         } catch (const Cancelled&) {

@@ -65,7 +65,7 @@ def save(scenario: Scenario, path: PathLike) -> None:
 
 @_public
 def simulate(scenario: ScenarioLike, quantized: bool = True, steps: Optional[int] = None,
-             progress: Progress = None) -> SimulationResult:
+             progress: Progress = None, threads: int = 0) -> SimulationResult:
     """Run (1), (6)-(9) for t = 0..N.
 
     Parameters
@@ -78,6 +78,9 @@ def simulate(scenario: ScenarioLike, quantized: bool = True, steps: Optional[int
         Overrides the horizon N like `--steps`.
     progress : callable, optional
         Called as progress(t, N) while the run goes on (on this thread).
+    threads : int, default 0
+        At most this many threads (0: every core), as `--threads`: a run of 512 robots or more steps
+        the system, its twin and the figures concurrently. The result does not depend on it.
 
     Returns
     -------
@@ -92,13 +95,13 @@ def simulate(scenario: ScenarioLike, quantized: bool = True, steps: Optional[int
     KeyboardInterrupt
         Ctrl-C during the run.
     """
-    arrays = _formation.simulate(scenario, quantized, steps, progress)
+    arrays = _formation.simulate(scenario, quantized, steps, progress, threads)
     name = scenario.name if isinstance(scenario, Scenario) else ""
     return SimulationResult(arrays, quantized, name)
 
 
 @_public
-def analyze(scenario: ScenarioLike, steps: Optional[int] = None) -> Analysis:
+def analyze(scenario: ScenarioLike, steps: Optional[int] = None, threads: int = 0) -> Analysis:
     """The analysis of `formation-cli analyze`: (C1), (C2), Lemma 1, Lemma 2, Theorem 1, the run's figures.
 
     Parameters
@@ -106,6 +109,8 @@ def analyze(scenario: ScenarioLike, steps: Optional[int] = None) -> Analysis:
     scenario : Scenario or path
     steps : int, optional
         Overrides the horizon N like `--steps`.
+    threads : int, default 0
+        At most this many threads (0: every core), as `--threads`; the result does not depend on it.
 
     Returns
     -------
@@ -120,7 +125,7 @@ def analyze(scenario: ScenarioLike, steps: Optional[int] = None) -> Analysis:
     KeyboardInterrupt
         Ctrl-C during the analysis.
     """
-    return _analysis(_formation.analyze(scenario, steps))
+    return _analysis(_formation.analyze(scenario, steps, threads))
 
 
 @_public

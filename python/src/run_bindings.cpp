@@ -8,6 +8,7 @@
 #include "formation/analysis.h"
 #include "formation/estimate.h"
 #include "formation/simulator.h"
+#include "formation/threads.h"
 
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
@@ -70,8 +71,13 @@ int stepsOf(const Scenario& sc, std::optional<long long> steps, const std::strin
     return static_cast<int>(*steps);
 }
 
+void checkThreads(int threads) {
+    if (threads < 0) raiseValueError("threads: must be >= 0 (0: every core), got " + std::to_string(threads));
+}
+
 py::dict simulatePy(const py::handle& scenario, bool quantized, std::optional<long long> stepsOverride,
-                    const py::object& progress) {
+                    const py::object& progress, int threads) {
+    checkThreads(threads);
     const ScenarioArg arg = scenarioArg(scenario);
     const Scenario& sc = arg.scenario;
     const int steps = stepsOf(sc, stepsOverride, arg.file);
@@ -90,7 +96,9 @@ py::dict simulatePy(const py::handle& scenario, bool quantized, std::optional<lo
     std::atomic<bool> cancel{false};
     options.cancel = &cancel;
     const auto poll = progressPoll(progress, [&] { return std::pair<long long, long long>(recorder.frames(), steps); });
-    translated(arg.file, [&] { interruptible(cancel, poll, [&] { simulate(sc, options, {&recorder}); }); });
+    translated(arg.file, [&] {
+        interruptible(cancel, poll, [&] { runOnThreads(threads, [&] { simulate(sc, options, {&recorder}); }); });
+    });
     py::dict out;
     out["x"] = x;
     out["y"] = y;
@@ -101,15 +109,21 @@ py::dict simulatePy(const py::handle& scenario, bool quantized, std::optional<lo
     return out;
 }
 
-py::object analyzePy(const py::handle& scenario, std::optional<long long> stepsOverride) {
+py::object analyzePy(const py::handle& scenario, std::optional<long long> stepsOverride, int threads) {
+    checkThreads(threads);
     const ScenarioArg arg = scenarioArg(scenario);
     AnalysisOptions options;
     options.steps = stepsOf(arg.scenario, stepsOverride, arg.file);
     std::atomic<bool> cancel{false};
     options.cancel = &cancel;
     options.theorem1.cancel = &cancel;
-    const Report report =
-        translated(arg.file, [&] { return interruptible(cancel, {}, [&] { return analyze(arg.scenario, options); }); });
+    const Report report = translated(arg.file, [&] {
+        return interruptible(cancel, {}, [&] {
+            Report r;
+            runOnThreads(threads, [&] { r = analyze(arg.scenario, options); });
+            return r;
+        });
+    });
     if (!report.d1Note.empty()) warn("Lemma 1 does not apply: " + report.d1Note);
     return jsonLoads(reportToJson(report));
 }
@@ -189,12 +203,12 @@ py::object mergeEstimatesPy(const std::vector<std::string>& shardJson, int threa
 
 void bindRuns(py::module_& m) {
     m.def("simulate", &simulatePy, py::arg("scenario"), py::arg("quantized") = true, py::arg("steps") = py::none(),
-          py::arg("progress") = py::none(),
+          py::arg("progress") = py::none(), py::arg("threads") = 0,
           "Runs (1), (6)-(9) for t = 0..N. Returns a dict of numpy arrays: x, y, theta (N+1, n) and u1, u2, u3 "
           "(N, n), the columns of `formation-cli simulate --csv`; quantized=False gives the unquantized twin's "
-          "(as --unquantized). steps overrides the horizon like --steps.");
-    m.def("analyze", &analyzePy, py::arg("scenario"), py::arg("steps") = py::none(),
-          "The dict of `formation-cli analyze` (docs/cli.md).");
+          "(as --unquantized). steps overrides the horizon like --steps; threads bounds the threads like --threads.");
+    m.def("analyze", &analyzePy, py::arg("scenario"), py::arg("steps") = py::none(), py::arg("threads") = 0,
+          "The dict of `formation-cli analyze` (docs/cli.md); threads bounds the threads like --threads.");
     m.def("estimate", &estimatePy, py::arg("scenario"), py::arg("samples"), py::arg("seed") = 1,
           py::arg("spread") = 1.0, py::arg("shard") = std::pair<long long, long long>{0, 1}, py::arg("threads") = 0,
           py::arg("bound") = py::none(), py::arg("progress") = py::none(),

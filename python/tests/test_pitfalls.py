@@ -115,7 +115,7 @@ def test_signatures_are_named_and_typed():
     sig = inspect.signature(formation.estimate)
     assert list(sig.parameters) == ["scenario", "samples", "seed", "spread", "shard", "threads", "bound", "progress"]
     assert sig.parameters["samples"].annotation is int and sig.parameters["seed"].default == 1
-    assert list(inspect.signature(formation.simulate).parameters) == ["scenario", "quantized", "steps", "progress"]
+    assert list(inspect.signature(formation.simulate).parameters) == ["scenario", "quantized", "steps", "progress", "threads"]
     assert list(inspect.signature(formation.Simulation).parameters) == ["scenario", "quantized"]
     assert list(inspect.signature(formation.Simulation.step).parameters) == ["self", "u"]
     assert list(inspect.signature(formation.Scenario).parameters) == ["path", "fields"]

@@ -3,7 +3,7 @@
 import threading
 import time
 
-import numpy  # noqa: F401  (imported here, so that no call below spends its time importing it)
+import numpy  # imported here, so that no call below spends its time importing it
 import pytest
 
 import formation
@@ -51,3 +51,16 @@ def test_other_threads_run_during_a_call(big, call):
     inside = [t for t in seen if start + 0.25 * (end - start) < t < end - 0.25 * (end - start)]
     # With the GIL held for the whole call, this thread would not run at all in its middle half.
     assert len(inside) > 100
+
+
+def test_the_thread_count_changes_no_result(big):
+    """threads=1 runs the streams one after the other, 0 overlaps them (n = 1000 >= 512): the same arrays."""
+    one = formation.simulate(big, quantized=False, steps=150, threads=1)
+    every = formation.simulate(big, quantized=False, steps=150)
+    for key in ("x", "y", "theta", "u1", "u2", "u3"):
+        assert numpy.array_equal(one[key], every[key], equal_nan=True), key
+    a, b = formation.analyze(big, steps=150, threads=1), formation.analyze(big, steps=150)
+    for key in ("performance_index", "min_distance", "final_formation_error", "saturated", "theorem1_bound"):
+        assert a[key] == b[key], key
+    with pytest.raises(ValueError, match="threads"):
+        formation.simulate(big, threads=-1)

@@ -46,7 +46,19 @@ struct SimulationOptions {
     /// many runs of one scenario then skip evaluating the expressions); null:
     /// sampled here.
     const std::vector<Vec2>* leaderVelocity = nullptr;
+    /// Let a large run (n >= kConcurrentRobots, more than one thread in the
+    /// caller's oneTBB arena, the fast stepper) overlap its three streams: the
+    /// quantized system, its twin and the observers run as the stages of a
+    /// pipeline on a ring of frames (docs/architecture.md, "Threads"). The same
+    /// results bit for bit and the same frames in the same order; observers are
+    /// still called one at a time, in order of t, but not always on the
+    /// caller's thread. Off for a caller that runs many simulations in
+    /// parallel itself (the estimate of E).
+    bool concurrent = true;
 };
+
+/// The size from which simulate() runs the streams concurrently.
+inline constexpr int kConcurrentRobots = 512;
 
 /// Runs the scenario for t = 0..N. Throws InputError for an invalid scenario
 /// or expression (before any frame), NumericalError at the first t whose
