@@ -9,6 +9,7 @@ foreach(name bench_simulation bench_analysis bench_estimate bench_design)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE formation_core benchmark::benchmark)
 endforeach()
+target_link_libraries(bench_analysis PRIVATE formation_oracles)  # the Theorem 1 baselines (tests/support)
 target_compile_definitions(bench_estimate PRIVATE FD_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 
 # bench_ui needs the designer library, so it is built only with FD_BUILD_GUI.

@@ -10,7 +10,7 @@
 
 #include "formation/analysis.h"
 #include "formation/generate.h"
-#include "formation/theorem1_reference.h"
+#include "theorem1_oracles.h"
 
 #include <benchmark/benchmark.h>
 

@@ -1,6 +1,6 @@
 // Theorem 1, eqs. (21)-(22), row by row: the sum theorem1Sum() computes.
 //
-// The same series, recurrence and stop rule as theorem1.cpp (theorem1SumColumns) (see its
+// The same series, recurrence and stop rule as theorem1SumColumns (tests/support/theorem1_columns.cpp; see its
 // header comment for the reduction to G and why the stop rule is certified),
 // but iterated on the rows of G^l instead of its columns. The inf-norm is a
 // maximum over rows, and row i of G^l only involves the robots that reach i

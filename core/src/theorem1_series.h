@@ -1,7 +1,8 @@
 #pragma once
-// Internal to theorem1.cpp and theorem1_reference.cpp: the recurrence both
-// iterate and the bookkeeping of the certified stop rule (see theorem1.cpp's
-// header comment for why it is sound). One copy, so the fast sum and its
+// Internal to the series (theorem1_rows.cpp) and its test oracles
+// (tests/support: theorem1_columns.cpp, theorem1_reference.cpp): the
+// recurrence they iterate and the bookkeeping of the certified stop rule (see
+// theorem1_columns.cpp's header comment for why it is sound). One copy, so the fast sum and its
 // reference cannot drift apart.
 
 #include "formation/analysis.h"

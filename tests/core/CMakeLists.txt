@@ -19,6 +19,7 @@ add_executable(core_tests
   suggest_test.cpp
   printable_test.cpp
   atomic_file_test.cpp
+  rules_test.cpp
 )
-target_link_libraries(core_tests PRIVATE formation_core GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(core_tests PRIVATE formation_oracles GTest::gtest_main nlohmann_json::nlohmann_json)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)

@@ -2,8 +2,8 @@
 // Lemma 1 and Theorem 1 when their premises fail, d-bar_1 over a longer
 // horizon, and Theorem 1 near kappa_max (docs/analysis.md).
 #include "formation/analysis.h"
-#include "formation/theorem1_reference.h"
 #include "test_support.h"
+#include "theorem1_oracles.h"
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>

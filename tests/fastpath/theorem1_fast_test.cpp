@@ -3,7 +3,7 @@
 #include "formation/analysis.h"
 #include "formation/error.h"
 #include "formation/generate.h"
-#include "formation/theorem1_reference.h"
+#include "theorem1_oracles.h"
 
 #include <gtest/gtest.h>
 

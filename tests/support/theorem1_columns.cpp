@@ -29,7 +29,7 @@
 #include "formation/analysis.h"
 #include "formation/controller.h"
 #include "formation/error.h"
-#include "formation/theorem1_reference.h"
+#include "theorem1_oracles.h"
 #include "theorem1_series.h"
 
 #include <Eigen/Sparse>

@@ -1,12 +1,12 @@
 // The straightforward version of the Theorem 1 sum (21)-(22) (the first
 // implementation, kept as the baseline of the benchmarks and the reference of
 // the tests): dense n x 2n Eigen products and temporaries per term, the same
-// stop rule as theorem1.cpp.
+// stop rule as theorem1_columns.cpp.
 
-#include "formation/theorem1_reference.h"
 #include "formation/analysis.h"
 #include "formation/controller.h"
 #include "formation/error.h"
+#include "theorem1_oracles.h"
 #include "theorem1_series.h"
 
 #include <Eigen/Dense>
