@@ -14,6 +14,7 @@
 #include "commands/rotaterobot.h"
 #include "commands/setavoidance.h"
 #include "commands/setlaw.h"
+#include "commands/setleader.h"
 
 #include "formation/rules.h"
 #include "formation/scenario_io.h"
@@ -137,29 +138,55 @@ void Document::moveTargets(const QList<int>& robots, const QList<QPointF>& targe
     undoStack_->push(new MoveTargets(this, robots, p, dragId));
 }
 
+QString Document::edgeRefusal(const std::vector<formation::Edge>& edges, int from, int to) const {
+    using formation::rules::EdgeKind;
+    switch (formation::rules::edgeKind(edges, scenario_.robotCount(), from, to)) {
+    case EdgeKind::Ok: return {};
+    case EdgeKind::NoSuchRobot: return tr("No such robot.");
+    case EdgeKind::SelfLoop:
+        return tr("Refused: an edge from robot %1 to itself (self-loops are not allowed).").arg(from + 1);
+    case EdgeKind::IntoLeader:
+        return tr("Refused: an edge %1 \u2192 1 into the leader has no effect (the leader observes no robot; "
+                  "it follows d\u2081(t)).")
+            .arg(from + 1);
+    case EdgeKind::Duplicate: return tr("Refused: edge %1 \u2192 %2 already exists.").arg(from + 1).arg(to + 1);
+    }
+    return {};
+}
+
 bool Document::connectRobots(int from, int to, QString* why) {
-    const int n = scenario_.robotCount();
-    if (from < 0 || to < 0 || from >= n || to >= n) {
-        if (why) *why = tr("No such robot.");
+    const QString refusal = edgeRefusal(scenario_.edges, from, to);
+    if (!refusal.isEmpty()) {
+        if (why) *why = refusal;
         return false;
     }
-    if (from == to) {
-        if (why) *why = tr("Refused: an edge from robot %1 to itself (self-loops are not allowed).").arg(from + 1);
-        return false;
-    }
-    if (to == 0) {  // the leader follows d_1(t), eq. (9): an edge into it would have no effect
-        if (why)
-            *why = tr("Refused: an edge %1 \u2192 1 into the leader has no effect (the leader observes no robot; "
-                      "it follows d\u2081(t)).")
-                       .arg(from + 1);
-        return false;
-    }
-    for (const auto& e : scenario_.edges)
-        if (e.from == from && e.to == to) {
-            if (why) *why = tr("Refused: edge %1 \u2192 %2 already exists.").arg(from + 1).arg(to + 1);
-            return false;
-        }
     undoStack_->push(new ConnectRobots(this, {from, to}));
+    return true;
+}
+
+int Document::setLeader(int robot) {
+    if (robot <= 0 || robot >= scenario_.robotCount()) return 0;
+    auto* c = new SetLeader(this, robot);
+    const int dropped = c->droppedEdges();
+    undoStack_->push(c);
+    return dropped;
+}
+
+bool Document::reverseEdge(int edge, QString* why) {
+    const auto& edges = scenario_.edges;
+    if (edge < 0 || edge >= static_cast<int>(edges.size())) return false;
+    const formation::Edge e = edges[edge];
+    std::vector<formation::Edge> others = edges;
+    others.erase(others.begin() + edge);
+    const QString refusal = edgeRefusal(others, e.to, e.from);
+    if (!refusal.isEmpty()) {
+        if (why) *why = refusal;
+        return false;
+    }
+    undoStack_->beginMacro(tr("Reverse %1 \u2192 %2").arg(e.from + 1).arg(e.to + 1));
+    undoStack_->push(new DisconnectRobots(this, {edge}));
+    undoStack_->push(new ConnectRobots(this, {e.to, e.from}));
+    undoStack_->endMacro();
     return true;
 }
 
@@ -168,20 +195,12 @@ bool Document::addEdges(const std::vector<formation::Edge>& edges, const QString
         if (why) *why = tr("No edges to add.");
         return false;
     }
-    const int n = scenario_.robotCount();
     for (std::size_t k = 0; k < edges.size(); ++k) {
         const formation::Edge& e = edges[k];
         QString reason;
-        if (e.from < 0 || e.to < 0 || e.from >= n || e.to >= n)
-            reason = tr("No such robot.");
-        else if (e.from == e.to || e.to == 0)
-            reason =
-                tr("Refused: edge %1 \u2192 %2 is a self-loop or goes into the leader.").arg(e.from + 1).arg(e.to + 1);
         for (std::size_t j = 0; reason.isEmpty() && j < k; ++j)
             if (edges[j] == e) reason = tr("Refused: edge %1 \u2192 %2 is listed twice.").arg(e.from + 1).arg(e.to + 1);
-        for (const auto& present : scenario_.edges)
-            if (reason.isEmpty() && present == e)
-                reason = tr("Refused: edge %1 \u2192 %2 already exists.").arg(e.from + 1).arg(e.to + 1);
+        if (reason.isEmpty()) reason = edgeRefusal(scenario_.edges, e.from, e.to);
         if (!reason.isEmpty()) {
             if (why) *why = reason;
             return false;

@@ -76,6 +76,14 @@ public:
     /// list (false, *why) when one is a self-loop, goes into the leader, exists or repeats; empty: false.
     bool addEdges(const std::vector<formation::Edge>& edges, const QString& text, QString* why = nullptr);
     void disconnectEdges(const QList<int>& edges);
+    /// Robot i becomes robot 1 (numbers 1 and i swap) in one undo step; returns how many edges into it
+    /// were dropped (the leader observes no robot).
+    int setLeader(int robot);
+    /// Edge j -> i becomes i -> j in one undo step; refused (false, *why) as connectRobots refuses i -> j.
+    bool reverseEdge(int edge, QString* why = nullptr);
+    /// Why connectRobots would refuse j -> i among `edges` (formation::rules::edgeKind, worded for the
+    /// designer); empty when it would add it.
+    QString edgeRefusal(const std::vector<formation::Edge>& edges, int from, int to) const;
     void setParameter(Param p, double value);
     /// axis 0 = d_11(t), 1 = d_12(t). The text must already be valid.
     void setExpression(int axis, const QString& text);

@@ -6,6 +6,28 @@
 
 namespace formation {
 
+namespace {
+
+struct Box {
+    double minX, maxX, minY, maxY;
+};
+
+/// The bounding box of the finite points (minX > maxX when there is none).
+Box finiteBox(const double* x, const double* y, int n) {
+    Box b{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+          std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+    for (int i = 0; i < n; ++i) {
+        if (!std::isfinite(x[i]) || !std::isfinite(y[i])) continue;
+        b.minX = std::min(b.minX, x[i]);
+        b.maxX = std::max(b.maxX, x[i]);
+        b.minY = std::min(b.minY, y[i]);
+        b.maxY = std::max(b.maxY, y[i]);
+    }
+    return b;
+}
+
+}  // namespace
+
 int NeighbourGrid::cellX(double x) const {
     const double c = std::floor((x - minX_) * inv_);
     if (!(c >= 0.0)) return c < 0.0 ? -1 : 0;  // NaN maps to cell 0 (never used for outliers)
@@ -20,14 +42,7 @@ int NeighbourGrid::cellY(double y) const {
 
 void NeighbourGrid::build(const double* x, const double* y, int n, double cellSize) {
     outliers_.clear();
-    double minX = std::numeric_limits<double>::infinity(), maxX = -minX, minY = minX, maxY = -minX;
-    for (int i = 0; i < n; ++i) {
-        if (!std::isfinite(x[i]) || !std::isfinite(y[i])) continue;
-        minX = std::min(minX, x[i]);
-        maxX = std::max(maxX, x[i]);
-        minY = std::min(minY, y[i]);
-        maxY = std::max(maxY, y[i]);
-    }
+    const auto [minX, maxX, minY, maxY] = finiteBox(x, y, n);
     cols_ = rows_ = 0;
     if (!(minX <= maxX)) {  // no finite point
         for (int i = 0; i < n; ++i) outliers_.push_back(i);
@@ -88,14 +103,7 @@ double closestPair(const double* x, const double* y, int n, NeighbourGrid& grid,
         for (int i = 0; i < n; ++i)
             for (int j = i + 1; j < n; ++j) consider(i, j);
     } else {
-        double minX = std::numeric_limits<double>::infinity(), maxX = -minX, minY = minX, maxY = -minX;
-        for (int i = 0; i < n; ++i) {
-            if (!std::isfinite(x[i]) || !std::isfinite(y[i])) continue;
-            minX = std::min(minX, x[i]);
-            maxX = std::max(maxX, x[i]);
-            minY = std::min(minY, y[i]);
-            maxY = std::max(maxY, y[i]);
-        }
+        const auto [minX, maxX, minY, maxY] = finiteBox(x, y, n);
         // A pair closer than the cell side h lies in the same or adjacent
         // cells, so the answer is exact once the best pair found is within h
         // (ties included: every pair at distance <= h is examined).

@@ -58,6 +58,15 @@ std::string edgeEnds(long long from, long long to, long long robots) {
     return {};
 }
 
+EdgeKind edgeKind(const std::vector<Edge>& edges, int robots, int from, int to) {
+    if (from < 0 || to < 0 || from >= robots || to >= robots) return EdgeKind::NoSuchRobot;
+    if (from == to) return EdgeKind::SelfLoop;
+    if (to == 0) return EdgeKind::IntoLeader;
+    for (const Edge& e : edges)
+        if (e.from == from && e.to == to) return EdgeKind::Duplicate;
+    return EdgeKind::Ok;
+}
+
 std::string steps(long long steps) {
     if (steps >= 1 && steps <= Limits::kMaxSteps) return {};
     return "must be an integer in 1.." + std::to_string(Limits::kMaxSteps) + ", got " + std::to_string(steps);

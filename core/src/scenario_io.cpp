@@ -191,7 +191,9 @@ Scenario readScenario(const json& root, std::vector<std::string>& warnings) {
         const long long j = Reader::asInteger(ed[0], item(path, 0));
         const long long i = Reader::asInteger(ed[1], item(path, 1));
         require(path, rules::edgeEnds(j, i, n));
-        if (i == 1)  // kept (the file still loads); the laws (5) and (9) give the leader no neighbours
+        // Kept (the file still loads), as rules::edgeKind says; duplicates are validate()'s warning.
+        if (rules::edgeKind({}, static_cast<int>(n), static_cast<int>(j - 1), static_cast<int>(i - 1)) ==
+            rules::EdgeKind::IntoLeader)
             warnings.push_back(path + ": edge " + std::to_string(j) +
                                " -> 1 into the leader has no effect "
                                "(the leader follows d_1(t) and observes no robot)");

@@ -14,6 +14,8 @@
 #include <QTest>
 #include <QUndoStack>
 
+#include <algorithm>
+
 using fd::Document;
 using fd::Param;
 using formation::Scenario;
@@ -88,6 +90,31 @@ private slots:
         doc.undoStack()->undo();
         QVERIFY(doc.scenario() == before);
         QVERIFY(!doc.isModified());
+    }
+
+    void reversesAnEdgeInOneUndoStepUnderTheSameRules() {
+        Document doc;
+        doc.reset(formation::paperExample());
+        const auto before = doc.scenario().edges;
+        QString why;
+        QVERIFY(!doc.reverseEdge(0, &why));  // 1 -> 2 would become 2 -> 1, into the leader
+        QVERIFY2(why.contains("leader"), qPrintable(why));
+        QCOMPARE(doc.undoStack()->count(), 0);
+        int k = -1;  // an edge between two followers whose reverse is not there yet
+        for (int e = 0; e < static_cast<int>(before.size()) && k < 0; ++e) {
+            const formation::Edge ed = before[e];
+            if (ed.from == 0) continue;
+            const formation::Edge rev{ed.to, ed.from};
+            if (std::find(before.begin(), before.end(), rev) == before.end()) k = e;
+        }
+        QVERIFY(k >= 0);
+        QVERIFY(doc.reverseEdge(k, &why));
+        QCOMPARE(doc.undoStack()->count(), 1);
+        QCOMPARE(doc.scenario().edges.size(), before.size());
+        QVERIFY(std::find(doc.scenario().edges.begin(), doc.scenario().edges.end(),
+                          formation::Edge{before[k].to, before[k].from}) != doc.scenario().edges.end());
+        doc.undoStack()->undo();
+        QVERIFY(doc.scenario().edges == before);
     }
 
     void refusesSelfLoopsAndDuplicates() {

@@ -5,51 +5,11 @@
 #include "canvas/edgeitem.h"
 #include "canvas/formationscene.h"
 #include "canvas/robotitem.h"
-#include "commands/connectrobots.h"
-#include "commands/disconnectrobots.h"
-#include "commands/setleader.h"
 #include "document.h"
 
 #include <QMenu>
-#include <QUndoStack>
 
 namespace fd::canvas {
-
-namespace {
-
-/// Edge j -> i becomes i -> j in one undo step; refused (false, *why) into the leader or when i -> j exists.
-bool reverseEdge(Document* doc, int edge, QString* why) {
-    const auto& edges = doc->scenario().edges;
-    if (edge < 0 || edge >= static_cast<int>(edges.size())) return false;
-    const formation::Edge e = edges[edge];
-    if (e.from == 0) {
-        *why = QObject::tr("Refused: the reverse %1 \u2192 1 would go into the leader, which follows d\u2081(t).")
-                   .arg(e.to + 1);
-        return false;
-    }
-    for (const auto& other : edges)
-        if (other.from == e.to && other.to == e.from) {
-            *why = QObject::tr("Refused: edge %1 \u2192 %2 already exists.").arg(e.to + 1).arg(e.from + 1);
-            return false;
-        }
-    QUndoStack* stack = doc->undoStack();
-    stack->beginMacro(QObject::tr("Reverse %1 \u2192 %2").arg(e.from + 1).arg(e.to + 1));
-    stack->push(new DisconnectRobots(doc, {edge}));
-    stack->push(new ConnectRobots(doc, {e.to, e.from}));
-    stack->endMacro();
-    return true;
-}
-
-/// Robot i becomes robot 1 (numbers 1 and i swap); returns how many edges into it were dropped.
-int setLeader(Document* doc, int robot) {
-    if (robot <= 0 || robot >= doc->scenario().robotCount()) return 0;
-    auto* c = new SetLeader(doc, robot);
-    const int dropped = c->droppedEdges();
-    doc->undoStack()->push(c);
-    return dropped;
-}
-
-}  // namespace
 
 QMenu* createCanvasMenu(CanvasView* view, QPoint at) {
     auto* menu = new QMenu(view);
@@ -63,7 +23,7 @@ QMenu* createCanvasMenu(CanvasView* view, QPoint at) {
                                            : QObject::tr("&Delete %1 selected robots").arg(robots.size()),
                         view, [doc, robots] { doc->removeItems(robots, {}); });
         QAction* leader = menu->addAction(QObject::tr("Set robot %1 as &leader").arg(i + 1), view, [view, doc, i] {
-            const int dropped = setLeader(doc, i);
+            const int dropped = doc->setLeader(i);
             view->message(dropped == 0 ? QObject::tr("Robot %1 is now robot 1, the leader.").arg(i + 1)
                                        : QObject::tr("Robot %1 is now robot 1, the leader; %2 edge(s) into it were "
                                                      "removed (the leader follows d\u2081(t)).")
@@ -87,7 +47,7 @@ QMenu* createCanvasMenu(CanvasView* view, QPoint at) {
             menu->addAction(QObject::tr("&Reverse to %1 \u2192 %2").arg(ed.to + 1).arg(ed.from + 1), view,
                             [view, doc, k] {
                                 QString why;
-                                if (!reverseEdge(doc, k, &why)) view->message(why, 6000);
+                                if (!doc->reverseEdge(k, &why)) view->message(why, 6000);
                             });
             return menu;
         }

@@ -8,6 +8,11 @@
 
 #include <cstddef>
 #include <string>
+#include <vector>
+
+namespace formation {
+struct Edge;
+}
 
 namespace formation::rules {
 
@@ -19,6 +24,14 @@ std::string formationCount(std::size_t entries, std::size_t robots);
 std::string edgeCount(std::size_t edges);
 /// edges[e]: both ends 1..robots (1-based, as in files) and no self-loop.
 std::string edgeEnds(long long from, long long to, long long robots);
+/// What an edge j -> i (0-based `from`, `to`) would be among `edges` of a
+/// design of `robots` robots, checked in this order. The designer adds only
+/// Ok edges (its canvas, its edge lists and its context menu); the file reader
+/// refuses NoSuchRobot and SelfLoop (edgeEnds) and keeps the last two with a
+/// warning: an edge into the leader has no effect (the laws (5) and (9) give
+/// the leader no neighbours; it follows d_1(t)), a duplicate counts once.
+enum class EdgeKind { Ok, NoSuchRobot, SelfLoop, IntoLeader, Duplicate };
+EdgeKind edgeKind(const std::vector<Edge>& edges, int robots, int from, int to);
 /// simulation.steps: 1..Limits::kMaxSteps.
 std::string steps(long long steps);
 /// controller.rotation_divisions: m even, 2..kMaxRotationDivisions (the rotation step pi/m).
