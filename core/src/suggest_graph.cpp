@@ -136,6 +136,12 @@ EdgeRanking rankEdges(const Scenario& sc, int top, int threads, const std::atomi
         quickStage(sc, -1, r);
         denseStage(sc, r, {});
         out.theorem1Bound = r.theorem1Bound;
+        if (!r.theorem1Bound) {
+            const std::string premise = r.theorem1Note.rfind("not guaranteed: ", 0) == 0
+                                            ? r.theorem1Note.substr(std::string("not guaranteed: ").size())
+                                            : r.theorem1Note;
+            out.boundNote = premise.empty() ? r.theorem1.reason : premise;
+        }
     }
     std::vector<EdgeEffect> added(additions.size()), removed(removals.size());
     const int total = static_cast<int>(additions.size() + removals.size());

@@ -130,3 +130,14 @@ TEST(AdviseKappa, NotForTheExistingLawAndBadTargets) {
     EXPECT_FALSE(a.applicable);
     EXPECT_FALSE(a.best);
 }
+
+TEST(RankEdges, WithoutABoundTheNoteNamesTheFailingPremise) {
+    Scenario sc = paperExample();
+    sc.edges = {{0, 1}, {0, 2}, {1, 3}, {2, 3}};  // follower 5 observes no robot: (C1) fails
+    const EdgeRanking r = rankEdges(sc, 3);
+    ASSERT_FALSE(r.theorem1Bound);
+    EXPECT_NE(r.boundNote.find("(C1) fails"), std::string::npos) << r.boundNote;
+    const EdgeRanking ok = rankEdges(paperExample(), 3);
+    ASSERT_TRUE(ok.theorem1Bound);
+    EXPECT_EQ(ok.boundNote, "");
+}

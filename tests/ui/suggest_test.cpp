@@ -163,9 +163,17 @@ private slots:
         const formation::Report a = formation::analyze(changed);
         QCOMPARE(r.additions.front().theorem1Bound, a.theorem1Bound);  // exactly
         QCOMPARE(r.theorem1Bound, formation::analyze(t.doc()->scenario()).theorem1Bound);
-        // The first entry (row 0 is the header) names the edge and the figure.
+        // Row 0 is the header. Removing 5 -> 4 lowers the bound more than any addition (1.066 against
+        // 1.133), so it comes first, said to help; then the best addition names the edge and the figure.
         QListWidget* list = panel->list();
-        QListWidgetItem* first = list->item(1);
+        QVERIFY(list->item(0)->text().contains("lower the bound"));
+        QListWidgetItem* removal = list->item(1);
+        QVERIFY(removal);
+        QVERIFY2(removal->text().startsWith("remove 5 → 4: E ≤ 1.066 (−15.8 %), lower without it"),
+                 qPrintable(removal->text()));
+        QVERIFY2(removal->toolTip().contains("lower without this edge"), qPrintable(removal->toolTip()));
+        QVERIFY(list->wordWrap());  // long entries wrap inside the dock
+        QListWidgetItem* first = list->item(2);
         QVERIFY(first);
         QVERIFY2(first->text().startsWith("add 1 → 4: E ≤ " + fd::formatNumber(*a.theorem1Bound) + " (−"),
                  qPrintable(first->text()));
@@ -181,7 +189,7 @@ private slots:
         QCOMPARE(preview->to(), 3);
         QVERIFY(preview->isVisible());
         // Hovering another entry previews that one; leaving the list goes back to the selected one.
-        QListWidgetItem* second = list->item(2);
+        QListWidgetItem* second = list->item(3);
         QTest::mouseMove(list->viewport(), list->visualItemRect(second).center());
         QTRY_VERIFY(s->proposed()->previewItem() && s->proposed()->previewItem()->to() == 4);  // 1 -> 5
         QEvent leave(QEvent::Leave);
@@ -209,6 +217,19 @@ private slots:
         // The menu entry is there for a new user to find, with a status tip.
         QVERIFY(t.w.editMenu()->findChild<QMenu*>("suggestionsMenu"));
         QVERIFY(!s->suggestAction()->statusTip().isEmpty());
+    }
+
+    void withoutABoundTheStatusSaysWhichPremiseFails() {
+        Window t;
+        t.doc()->reset(twoUnreachableGroups());
+        fd::Suggestions* s = t.suggestions();
+        t.w.view()->setFocus();
+        QTest::keyClick(t.w.view(), Qt::Key_G, Qt::ControlModifier | Qt::ShiftModifier);  // Suggest Edges…
+        fd::EdgeSuggestPanel* panel = s->panel();
+        QTRY_VERIFY_WITH_TIMEOUT(!panel->isBusy() && panel->ranking(), 60000);
+        QVERIFY(!panel->ranking()->theorem1Bound);
+        const QString status = panel->findChild<QLabel*>()->text();
+        QVERIFY2(status.contains("(C1)") && !status.contains("?"), qPrintable(status));
     }
 
     void kappaAdviceForSixtyStepsAndApply() {

@@ -14,6 +14,8 @@
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
 
+#include <algorithm>
+
 namespace fd {
 
 namespace {
@@ -31,6 +33,11 @@ QString effectText(const formation::EdgeEffect& e, std::optional<double> now) {
         t += QStringLiteral(" (%1%2 %)").arg(pct < 0 ? "−" : "+", size);
     }
     return t;
+}
+
+/// Whether the change gives a finite bound below the design's own (as rankEdges keeps additions).
+bool lowers(const formation::EdgeEffect& e, std::optional<double> now) {
+    return now && e.theorem1Bound && *e.theorem1Bound < *now * (1.0 - formation::kImproveRelative);
 }
 
 QString detailText(const formation::EdgeEffect& e) {
@@ -60,6 +67,8 @@ EdgeSuggestPanel::EdgeSuggestPanel(Document* doc, QWidget* parent) : QWidget(par
     list_ = new QListWidget(this);
     list_->setObjectName("edgeSuggestions");
     list_->setMouseTracking(true);
+    list_->setWordWrap(true);  // long entries wrap inside the dock instead of running off it
+    list_->setTextElideMode(Qt::ElideNone);
     list_->viewport()->installEventFilter(this);  // the mouse leaving the list: back to the selected entry
     list_->setToolTip(tr("Hover or select an entry to see it on the canvas (dashed); double-click or Apply adds "
                          "(or removes) the edge as one undo step."));
@@ -194,12 +203,13 @@ void EdgeSuggestPanel::show(std::uint64_t generation, std::optional<formation::E
         return;
     }
     const auto now = ranking_->theorem1Bound;
-    status_->setText(now ? tr("%1 candidate additions tried; now E \u2264 %2. Best first:")
+    status_->setText(now ? tr("%1 candidate additions and %2 removals tried; now E \u2264 %3.")
                                .arg(ranking_->candidates)
+                               .arg(doc_->scenario().edges.size())
                                .arg(formatNumber(*now))
-                         : tr("%1 candidate additions tried; the design has no finite Theorem 1 bound yet (is (C1) "
-                              "or (C2) failing?).")
-                               .arg(ranking_->candidates));
+                         : tr("%1 candidate additions tried; the design has no finite Theorem 1 bound yet: %2.")
+                               .arg(ranking_->candidates)
+                               .arg(QString::fromStdString(ranking_->boundNote)));
     auto header = [this](const QString& text) {
         auto* h = new QListWidgetItem(text, list_);
         h->setFlags(Qt::ItemIsEnabled);  // a heading: readable, not selectable
@@ -208,35 +218,50 @@ void EdgeSuggestPanel::show(std::uint64_t generation, std::optional<formation::E
         h->setFont(f);
     };
     auto entry = [&](const formation::EdgeEffect& e, bool removal) {
-        const QString text =
-            (removal ? tr("remove %1: %2") : tr("add %1: %2")).arg(edgeName(e.edge), effectText(e, now));
+        const QString text = (removal ? (lowers(e, now) ? tr("remove %1: %2, lower without it") : tr("remove %1: %2"))
+                                      : tr("add %1: %2"))
+                                 .arg(edgeName(e.edge), effectText(e, now));
         auto* it = new QListWidgetItem(text + QStringLiteral("\n    ") + detailText(e), list_);
         it->setData(EdgeFrom, e.edge.from);
         it->setData(EdgeTo, e.edge.to);
         it->setData(Removal, removal);
+        const bool helps = removal && lowers(e, now);
         const QString head =
-            removal ? tr("<b>Remove %1</b>: of all present edges, its removal raises the Theorem 1 bound least")
-                          .arg(edgeName(e.edge))
-                    : tr("<b>Add %1</b>: robot %2 also observes robot %3")
-                          .arg(edgeName(e.edge))
-                          .arg(e.edge.to + 1)
-                          .arg(e.edge.from + 1);
+            helps     ? tr("<b>Remove %1</b>: the Theorem 1 bound is lower without this edge").arg(edgeName(e.edge))
+            : removal ? tr("<b>Remove %1</b>: of all present edges, its removal raises the Theorem 1 bound least")
+                            .arg(edgeName(e.edge))
+                      : tr("<b>Add %1</b>: robot %2 also observes robot %3")
+                            .arg(edgeName(e.edge))
+                            .arg(e.edge.to + 1)
+                            .arg(e.edge.from + 1);
         const QString why = head + QStringLiteral("<br>") + effectText(e, now) + QStringLiteral(", ") + detailText(e);
         it->setData(Why, why);
         it->setToolTip(why);
     };
-    header(tr("Add an edge"));
-    if (ranking_->additions.empty()) {
-        auto* none = new QListWidgetItem(tr("no single edge lowers the bound"), list_);
+    // One ranking of every change that lowers the bound, additions and
+    // removals alike (a removal can help: fewer paths for the quantization
+    // error to travel); then the removal that costs least, if none helps.
+    std::vector<std::pair<const formation::EdgeEffect*, bool>> better;
+    for (const auto& e : ranking_->additions) better.push_back({&e, false});
+    for (const auto& e : ranking_->removals)
+        if (lowers(e, now)) better.push_back({&e, true});
+    std::stable_sort(better.begin(), better.end(),
+                     [](const auto& a, const auto& b) { return *a.first->theorem1Bound < *b.first->theorem1Bound; });
+    header(tr("Changes that lower the bound, best first"));
+    if (better.empty()) {
+        auto* none = new QListWidgetItem(tr("no single edge added or removed lowers the bound"), list_);
         none->setFlags(Qt::NoItemFlags);
     }
-    for (const auto& e : ranking_->additions) entry(e, false);
-    header(tr("Remove the edge that hurts least"));
-    if (ranking_->removals.empty()) {
+    for (const auto& [e, removal] : better) entry(*e, removal);
+    const auto hurts = std::find_if(ranking_->removals.begin(), ranking_->removals.end(),
+                                    [&](const formation::EdgeEffect& e) { return !lowers(e, now); });
+    if (hurts != ranking_->removals.end()) {
+        header(tr("Remove the edge that hurts least"));
+        entry(*hurts, true);
+    } else if (ranking_->removals.empty()) {
+        header(tr("Remove the edge that hurts least"));
         auto* none = new QListWidgetItem(tr("no edge can go with (C1) and (C2) still holding"), list_);
         none->setFlags(Qt::NoItemFlags);
-    } else {
-        entry(ranking_->removals.front(), true);
     }
     emit rankingShown();
 }

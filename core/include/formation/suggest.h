@@ -32,6 +32,8 @@ struct EdgeEffect {
 
 struct EdgeRanking {
     std::optional<double> theorem1Bound;  ///< of the scenario as it is
+    /// Why theorem1Bound is empty (the failing premise: (C1), (C2), or the series), else empty.
+    std::string boundNote;
     std::vector<EdgeEffect>
         additions;  ///< best first (smallest finite bound; then by kappa_max); only those below theorem1Bound
     std::vector<EdgeEffect> removals;  ///< the removals that hurt least, first
