@@ -16,8 +16,12 @@
 #include "sim/simmodel.h"
 #include "simdocks.h"
 
+#include <QElapsedTimer>
 #include <QFile>
 #include <QGraphicsItem>
+#include <QLabel>
+#include <QProgressBar>
+#include <QRegularExpression>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -85,6 +89,36 @@ private slots:
         t.w.document()->reset(generated(20, 100));
         QVERIFY(t.waitForRun());
         QCOMPARE(quick.count(), 0);
+    }
+
+    void progressIsTheRunsFractionThenIndeterminateForTheBounds() {
+        Window t;
+        QProgressBar* bar = t.sim->checks()->findChild<QProgressBar*>();
+        QVERIFY(bar);
+        t.w.document()->reset(generated(1500, 150));
+        bool fraction = false, indeterminate = false;
+        QRegularExpression run(QStringLiteral("simulating: t = (\\d+) of (\\d+)"));
+        QElapsedTimer clock;
+        clock.start();
+        while (clock.elapsed() < 120000 &&
+               !(t.sim->model()->result() && t.sim->model()->result()->complete && !t.sim->model()->isStale())) {
+            QTest::qWait(2);
+            if (!bar->isVisible()) continue;
+            QString status;
+            for (QLabel* l : t.sim->checks()->findChildren<QLabel*>())
+                if (l->text().startsWith(QStringLiteral("Computing"))) status = l->text();
+            QVERIFY2(!status.contains(QStringLiteral("tail")), qPrintable(status));
+            if (const auto m = run.match(status); m.hasMatch()) {
+                fraction = true;
+                QCOMPARE(bar->maximum(), 100);
+                QCOMPARE(bar->value(), std::min(99, 100 * m.captured(1).toInt() / m.captured(2).toInt()));
+            } else if (status.contains(QStringLiteral("the bounds"))) {
+                indeterminate = true;
+                QCOMPARE(bar->maximum(), 0);  // no made-up fraction while the series converge
+            }
+        }
+        QVERIFY(fraction);
+        QVERIFY(indeterminate);
     }
 
     void largeDesignIsOneImageWhileTheRunIsShown() {

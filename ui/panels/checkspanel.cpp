@@ -39,7 +39,13 @@ ChecksPanel::ChecksPanel(SimModel* model, QWidget* parent) : QWidget(parent), mo
     });
     connect(model_, &SimModel::staleChanged, this, &ChecksPanel::showStatus);
     connect(model_, &SimModel::progress, this, [this](int pct, const QString& what) {
-        if (progress_->value() != pct) progress_->setValue(pct);  // setValue repaints at once
+        // A fraction where one is known (the run's t of N); an indeterminate bar for the bounds' series.
+        if (pct < 0) {
+            progress_->setRange(0, 0);
+        } else {
+            if (progress_->maximum() != 100) progress_->setRange(0, 100);
+            if (progress_->value() != pct) progress_->setValue(pct);  // setValue repaints at once
+        }
         const bool busy = model_->isStale() || (model_->result() && !model_->result()->complete);
         progress_->setVisible(busy);
         if (busy) status_->setText(tr("Computing… %1").arg(what));

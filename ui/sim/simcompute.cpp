@@ -17,20 +17,23 @@ namespace {
 
 using namespace formation;
 
-/// The pipeline's progress as the worker's percent: run 0..40, dense 45..99.
+/// The pipeline's progress as the worker's percent, only where a fraction is
+/// known: the run's t of N (0..99); -1 (an indeterminate bar) for the
+/// series of the bounds, whose length is not known before they converge.
 class PercentProgress {
 public:
     explicit PercentProgress(const SimProgress& progress) : progress_(progress) {}
     void operator()(const StageProgress& p) {
         if (p.stage == Stage::Run) {
             if (p.total <= 0) return;
-            const int pct = static_cast<int>(40LL * p.done / p.total);
+            const int pct = static_cast<int>(std::min<long long>(99, 100LL * p.done / p.total));
             if (pct == last_) return;
             last_ = pct;
-            progress_(pct, QStringLiteral("simulating t = %1 of %2").arg(p.done).arg(p.total));
+            progress_(pct, QStringLiteral("simulating: t = %1 of %2").arg(p.done).arg(p.total));
         } else if (p.stage == Stage::Dense) {
-            progress_(std::min(99, 45 + p.done / 50),
-                      QStringLiteral("Theorem 1: %1 terms, tail %2").arg(p.done).arg(p.tail, 0, 'g', 3));
+            progress_(kIndeterminate, p.done > 1
+                                          ? QStringLiteral("the bounds: Theorem 1 series, %1 terms summed").arg(p.done)
+                                          : QStringLiteral("the bounds: Lemma 1 and the Theorem 1 series"));
         }
     }
 
@@ -180,7 +183,7 @@ SimResultPtr computeSimulation(const Scenario& sc, std::uint64_t generation, con
         hooks.observers = {history.get()};
         runStage(sc, rep, hooks);
         hooks.observers.clear();
-        if (progress) progress(42, QStringLiteral("deriving plotted series"));
+        if (progress) progress(kIndeterminate, QStringLiteral("the plotted series"));
         deriveSeries(sc, *history, r->series, cancel);
         r->history = std::move(history);
     } catch (const Cancelled&) {
@@ -193,6 +196,7 @@ SimResultPtr computeSimulation(const Scenario& sc, std::uint64_t generation, con
         r->series = {};
     }
     hooks.observers.clear();
+    if (progress) progress(kIndeterminate, QStringLiteral("the bounds: Lemma 1 and the Theorem 1 series"));
     if (early) {
         auto first = std::make_shared<SimResult>(*r);
         first->complete = false;

@@ -9,8 +9,9 @@
 
 namespace fd {
 
-/// Progress: (percent 0..100, what is being done).
+/// Progress: (percent 0..100, or kIndeterminate where no fraction is known; what is being done).
 using SimProgress = std::function<void(int, const QString&)>;
+inline constexpr int kIndeterminate = -1;
 
 /// Runs the analysis (C1, C2, Lemma 1/2, Theorem 1) and the simulation with
 /// the unquantized twin, and derives the plotted series. Never throws for bad

@@ -45,10 +45,15 @@ std::uint64_t SimWorker::request(const formation::Scenario& scenario) {
     auto run = [scenario, gen, cancelFlag, self]() -> SimResultPtr {
         lowerThisThread();
         auto last = std::chrono::steady_clock::now();
+        int lastPct = 0;
         SimProgress progress = [&](int pct, const QString& what) {
             const auto now = std::chrono::steady_clock::now();
-            if (pct < 100 && now - last < std::chrono::milliseconds(50)) return;
+            // At most one report per 50 ms, but never drop the switch between a fraction and an
+            // indeterminate bar (the bar would keep showing the run's fraction while the bounds run).
+            const bool sameKind = (pct < 0) == (lastPct < 0);
+            if (pct < 100 && sameKind && now - last < std::chrono::milliseconds(50)) return;
             last = now;
+            lastPct = pct;
             // Queued to the worker's thread; the destructor waits for the pool, so self stays valid.
             QMetaObject::invokeMethod(
                 self.data(),
