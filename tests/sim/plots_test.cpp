@@ -66,8 +66,8 @@ private slots:
         panel.resize(700, 400);
         panel.show();
         QVERIFY(QTest::qWaitForWindowExposed(&panel));
+        // Fig. 7: the bound 1.266 is 17 times the measured peak 0.075, under the automatic log ratio of 20.
         formation::Scenario sc = formation::paperExample();
-        sc.controller.kappa = 1.5;  // bound far above the measured curve
         QVERIFY(computeAndWait(m, sc));
         SimPlot* dev = panel.plot(SimPlot::Kind::TwinDeviation);
         QCPAxis* y = dev->axisRectAt(0)->axis(QCPAxis::atLeft);
@@ -89,6 +89,47 @@ private slots:
         QTest::mouseClick(panel.logButton(), Qt::LeftButton);
         QCOMPARE(y->scaleType(), QCPAxis::stLinear);
         QVERIFY(y->range().lower == 0);
+    }
+
+    void aBoundFarAboveTheDataGivesALogAxisUntilTheUserChooses() {
+        SimModel m;
+        PlotPanel panel(&m, {SimPlot::Kind::TwinDeviation});
+        panel.resize(700, 400);
+        panel.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&panel));
+        formation::GenerateOptions g;
+        g.robots = 100;
+        g.seed = 3;
+        formation::Scenario sc = formation::generateScenario(g);
+        sc.steps = 200;  // Theorem 1 figure 6.73 against a measured peak of 0.121 (55 times)
+        QVERIFY(computeAndWait(m, sc));
+        SimPlot* dev = panel.plot(SimPlot::Kind::TwinDeviation);
+        QCPAxis* y = dev->axisRectAt(0)->axis(QCPAxis::atLeft);
+        QVERIFY(dev->graphNamed("theorem1"));
+        const double bound = dev->graphNamed("theorem1")->data()->constBegin()->value;
+        const double peak = m.result()->report.run.performanceIndex;
+        QVERIFY(bound > SimPlot::kAutoLogRatio * peak);
+        QCOMPARE(y->scaleType(), QCPAxis::stLogarithmic);
+        QVERIFY(panel.logButton()->isChecked());
+        // While the next design computes, the bound line is the old one's: grey and named so.
+        QSignalSpy done(m.worker(), &SimWorker::finished);
+        sc.controller.kappa = 0.06;
+        m.setScenario(sc);
+        QVERIFY(m.isStale());
+        QVERIFY(dev->boundsStale());
+        QCPGraph* old = dev->graphNamed("theorem1");
+        QVERIFY(old);
+        QCOMPARE(old->pen().color(), QColor(175, 175, 175));
+        QVERIFY2(old->name().contains("being recomputed"), qPrintable(old->name()));
+        QVERIFY(done.wait(120000));
+        QTRY_VERIFY(!dev->boundsStale());
+        QVERIFY(!dev->graphNamed("theorem1")->name().contains("being recomputed"));
+        // The user's choice stays: linear from the button, also for the next result.
+        QTest::mouseClick(panel.logButton(), Qt::LeftButton);
+        QCOMPARE(y->scaleType(), QCPAxis::stLinear);
+        sc.controller.kappa = 0.05;
+        QVERIFY(computeAndWait(m, sc));
+        QCOMPARE(dev->axisRectAt(0)->axis(QCPAxis::atLeft)->scaleType(), QCPAxis::stLinear);
     }
 
     void legendIsBelowTheAxes() {

@@ -32,6 +32,7 @@ PlotPanel::PlotPanel(SimModel* model, const QList<SimPlot::Kind>& kinds, QWidget
         connect(p, &SimPlot::timeClicked, model_, &SimModel::setTime);
         connect(model_, &SimModel::timeChanged, p, &SimPlot::setTime);
         connect(p, &SimPlot::logScaleChanged, this, [this] { syncLogButton(); });
+        connect(model_, &SimModel::staleChanged, p, [this, p] { p->setBoundsStale(model_->isStale()); });
         if (plotDef(k).perRobot && !robot_) {
             robot_ = new QSpinBox(this);
             robot_->setPrefix(tr("robot "));

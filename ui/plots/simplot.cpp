@@ -187,6 +187,28 @@ void SimPlot::rebuild() {
     // replot time at N = 1000, where the step plots are dense anyway).
     setPlottingHint(QCP::phFastPolylines, hs.steps() > 300);
     heading_->setText(content_.heading);
+    // While the design is recomputed the bound lines are the old design's: grey, and named so.
+    if (stale_)
+        for (Curve& c : content_.curves)
+            if (c.style == Curve::Style::Level && (c.id.startsWith("theorem1") || c.id.startsWith("lemma1"))) {
+                c.pen.setColor(QColor(175, 175, 175));
+                if (!c.name.isEmpty()) c.name += tr(" — previous design, being recomputed");
+            }
+    if (!userLog_) {
+        // Bound lines far above the data (rows of the first axis): a log axis by default.
+        double data = 0.0, bound = 0.0;
+        for (const Curve& c : content_.curves) {
+            if (c.row != 0) continue;
+            double& peak = c.style == Curve::Style::Level ? bound : data;
+            for (double v : c.v)
+                if (std::isfinite(v)) peak = std::max(peak, v);
+        }
+        const bool wanted = data > 0.0 && bound > kAutoLogRatio * data;
+        if (wanted != log_) {
+            log_ = wanted;
+            emit logScaleChanged(log_);
+        }
+    }
     for (const Curve& c : content_.curves) addCurve(c);
     for (int r = 0; r < rects_.size(); ++r) rects_[r]->axis(QCPAxis::atLeft)->setLabel(content_.yLabels.value(r));
     if (!content_.note.isEmpty()) {
@@ -239,7 +261,14 @@ void SimPlot::applyYRanges() {
     }
 }
 
+void SimPlot::setBoundsStale(bool stale) {
+    if (stale == stale_) return;
+    stale_ = stale;
+    rebuild();
+}
+
 void SimPlot::setLogScale(bool on) {
+    userLog_ = true;
     if (on == log_) return;
     log_ = on;
     applyYRanges();

@@ -36,6 +36,13 @@ public:
     /// Saves PNG, SVG (vector) or PDF (vector) by the suffix, through QSaveFile.
     bool exportTo(const QString& fileName, QString* error = nullptr);
     bool logScale() const { return log_; }
+    /// Whether the y axis is logarithmic by the plot's own choice: until the user sets the scale, a
+    /// plot whose bound lines reach more than kAutoLogRatio times its data's peak shows a log axis
+    /// (a bound of 551 would flatten a measured curve of 1.9 to a line).
+    bool autoLogScale() const { return !userLog_; }
+    static constexpr double kAutoLogRatio = 20.0;
+    /// The bound lines belong to the previous design while it is recomputed: drawn grey, named so.
+    bool boundsStale() const { return stale_; }
     /// The plotted series as CSV: t, then one column per curve on the time grid.
     QString csvText() const;
     /// The context menu (the caller owns it).
@@ -51,7 +58,9 @@ public slots:
     void setTime(int t);
     void setRobot(int robot);
     void resetRange();
+    /// The user's choice of scale (the Log button, the context menu): kept from then on.
     void setLogScale(bool on);
+    void setBoundsStale(bool stale);
 
 signals:
     void timeClicked(int t);
@@ -87,6 +96,8 @@ private:
     int robot_ = 1;
     int t_ = 0;
     bool log_ = false;
+    bool userLog_ = false;  ///< the user chose the scale (no automatic log any more)
+    bool stale_ = false;
     QPoint pressPos_;
     bool fullReplotDue_ = false;  ///< graphs changed: one full replot is queued or waits for show
     QList<QCPItemStraightLine*> cursors_;
