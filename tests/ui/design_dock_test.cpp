@@ -24,8 +24,11 @@
 #include <QStandardPaths>
 #include <QTabWidget>
 #include <QTest>
+#include <QToolTip>
 #include <QUndoStack>
 #include <qcustomplot.h>
+
+#include <cmath>
 
 namespace {
 
@@ -85,14 +88,36 @@ private slots:
             formation::sweep(s.window.document()->scenario(),
                              {{formation::findSweepParameter("kappa"), formation::sweepRange(0.005, 0.5, 12, true)}});
         QCOMPARE(formation::sweepToJson(*r), formation::sweepToJson(core));
+        // Guaranteed points on the solid curve, the others (sat acts at large kappa) on a dashed one.
         QCPGraph* bound = s.dock->sweepPlot()->graphNamed("theorem1");
-        QVERIFY(bound);
+        QCPGraph* unguaranteed = s.dock->sweepPlot()->graphNamed("theorem1_unguaranteed");
+        QVERIFY(bound && unguaranteed);
         QCOMPARE(bound->dataCount(), 12);
+        int notGuaranteed = 0;
         for (int k = 0; k < 12; ++k) {
-            QCOMPARE(bound->data()->at(k)->key, core.points[k].values[0]);
-            QCOMPARE(bound->data()->at(k)->value, *core.points[k].report.theorem1Bound);
-            if (k > 0) QVERIFY(bound->data()->at(k)->value > bound->data()->at(k - 1)->value);  // rises with kappa
+            const bool g = core.points[k].report.theorem1Guaranteed;
+            notGuaranteed += !g;
+            QCPGraph* on = g ? bound : unguaranteed;
+            QCOMPARE(on->data()->at(k)->key, core.points[k].values[0]);
+            QCOMPARE(on->data()->at(k)->value, *core.points[k].report.theorem1Bound);
+            if (!g) QVERIFY(std::isnan(bound->data()->at(k)->value));  // never on the solid curve
+            if (k > 0) QVERIFY(*core.points[k].report.theorem1Bound > *core.points[k - 1].report.theorem1Bound);
         }
+        QVERIFY(notGuaranteed > 0 && notGuaranteed < 12);
+        // Lemma 1 stops where sat acts: the legend says so.
+        QVERIFY2(s.dock->sweepPlot()->graphNamed("lemma1")->name().contains("if applicable"),
+                 qPrintable(s.dock->sweepPlot()->graphNamed("lemma1")->name()));
+        // A hover gives the point's values and whether the figure is guaranteed.
+        const QString last = s.dock->sweepPlot()->pointText(11);
+        QVERIFY2(last.contains("not guaranteed") && last.contains("0.5"), qPrintable(last));
+        QVERIFY2(s.dock->sweepPlot()->pointText(0).contains("guaranteed") &&
+                     !s.dock->sweepPlot()->pointText(0).contains("not guaranteed"),
+                 qPrintable(s.dock->sweepPlot()->pointText(0)));
+        const auto hover = s.dock->sweepPlot()->pixelOf(11);
+        QVERIFY(hover);
+        QTest::mouseMove(s.dock->sweepPlot(), hover->toPoint());
+        QTRY_VERIFY(QToolTip::isVisible());
+        QCOMPARE(QToolTip::text(), last);
         QVERIFY(s.dock->sweepPlot()->graphNamed("best"));
         QVERIFY(s.dock->statusText().contains("Best"));
         shot(&s.window, "design-1d.png");

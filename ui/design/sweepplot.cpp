@@ -2,6 +2,7 @@
 
 #include "atomicwrite.h"
 #include "plots/plotexport.h"
+#include "sim/checks.h"
 
 #include <QClipboard>
 #include <QContextMenuEvent>
@@ -10,6 +11,9 @@
 #include <QGuiApplication>
 #include <QMenu>
 #include <QMessageBox>
+#include <QMouseEvent>
+#include <QStringList>
+#include <QToolTip>
 
 #include <cmath>
 
@@ -83,7 +87,7 @@ SweepPlot::SweepPlot(View view, QWidget* parent) : QCustomPlot(parent), view_(vi
     legend->setVisible(true);
     legend->setFont(QFont(font().family(), font().pointSize() - 1));
     legend->setFillOrder(QCPLegend::foColumnsFirst);
-    legend->setWrap(3);
+    legend->setWrap(2);  // two entries a row: a dock-wide legend never clips its names
     axisRect()->insetLayout()->take(legend);  // below the axes: it never covers data
     plotLayout()->addElement(1, 0, legend);
     plotLayout()->setRowStretchFactor(1, 0.001);
@@ -183,19 +187,42 @@ void SweepPlot::buildCurves() {
         yAxis->setTicker(QSharedPointer<QCPAxisTickerLog>(new QCPAxisTickerLog));
     }
     double lo = INFINITY, hi = -INFINITY;
+    const auto guaranteed = [&](std::size_t k) { return pts[k].error.empty() && pts[k].report.theorem1Guaranteed; };
     for (const Series& s : kSeries) {
         QCPGraph* g = addGraph();
         g->setName(s.label);
         g->setObjectName(s.name);
         g->setPen(QPen(s.color, 2));
         g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, s.color, Qt::white, 5));
-        for (const auto& p : pts) {
+        // Theorem 1 where its premises fail is a figure, not a bound: its own dashed, hollow curve
+        // (joined to the guaranteed one at the switch), never the solid red line.
+        QCPGraph* u = nullptr;
+        if (s.value == &theorem1) {
+            u = addGraph();
+            u->setName(tr("(21) not guaranteed"));
+            u->setObjectName("theorem1_unguaranteed");
+            u->setPen(QPen(QColor(150, 150, 150), 1.6, Qt::DashLine));
+            u->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, QColor(150, 150, 150), Qt::white, 5));
+        }
+        bool unguaranteedShown = false;
+        for (std::size_t k = 0; k < pts.size(); ++k) {
+            const auto& p = pts[k];
             double y = p.error.empty() ? s.value(p.report) : NAN;
             if (logY_ && !(y > 0)) y = NAN;
-            g->addData(p.values[0], y);
+            if (u) {
+                const bool near =
+                    !guaranteed(k) || (k > 0 && !guaranteed(k - 1)) || (k + 1 < pts.size() && !guaranteed(k + 1));
+                u->addData(p.values[0], near ? y : NAN);
+                unguaranteedShown |= !guaranteed(k) && std::isfinite(y);
+                g->addData(p.values[0], guaranteed(k) ? y : NAN);
+            } else {
+                g->addData(p.values[0], y);
+            }
             if (std::isfinite(y)) lo = std::min(lo, y), hi = std::max(hi, y);
         }
         if (g->dataCount() > 0 && std::isfinite(hi)) g->addToLegend();
+        if (u && unguaranteedShown) u->addToLegend();
+        if (s.value == &lemma1) noteWhereLemma1Stops(g);
     }
     // A margin around the points, so the marks on the first and last one show.
     const double x0 = std::min(pts.front().values[0], pts.back().values[0]);
@@ -207,6 +234,55 @@ void SweepPlot::buildCurves() {
     if (xAxis->range().size() == 0) xAxis->setRange(x0 * 0.9, x0 * 1.1);
     if (std::isfinite(lo)) yAxis->setRange(logY_ ? lo / 1.5 : 0.0, logY_ ? hi * 1.5 : hi * 1.1);
     addMarks();
+}
+
+void SweepPlot::noteWhereLemma1Stops(QCPGraph* lemma) {
+    // The Lemma 1 curve ends where its premises stop holding (sat acts, a premise fails): its legend
+    // entry says so; a hover on a point there says why.
+    const auto& pts = result_->points;
+    for (std::size_t k = 0; k + 1 < pts.size(); ++k) {
+        const bool here = pts[k].error.empty() && std::isfinite(lemma1(pts[k].report));
+        const bool next = pts[k + 1].error.empty() && std::isfinite(lemma1(pts[k + 1].report));
+        if (here != next) {
+            lemma->setName(lemma->name() + tr(" if applicable"));
+            return;
+        }
+    }
+}
+
+QString SweepPlot::pointText(int k) const {
+    if (!result_ || k < 0 || k >= static_cast<int>(result_->points.size())) return {};
+    const auto& p = result_->points[static_cast<std::size_t>(k)];
+    QStringList head;
+    for (std::size_t a = 0; a < result_->parameters.size() && a < p.values.size(); ++a)
+        head << QStringLiteral("%1 = %2")
+                    .arg(axisLabel(result_->parameters[a]).section(' ', 0, 0))
+                    .arg(p.values[a], 0, 'g', 4);
+    QStringList lines{tr("Point %1: %2").arg(k + 1).arg(head.join(QStringLiteral(", ")))};
+    if (!p.error.empty()) return lines.join('\n') + '\n' + QString::fromStdString(p.error);
+    const Report& r = p.report;
+    if (r.theorem1Bound && r.theorem1Guaranteed)
+        lines << tr("Theorem 1: E \u2264 %1, guaranteed").arg(formatNumber(*r.theorem1Bound));
+    else if (r.theorem1Bound)
+        lines << tr("Theorem 1 figure %1, not guaranteed (%2)")
+                     .arg(formatNumber(*r.theorem1Bound), QString::fromStdString(r.theorem1Note));
+    else
+        lines << tr("Theorem 1: no finite bound (%1)").arg(QString::fromStdString(r.theorem1.reason));
+    lines << (r.lemma1Bound ? tr("Lemma 1: \u2264 %1").arg(formatNumber(*r.lemma1Bound))
+                            : tr("Lemma 1: %1").arg(QString::fromStdString(r.lemma1Note)));
+    if (r.simulated)
+        lines << tr("index (19) %1, final error %2")
+                     .arg(formatNumber(r.run.performanceIndex), formatNumber(r.run.finalFormationError));
+    return lines.join('\n');
+}
+
+void SweepPlot::mouseMoveEvent(QMouseEvent* e) {
+    QCustomPlot::mouseMoveEvent(e);
+    if (e->buttons() != Qt::NoButton) return;  // dragging pans
+    if (const auto k = pointAt(e->position()))
+        QToolTip::showText(e->globalPosition().toPoint(), pointText(*k), this);
+    else
+        QToolTip::hideText();
 }
 
 void SweepPlot::addMarks() {
@@ -278,6 +354,17 @@ void SweepPlot::buildHeatmap() {
         g->addData(x, y);
         g->addToLegend();
     };
+    // Cells whose figure is not guaranteed (sat acts, a premise fails): crossed out.
+    QCPGraph* crossed = addGraph();
+    crossed->setObjectName("unguaranteed");
+    crossed->setName(tr("not guaranteed"));
+    crossed->setLineStyle(QCPGraph::lsNone);
+    crossed->setScatterStyle(
+        QCPScatterStyle(QCPScatterStyle::ssCross, QPen(QColor(235, 235, 235), 1.5), Qt::NoBrush, 9));
+    for (const auto& p : result_->points)
+        if (p.error.empty() && p.report.theorem1Bound && !p.report.theorem1Guaranteed)
+            crossed->addData(p.index / n2, p.index % n2);
+    if (crossed->dataCount() > 0) crossed->addToLegend();
     if (result_->best) {
         const int k = result_->points[*result_->best].index;
         mark(k / n2, k % n2, QCPScatterStyle::ssStar, QColor(255, 190, 0), "best", tr("best"));

@@ -43,16 +43,21 @@ public:
     bool exportTo(const QString& fileName, QString* error = nullptr);
     QString csvText() const;
     QString heading() const;
+    /// What a hover over point k shows: its parameters, the Theorem 1 figure and whether it is
+    /// guaranteed (or why not), Lemma 1, and the run's figures.
+    QString pointText(int k) const;
 
 signals:
     void pointClicked(int index);
 
 protected:
+    void mouseMoveEvent(QMouseEvent* e) override;
     void mousePressEvent(QMouseEvent* e) override;
     void mouseReleaseEvent(QMouseEvent* e) override;
     void contextMenuEvent(QContextMenuEvent* e) override;
 
 private:
+    void noteWhereLemma1Stops(QCPGraph* lemma);
     void rebuild();
     void buildCurves();
     void buildHeatmap();
