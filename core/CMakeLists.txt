@@ -29,6 +29,7 @@ add_library(formation_core STATIC
   src/pipeline.cpp
   src/analysis_premises.cpp
   src/settling.cpp
+  src/settling_worst.cpp
   src/sweep.cpp
   src/sweep_json.cpp
   src/suggest_graph.cpp

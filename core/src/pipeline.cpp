@@ -29,7 +29,11 @@ void quickStage(const Scenario& sc, int steps, Report& r) {
     r.c1 = checkC1(sc);
     r.c2 = checkC2(sc);
     r.rhoM = trackingSpectralRadius(sc, r.c2);
-    r.settlingSteps = settlingStepsOf(r.rhoM);
+    r.rateSteps = settlingStepsOf(r.rhoM);
+    const WorstSettling worst = worstCaseSettling(sc, r.rhoM);
+    r.settlingSteps = worst.steps;
+    r.transientPeak = worst.peak;
+    r.settlingNote = worst.note;
     sampleLeaderVelocity(sc.leaderVelocity, r.steps);  // the simulated horizon must be finite (throws)
     const LeaderVelocityBound d1 = leaderVelocityBoundOver(sc.leaderVelocity, r.steps);
     r.d1Bar = d1.bar;

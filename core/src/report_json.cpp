@@ -37,6 +37,9 @@ nlohmann::ordered_json reportObject(const Report& r) {
     }
     j["rho_m"] = numberOrNull(r.rhoM);
     j["settling_steps"] = r.settlingSteps ? nlohmann::ordered_json(*r.settlingSteps) : nullptr;
+    j["rate_steps"] = r.rateSteps ? nlohmann::ordered_json(*r.rateSteps) : nullptr;
+    j["transient_peak"] = numberOrNull(r.transientPeak);
+    if (!r.settlingSteps && !r.settlingNote.empty()) j["settling_note"] = r.settlingNote;
     j["d1_bar"] = r.d1Bar;
     j["d1_bar_horizon"] = r.d1Horizon;
     if (!r.d1Note.empty()) j["d1_warning"] = r.d1Note;

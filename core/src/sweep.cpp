@@ -83,6 +83,7 @@ std::optional<std::size_t> bestPoint(const std::vector<SweepPoint>& points, std:
         const SweepPoint& p = points[k];
         const Report& r = p.report;
         if (!p.error.empty() || !r.c1.holds || !r.c2.holds || !r.theorem1Bound) continue;
+        if (!r.theorem1Guaranteed) continue;  // the bound is a guarantee only there
         if (maxSettling && !(r.settlingSteps && *r.settlingSteps <= *maxSettling)) continue;
         if (!best || *r.theorem1Bound < *points[*best].report.theorem1Bound) best = k;
     }

@@ -34,6 +34,7 @@ Json bestOf(const Json& points, const Json& maxSettling) {
     for (std::size_t k = 0; k < points.size(); ++k) {
         const Json& p = points[k];
         if (p.contains("error") || !p.value("c1", false) || !p.value("c2", false)) continue;
+        if (!p.value("theorem1_guaranteed", false)) continue;  // the bound must be a guarantee there
         if (!p.contains("theorem1_bound") || !p["theorem1_bound"].is_number()) continue;
         if (maxSettling.is_number() &&
             !(p["settling_steps"].is_number() && p["settling_steps"].get<long long>() <= maxSettling.get<long long>()))
@@ -43,6 +44,7 @@ Json bestOf(const Json& points, const Json& maxSettling) {
     }
     if (!best) return nullptr;
     Json out;
+    out["among"] = "theorem1_guaranteed";
     out["by"] = "theorem1_bound";
     out["values"] = points[*best]["values"];
     out["theorem1_bound"] = bestBound;
@@ -57,6 +59,10 @@ Json wholeJson(const Json& params, Json points, const Json& maxSettling, bool ru
     const Json best = bestOf(points, maxSettling);
     j["points"] = std::move(points);
     j["best"] = best;
+    if (best.is_null())
+        j["best_note"] = "no point meets the criteria with Theorem 1 guaranteed (c1, c2, sat never acting"
+                         " in the run, avoidance off" +
+                         std::string(maxSettling.is_number() ? ", settling_steps <= max_settling" : "") + ")";
     return j;
 }
 
@@ -101,8 +107,9 @@ std::string sweepToJson(const SweepResult& res) {
 std::string sweepToCsv(const SweepResult& res) {
     std::string out = "point";
     for (const SweepParameter* p : res.parameters) out += std::string(",") + p->key;
-    out += ",error,c1,c2,kappa_max,rho_m,settling_steps,lemma1_bound,quantization_error_bound,theorem1_bound,"
-           "theorem1_guaranteed,performance_index,final_formation_error,min_distance,saturated\n";
+    out +=
+        ",error,c1,c2,kappa_max,rho_m,settling_steps,rate_steps,transient_peak,lemma1_bound,quantization_error_bound,theorem1_bound,"
+        "theorem1_guaranteed,performance_index,final_formation_error,min_distance,saturated\n";
     for (const SweepPoint& p : res.points) {
         out += std::to_string(p.index + 1);
         for (double v : p.values) out += "," + number(v);
@@ -111,14 +118,15 @@ std::string sweepToCsv(const SweepResult& res) {
             std::string e = p.error;  // one CSV field: quoted, quotes doubled
             std::string q = "\"";
             for (char c : e) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-            out += "," + q + "\"" + std::string(14, ',') + "\n";
+            out += "," + q + "\"" + std::string(16, ',') + "\n";
             continue;
         }
         const bool run = r.simulated;
         out += ",," + std::string(r.c1.holds ? "true" : "false") + "," + (r.c2.holds ? "true" : "false") + "," +
                number(r.c2.kappaMax) + "," + number(r.rhoM) + "," +
-               (r.settlingSteps ? std::to_string(*r.settlingSteps) : "") + "," + number(r.lemma1Bound) + "," +
-               number(r.quantizationErrorBound) + "," + number(r.theorem1Bound) + "," +
+               (r.settlingSteps ? std::to_string(*r.settlingSteps) : "") + "," +
+               (r.rateSteps ? std::to_string(*r.rateSteps) : "") + "," + number(r.transientPeak) + "," +
+               number(r.lemma1Bound) + "," + number(r.quantizationErrorBound) + "," + number(r.theorem1Bound) + "," +
                (r.theorem1Guaranteed ? "true" : "false") + "," + (run ? number(r.run.performanceIndex) : "") + "," +
                (run ? number(r.run.finalFormationError) : "") + "," + (run ? number(r.run.minDistance) : "") + "," +
                (run ? (r.run.saturated ? "true" : "false") : "") + "\n";
@@ -186,8 +194,9 @@ std::string sweepCsvFromJson(const std::string& json) {
     };
     std::string out = "point";
     for (const Json& key : j["params"]) out += "," + key.get<std::string>();
-    out += ",error,c1,c2,kappa_max,rho_m,settling_steps,lemma1_bound,quantization_error_bound,theorem1_bound,"
-           "theorem1_guaranteed,performance_index,final_formation_error,min_distance,saturated\n";
+    out +=
+        ",error,c1,c2,kappa_max,rho_m,settling_steps,rate_steps,transient_peak,lemma1_bound,quantization_error_bound,theorem1_bound,"
+        "theorem1_guaranteed,performance_index,final_formation_error,min_distance,saturated\n";
     long long index = 0;
     for (const Json& p : j["points"]) {
         out += std::to_string(++index);
@@ -195,12 +204,12 @@ std::string sweepCsvFromJson(const std::string& json) {
         if (p.contains("error")) {
             std::string q = "\"";
             for (char c : p["error"].get<std::string>()) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-            out += "," + q + "\"" + std::string(14, ',') + "\n";
+            out += "," + q + "\"" + std::string(16, ',') + "\n";
             continue;
         }
         out += ",";
-        for (const char* key : {"c1", "c2", "kappa_max", "rho_m", "settling_steps", "lemma1_bound",
-                                "quantization_error_bound", "theorem1_bound", "theorem1_guaranteed",
+        for (const char* key : {"c1", "c2", "kappa_max", "rho_m", "settling_steps", "rate_steps", "transient_peak",
+                                "lemma1_bound", "quantization_error_bound", "theorem1_bound", "theorem1_guaranteed",
                                 "performance_index", "final_formation_error", "min_distance", "saturated"})
             out += "," + field(p, key);
         out += "\n";

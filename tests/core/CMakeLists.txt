@@ -15,6 +15,7 @@ add_executable(core_tests
   estimate_test.cpp
   rotation_test.cpp
   settling_test.cpp
+  settling_worst_test.cpp
   sweep_test.cpp
   suggest_test.cpp
   printable_test.cpp

@@ -54,9 +54,9 @@ TEST(Settling, AcyclicGraphGivesOneMinusKappaExactly) {
     const Report r = quick(sc);
     ASSERT_TRUE(r.rhoM);
     EXPECT_EQ(*r.rhoM, 1.0 - 0.05);
-    EXPECT_EQ(r.settlingSteps, 90);  // ln 0.01 / ln 0.95 = 89.78
+    EXPECT_EQ(r.rateSteps, 90);  // ln 0.01 / ln 0.95 = 89.78
     sc.controller.kappa = 0.2;
-    EXPECT_EQ(quick(sc).settlingSteps, 21);  // ln 0.01 / ln 0.8 = 20.64
+    EXPECT_EQ(quick(sc).rateSteps, 21);  // ln 0.01 / ln 0.8 = 20.64
 }
 
 TEST(Settling, MatchesTheEigenvaluesOfMBuiltDirectly) {

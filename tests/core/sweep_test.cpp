@@ -77,23 +77,40 @@ TEST(Sweep, TwoAxesLastVariesFastestAndThreadsDoNotMatter) {
     EXPECT_EQ(sweepToCsv(a), sweepToCsv(b));
 }
 
-TEST(Sweep, BestIsTheSmallestCertifiedBoundThatSettlesInTime) {
+TEST(Sweep, BestIsTheSmallestGuaranteedBoundThatSettlesInTime) {
     const Scenario sc = paperExample();  // the bound grows with kappa; settling falls
     const std::vector<SweepAxis> axes{axis("kappa", {0.0001, 0.05, 0.2, 0.95})};
     SweepOptions o;
-    o.run = false;
     const SweepResult all = sweep(sc, axes, o);
     ASSERT_TRUE(all.best);
     EXPECT_EQ(all.points[*all.best].values[0], 0.0001);
-    o.maxSettling = 100;  // 0.0001 settles in 46050 steps, 0.05 in 90
+    // Worst-case settling: 0.0001 in 59911 steps, 0.05 in 116 (its rate: 90), 0.2 in 27, 0.95 in 7.
+    o.maxSettling = 120;
     const SweepResult fast = sweep(sc, axes, o);
     ASSERT_TRUE(fast.best);
     EXPECT_EQ(fast.points[*fast.best].values[0], 0.05);
+    o.maxSettling = 100;  // 0.05 meets it at its rate (90) only: not in the worst case
+    const SweepResult rate = sweep(sc, axes, o);
+    EXPECT_FALSE(rate.best);
+    // 0.2 and 0.95 settle within 30 steps, but sat acts from t = 0 there: no guaranteed point.
+    o.maxSettling = 30;
+    const SweepResult sat = sweep(sc, axes, o);
+    EXPECT_FALSE(sat.best);
+    const auto js = nlohmann::json::parse(sweepToJson(sat));
+    EXPECT_TRUE(js["best"].is_null());
+    EXPECT_NE(js["best_note"].get<std::string>().find("guaranteed"), std::string::npos);
     o.maxSettling = 1;
     EXPECT_FALSE(sweep(sc, axes, o).best);
     const auto j = nlohmann::json::parse(sweepToJson(fast));
     EXPECT_EQ(j["best"]["values"]["kappa"], 0.05);
     EXPECT_EQ(j["best"]["by"], "theorem1_bound");
+    EXPECT_EQ(j["best"]["among"], "theorem1_guaranteed");
+    EXPECT_EQ(j["points"][1]["rate_steps"], 90);
+    EXPECT_EQ(j["points"][1]["settling_steps"], 116);
+    // Without a run sat is not checked: nothing is guaranteed, so there is no best.
+    o.run = false;
+    o.maxSettling.reset();
+    EXPECT_FALSE(sweep(sc, axes, o).best);
     // (C2) fails at kappa = 1.5 (kappa_max = 1): never best even when its bound were smaller.
     const SweepResult c2 = sweep(sc, {axis("kappa", {1.5})}, o);
     EXPECT_FALSE(c2.best);

@@ -57,6 +57,23 @@ std::optional<double> trackingSpectralRadius(const Scenario& scenario, const C2R
 /// ceil(ln 0.01 / ln rho), at least 1 (rho = 0 gives 1); null for rho >= 1 or not finite.
 std::optional<int> settlingStepsOf(std::optional<double> rho);
 
+/// The certified worst-case settling of the twin's tracking error
+/// (docs/analysis.md, "Settling"): with T = M of (12) for (9) (I - k L_ff for
+/// (5)), steps = the first t after which ||T^t||_inf <= 0.01 for every later t,
+/// and peak = max_t ||T^t||_inf (the transient from the worst start, >= 1).
+struct WorstSettling {
+    bool computed = false;  ///< false: note says why (never settles, or not certified)
+    std::optional<int> steps;
+    std::optional<double> peak;
+    int horizon = 0;  ///< ||T^t|| computed for t <= horizon (the certificate's window ends there)
+    std::string note;
+};
+/// ||T^t|| row by row up to a horizon, and a certificate for every later t:
+/// once ||T^m|| <= 1 and the last m norms are <= 0.01, all later ones are.
+/// `rho` >= 1 gives "never settles" at once; `workLimit` bounds the
+/// multiply-adds (at least 1000 and at most 2e6 steps).
+WorstSettling worstCaseSettling(const Scenario& scenario, std::optional<double> rho, double workLimit = 2e8);
+
 /// d-bar_1 = max_t ||d_1(t)||_inf over the samples (Lemma 1).
 double leaderVelocityBound(const std::vector<Vec2>& d1);
 
@@ -146,8 +163,14 @@ struct Report {
     /// (9), I - k L_ff for (5); null when (C2)'s eigenvalues were not computed.
     std::optional<double> rhoM;
     /// ceil(ln 0.01 / ln rho(M)) (at least 1): steps for the twin's tracking error
-    /// to shrink 100-fold asymptotically; null when rho(M) >= 1 or unknown.
+    /// to shrink 100-fold at the asymptotic rate; null when rho(M) >= 1 or unknown.
+    std::optional<int> rateSteps;
+    /// The certified worst case (worstCaseSettling): the first t after which
+    /// ||T^t||_inf <= 0.01 for all later t; null when it never settles or is
+    /// not certified (settlingNote says why).
     std::optional<int> settlingSteps;
+    std::optional<double> transientPeak;  ///< max_t ||T^t||_inf
+    std::string settlingNote;
     Theorem1Result theorem1;
     std::optional<double> theorem1Bound;  ///< (1 + sum) * e-bar, when finite
     /// The premises of Theorem 1 hold: (C1), (C2), sat never acted in the run,

@@ -88,7 +88,10 @@ Scenario withValues(const Scenario& scenario, const std::vector<const SweepParam
 /// and Cancelled; errors of single points are kept in SweepPoint::error.
 SweepResult sweep(const Scenario& scenario, const std::vector<SweepAxis>& axes, const SweepOptions& options = {});
 
-/// `best` of a result (also after merging shards).
+/// `best` of a result (also after merging shards): the smallest Theorem 1
+/// bound among the points where it is guaranteed (theorem1_guaranteed: (C1),
+/// (C2), sat never acting, avoidance off) and, with maxSettling, the worst-case
+/// settling_steps <= maxSettling; null when there is none.
 std::optional<std::size_t> bestPoint(const std::vector<SweepPoint>& points, std::optional<int> maxSettling);
 
 /// The JSON `formation-cli sweep` prints (docs/cli.md).
