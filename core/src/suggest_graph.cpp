@@ -28,7 +28,7 @@ EdgeEffect effectOf(const Scenario& sc, Edge edge, const std::atomic<bool>* canc
     PipelineHooks hooks;
     hooks.cancel = cancel;
     denseStage(sc, r, hooks);
-    return {edge, r.theorem1Bound, r.c2.kappaMax, r.settlingSteps, r.c1.holds, r.c2.holds};
+    return {edge, r.theorem1Bound, r.c2.kappaMax, r.settlingSteps, r.c1.holds, r.c2.holds, false, {}};
 }
 
 bool eligible(const EdgeEffect& e) { return e.c1 && e.c2 && e.theorem1Bound.has_value(); }
@@ -164,6 +164,31 @@ EdgeRanking rankEdges(const Scenario& sc, int top, int threads, const std::atomi
         });
     out.additions = bestOf(std::move(added), top);
     out.removals = bestOf(std::move(removed), top);
+    // The kept suggestions with a run: Theorem 1 is guaranteed only where sat never acts.
+    auto premises = [&](EdgeEffect& e, bool add) {
+        Scenario changed = sc;
+        if (add)
+            changed.edges.push_back(e.edge);
+        else
+            std::erase_if(changed.edges, [&](const Edge& x) { return x == e.edge; });
+        Report r;
+        quickStage(changed, -1, r);
+        PipelineHooks hooks;
+        hooks.cancel = cancel;
+        runStage(changed, r, hooks);
+        r.theorem1.finite = e.theorem1Bound.has_value();
+        applyTheorem1Premises(changed, r);
+        e.guaranteed = r.theorem1Guaranteed;
+        e.note = r.theorem1Note;
+    };
+    detail::onThreads(threads, [&] {
+        tbb::parallel_for(std::size_t{0}, out.additions.size() + out.removals.size(), [&](std::size_t k) {
+            if (k < out.additions.size())
+                premises(out.additions[k], true);
+            else
+                premises(out.removals[k - out.additions.size()], false);
+        });
+    });
     return out;
 }
 

@@ -24,6 +24,8 @@ Json effects(const std::vector<EdgeEffect>& list) {
         j["theorem1_bound"] = orNull(e.theorem1Bound);
         j["kappa_max"] = orNull(e.kappaMax);
         j["settling_steps"] = orNull(e.settlingSteps);
+        j["theorem1_guaranteed"] = e.guaranteed;
+        if (!e.guaranteed && !e.note.empty()) j["theorem1_note"] = e.note;
         out.push_back(std::move(j));
     }
     return out;
@@ -50,11 +52,16 @@ std::string suggestionsToJson(const Scenario&, const std::vector<Edge>& repair, 
         k["best"] = *kappa->best;
         k["theorem1_bound"] = orNull(kappa->theorem1Bound);
         k["settling_steps"] = orNull(kappa->settlingSteps);
+        k["rate_steps"] = orNull(kappa->rateSteps);
+        k["transient_peak"] = orNull(kappa->transientPeak);
+        k["theorem1_guaranteed"] = kappa->guaranteed;
+        if (!kappa->note.empty()) k["note"] = kappa->note;
         k["rho_m"] = orNull(kappa->rho);
         k["kappa_max"] = orNull(kappa->kappaMax);
         k["current"] = kappa->current;
         k["current_theorem1_bound"] = orNull(kappa->currentBound);
         k["current_settling_steps"] = orNull(kappa->currentSettling);
+        k["current_rate_steps"] = orNull(kappa->currentRate);
         j["kappa"] = std::move(k);
     }
     return j.dump(1) + "\n";

@@ -141,14 +141,14 @@ for e in s["improve"]:
     if not e["theorem1_bound"] < base["theorem1_bound"]:
         fail(f"improve {e['edge']} does not lower the bound")
 
-# 6. kappa advice agrees with a sweep to the sweep's resolution.
-s = json.loads(run("suggest", fig07, "--max-settling", "60", "--top", "0").stdout)
+# 6. kappa advice agrees with a sweep to the sweep's resolution (worst-case settling, guaranteed points).
+s = json.loads(run("suggest", fig07, "--max-settling", "80", "--top", "0").stdout)
 k = s["kappa"]
-if k is None or k["settling_steps"] > 60:
+if k is None or k["settling_steps"] > 80 or k["theorem1_guaranteed"] is not True:
     fail(f"advice: {k}")
 else:
     sw = json.loads(run("sweep", fig07, "--param", "kappa", "--from", "0.01", "--to", "0.3", "--count", "59",
-                        "--no-run", "--max-settling", "60").stdout)
+                        "--max-settling", "80").stdout)
     step = (0.3 - 0.01) / 58
     b = sw["best"]["values"]["kappa"]
     if not (k["best"] <= b <= k["best"] + step):
@@ -158,6 +158,23 @@ else:
     a = json.loads(run("analyze", write(doc, "advised.json")).stdout)
     if a["theorem1_bound"] != k["theorem1_bound"] or a["settling_steps"] != k["settling_steps"]:
         fail("the advice's figures differ from analyze at its kappa")
+# 7. Worst-case settling and guaranteed points: fig07 settles in 116 steps (rate 90) with a 3.92x transient;
+# 20 steps are met only where sat acts from t = 0, and no guaranteed point settles within 60.
+a = json.loads(run("analyze", fig07).stdout)
+if (a["settling_steps"], a["rate_steps"], round(a["transient_peak"], 5)) != (116, 90, 3.92375):
+    fail(f"fig07 settling: {a['settling_steps']}, {a['rate_steps']}, {a['transient_peak']}")
+s = json.loads(run("suggest", fig07, "--max-settling", "20", "--top", "0").stdout)
+if s["kappa"] is not None or "guaranteed" not in s.get("kappa_note", ""):
+    fail(f"suggest --max-settling 20 advised {s['kappa']} ({s.get('kappa_note')})")
+sw = json.loads(run("sweep", fig07, "--param", "kappa", "--from", "0.01", "--to", "0.3", "--count", "59",
+                    "--max-settling", "60").stdout)
+if sw["best"] is not None or "guaranteed" not in sw.get("best_note", ""):
+    fail(f"sweep --max-settling 60 best: {sw['best']}")
+if any("theorem1_guaranteed" not in p for p in sw["points"]):
+    fail("a sweep point without theorem1_guaranteed")
+s = json.loads(run("suggest", fig07, "--top", "2").stdout)
+if any("theorem1_guaranteed" not in e for e in s["improve"] + s["remove"]):
+    fail("a suggestion without theorem1_guaranteed")
 s = json.loads(run("suggest", os.path.join(examples, "fig11-existing.json"), "--max-settling", "60").stdout)
 if s["kappa"] is not None or "kappa_note" not in s:
     fail("the existing law got a kappa advice")

@@ -87,23 +87,90 @@ TEST(RankEdges, NotComputedAboveTheLimit) {
 }
 
 TEST(AdviseKappa, SettleWithinTIsTheClosedFormBoundary) {
-    // No follower cycle: rho(M) = 1 - kappa and the bound grows with kappa, so the
-    // answer is the smallest kappa with (1 - kappa)^60 <= 0.01.
+    // No follower cycle: rho(M) = 1 - kappa and the bound grows with kappa. By
+    // the rate the answer is the smallest kappa with (1 - kappa)^60 <= 0.01;
+    // in the worst case kappa = 0.07388 settles in 77 steps.
     const Scenario sc = paperExample();
     KappaTarget t;
     t.maxSettling = 60;
+    const KappaAdvice worst = adviseKappa(sc, t);
+    if (worst.best) {  // the worst case needs a larger kappa than the rate
+        EXPECT_LE(*worst.settlingSteps, 60);
+        EXPECT_TRUE(worst.guaranteed);
+        EXPECT_GT(*worst.best, 1.0 - std::pow(0.01, 1.0 / 60));
+    } else {
+        EXPECT_NE(worst.note.find("guaranteed"), std::string::npos);
+    }
+    t.rate = true;
     const KappaAdvice a = adviseKappa(sc, t);
     ASSERT_TRUE(a.best);
     const double exact = 1.0 - std::pow(0.01, 1.0 / 60);  // 0.07388
     EXPECT_NEAR(*a.best, exact, 1e-4 * exact);
     EXPECT_GE(*a.best, exact * (1 - 1e-12));  // on the feasible side
-    EXPECT_EQ(a.settlingSteps, 60);
+    EXPECT_EQ(a.rateSteps, 60);
+    EXPECT_EQ(a.settlingSteps, 77);
+    EXPECT_TRUE(a.guaranteed);
     Scenario at = sc;
     at.controller.kappa = *a.best;
     EXPECT_EQ(a.theorem1Bound, quick(at).theorem1Bound);
     EXPECT_NEAR(*a.theorem1Bound, 1.306, 5e-4);
-    EXPECT_EQ(a.currentSettling, 90);
+    EXPECT_EQ(a.currentSettling, 116);
+    EXPECT_EQ(a.currentRate, 90);
     EXPECT_EQ(a.currentBound, quick(sc).theorem1Bound);
+    // Worst case 80: the crossing of the worst case, guaranteed there.
+    t.rate = false;
+    t.maxSettling = 80;
+    const KappaAdvice w80 = adviseKappa(sc, t);
+    ASSERT_TRUE(w80.best);
+    EXPECT_LE(*w80.settlingSteps, 80);
+    EXPECT_TRUE(w80.guaranteed);
+    at.controller.kappa = *w80.best * (1 - 2e-4);
+    EXPECT_GT(*quick(at).settlingSteps, 80);
+    // 20 steps: met from kappa = 0.2, where sat acts from t = 0 (no longer advised).
+    t.maxSettling = 20;
+    const KappaAdvice fast = adviseKappa(sc, t);
+    EXPECT_FALSE(fast.best);
+    EXPECT_NE(fast.note.find("guaranteed"), std::string::npos);
+}
+
+/// The cycle 1->2->3->4->2 (kappa_max = 0.231), in formation with a still
+/// leader: sat never acts, Theorem 1 is guaranteed at every kappa.
+Scenario stillCycle() {
+    Scenario sc = paperExample();
+    sc.robots.resize(4);
+    sc.formation.resize(4);
+    for (std::size_t i = 0; i < 4; ++i) sc.robots[i] = {sc.formation[i].x, sc.formation[i].y, 0.0};
+    sc.edges = {{0, 1}, {1, 2}, {2, 3}, {3, 1}};
+    sc.leaderVelocity = {"0", "0"};
+    return sc;
+}
+
+TEST(AdviseKappa, NarrowFeasibleIntervalsOnTheCycleAreFound) {
+    const Scenario sc = stillCycle();
+    KappaTarget t;
+    t.rate = true;
+    for (int T : {41, 42, 43}) {  // rate-feasible only on narrow intervals the 48-point grid misses
+        t.maxSettling = T;
+        const KappaAdvice a = adviseKappa(sc, t);
+        ASSERT_TRUE(a.best) << T << ": " << a.note;
+        EXPECT_LE(*a.rateSteps, T);
+        if (T == 41) {
+            EXPECT_GE(*a.best, 0.11182);  // rho(M) <= 0.01^(1/41) on [0.111825, 0.11820]
+            EXPECT_LE(*a.best, 0.11821);
+        }
+    }
+    t.rate = false;
+    for (int T : {56, 57}) {  // the worst case's minimum, 56, is met near kappa = 0.109-0.110
+        t.maxSettling = T;
+        const KappaAdvice a = adviseKappa(sc, t);
+        ASSERT_TRUE(a.best) << T << ": " << a.note;
+        EXPECT_LE(*a.settlingSteps, T);
+        EXPECT_TRUE(a.guaranteed);
+    }
+    t.maxSettling = 55;
+    const KappaAdvice none = adviseKappa(sc, t);
+    EXPECT_FALSE(none.best);
+    EXPECT_NE(none.note.find("56"), std::string::npos);
 }
 
 TEST(AdviseKappa, BoundTargetIsTheLargestKappaBelowIt) {

@@ -28,6 +28,9 @@ struct EdgeEffect {
     std::optional<double> kappaMax;
     std::optional<int> settlingSteps;
     bool c1 = false, c2 = false;
+    /// Theorem 1 guaranteed on the changed graph (a run of the kept suggestions: sat never acts).
+    bool guaranteed = false;
+    std::string note;  ///< why not guaranteed
 };
 
 struct EdgeRanking {
@@ -63,7 +66,11 @@ EdgeRanking rankEdges(const Scenario& scenario, int top, int threads = 0, const 
 
 /// A target for kappa: exactly one of the two.
 struct KappaTarget {
-    std::optional<int> maxSettling;  ///< settle within T steps: smallest bound among those
+    /// Settle within T steps in the worst case (settling_steps): the smallest
+    /// bound among those where Theorem 1 is guaranteed.
+    std::optional<int> maxSettling;
+    /// With maxSettling: judge by rate_steps = ceil(ln 0.01 / ln rho(M)) instead (tests, comparisons).
+    bool rate = false;
     std::optional<double> maxBound;  ///< E <= X: fastest settling among those
 };
 
@@ -73,12 +80,18 @@ struct KappaAdvice {
     std::optional<double> kappaMax;  ///< of (C2), the range searched is (0, kappa_max)
     std::optional<double> best;  ///< null when no kappa meets the target
     std::optional<double> theorem1Bound;  ///< at best
-    std::optional<int> settlingSteps;  ///< at best
+    std::optional<int> settlingSteps;  ///< at best: the certified worst case (Report::settlingSteps)
+    std::optional<int> rateSteps;  ///< at best: ceil(ln 0.01 / ln rho(M))
+    std::optional<double> transientPeak;  ///< at best: max_t ||T^t||_inf
     std::optional<double> rho;  ///< rho(M) at best
+    /// Theorem 1 is guaranteed at best (the advice only picks such kappa; note
+    /// says why when no kappa meeting the target is).
+    bool guaranteed = false;
     /// The scenario's own kappa, for "now 90 steps, E <= 1.266".
     double current = 0.0;
     std::optional<double> currentBound;
     std::optional<int> currentSettling;
+    std::optional<int> currentRate;
     int evaluations = 0;  ///< Theorem 1 sums computed
 };
 
