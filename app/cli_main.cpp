@@ -151,6 +151,7 @@ int runAnalyze(const Args& a, const Scenario& sc) {
     if (a.steps) opt.steps = static_cast<int>(*a.steps);
     const Report report = analyze(sc, opt);
     if (!report.d1Note.empty()) std::cerr << "warning: Lemma 1 does not apply: " << printable(report.d1Note) << "\n";
+    if (!report.d1Caution.empty()) std::cerr << "warning: " << printable(report.d1Caution) << "\n";
     std::cout << withProvenance(reportToJson(report), cli::provenance(*a.in, sc, 0));
     return 0;
 }

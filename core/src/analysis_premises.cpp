@@ -63,16 +63,38 @@ std::string runPremises(const Scenario& sc, const Report& r) {
 int leaderVelocityHorizon(const LeaderVelocity& v, int steps) {
     const long long chars = static_cast<long long>(std::max(v.x.size(), v.y.size()));
     const long long byWork = Limits::kMaxExpressionWork / std::max(chars, 1LL);
-    const long long h = std::min({10LL * steps, static_cast<long long>(kMaxLeaderVelocityHorizon), byWork});
+    const long long want = std::max(10LL * steps, static_cast<long long>(kMinLeaderVelocityHorizon));
+    const long long h = std::min({want, static_cast<long long>(kMaxLeaderVelocityHorizon), byWork});
     return static_cast<int>(std::max<long long>(h, steps));
+}
+
+std::string checkDeclaredBound(const LeaderVelocity& v, int steps) {
+    if (!v.bound) return {};
+    const int horizon = leaderVelocityHorizon(v, steps);
+    const Expression ex("leader_velocity.x", v.x);
+    const Expression ey("leader_velocity.y", v.y);
+    for (int t = 0; t < horizon; ++t) {
+        const double m = std::max(std::fabs(ex(t)), std::fabs(ey(t)));
+        if (!(m <= *v.bound))
+            return "||d_1(" + std::to_string(t) + ")||_inf = " + formatValue(m) + " exceeds the declared bound " +
+                   formatValue(*v.bound);
+    }
+    return {};
 }
 
 LeaderVelocityBound leaderVelocityBoundOver(const LeaderVelocity& v, int steps) {
     LeaderVelocityBound b;
     b.horizon = leaderVelocityHorizon(v, steps);
+    if (v.bound) {
+        const std::string bad = checkDeclaredBound(v, steps);
+        if (!bad.empty()) throw InputError("leader_velocity.bound", bad);
+        b.bar = *v.bound;
+        b.declared = true;
+        return b;
+    }
     const Expression ex("leader_velocity.x", v.x);
     const Expression ey("leader_velocity.y", v.y);
-    const int lastTenth = b.horizon - std::max(b.horizon / 10, 1);
+    const int half = b.horizon / 2;
     double before = 0.0, after = 0.0;
     for (int t = 0; t < b.horizon; ++t) {
         const double x = ex(t), y = ey(t);
@@ -83,14 +105,21 @@ LeaderVelocityBound leaderVelocityBoundOver(const LeaderVelocity& v, int steps) 
             return b;
         }
         const double m = std::max(std::fabs(x), std::fabs(y));
-        (t < lastTenth ? before : after) = std::max(t < lastTenth ? before : after, m);
+        (t < half ? before : after) = std::max(t < half ? before : after, m);
     }
     b.bar = std::max(before, after);
-    if (after > before * (1.0 + 1e-9) && after > 0.0 && b.horizon > 1) {
+    const std::string range = "t = " + std::to_string(half) + ".." + std::to_string(b.horizon - 1);
+    if (b.horizon > 1 && after > before * (1.0 + 1e-3) && after > 0.0) {
+        // Growth by more than 0.1 % from one half of the horizon to the next (0.01 t: 2x).
         b.bounded = false;
-        b.note = "||d_1(t)|| still grows at t = " + std::to_string(b.horizon - 1) + " (max " + formatValue(after) +
-                 " over the last tenth of t = 0.." + std::to_string(b.horizon - 1) + " against " + formatValue(before) +
-                 " before): no d-bar_1 bounds it for all t";
+        b.note = "||d_1(t)|| still grows (max " + formatValue(after) + " over " + range + " against " +
+                 formatValue(before) + " over t = 0.." + std::to_string(half - 1) +
+                 "): no d-bar_1 bounds it for all t; declare leader_velocity.bound if it is bounded";
+    } else if (b.horizon > 1 && after > before * (1.0 + 1e-6)) {
+        // Bounded on the samples, but the largest values come late: the sup may lie beyond.
+        b.warning = "d-bar_1 = " + formatValue(b.bar) + " is the max of " + std::to_string(b.horizon) +
+                    " samples and its largest values come late (" + range +
+                    "): it could be understated; declare leader_velocity.bound";
     }
     return b;
 }

@@ -39,6 +39,8 @@ void quickStage(const Scenario& sc, int steps, Report& r) {
     r.d1Bar = d1.bar;
     r.d1Horizon = d1.horizon;
     r.d1Note = d1.note;
+    r.d1Declared = d1.declared;
+    r.d1Caution = d1.warning;
     r.quantizationErrorBound =
         quantizationErrorBound(sc.controller.step, sc.controller.vbar, sc.controller.rotationDivisions);
 }

@@ -42,7 +42,9 @@ nlohmann::ordered_json reportObject(const Report& r) {
     if (!r.settlingSteps && !r.settlingNote.empty()) j["settling_note"] = r.settlingNote;
     j["d1_bar"] = r.d1Bar;
     j["d1_bar_horizon"] = r.d1Horizon;
+    j["d1_bar_declared"] = r.d1Declared;
     if (!r.d1Note.empty()) j["d1_warning"] = r.d1Note;
+    if (!r.d1Caution.empty()) j["d1_caution"] = r.d1Caution;
     j["lemma1_bound"] = numberOrNull(r.lemma1Bound);
     if (!r.lemma1Bound) j["lemma1_note"] = r.lemma1Note;
     j["quantization_error_bound"] = r.quantizationErrorBound;

@@ -1,5 +1,6 @@
 #include "formation/scenario.h"
 
+#include "formation/analysis.h"
 #include "formation/error.h"
 #include "formation/expression.h"
 #include "formation/robot_model.h"
@@ -172,6 +173,10 @@ std::vector<Diagnostic> validate(const Scenario& sc, ValidationScope scope) {
             const std::string prefix = std::string(name) + ": ";
             c.error(name, err.rfind(prefix, 0) == 0 ? err.substr(prefix.size()) : err);
         }
+    }
+    if (scope.expressions && sc.leaderVelocity.bound) {
+        const std::string bad = checkDeclaredBound(sc.leaderVelocity, horizon);
+        if (!bad.empty()) c.error("leader_velocity.bound", bad);
     }
     std::stable_partition(c.out.begin(), c.out.end(),
                           [](const Diagnostic& d) { return d.severity == Diagnostic::Severity::Error; });

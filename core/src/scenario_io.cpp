@@ -202,6 +202,14 @@ Scenario readScenario(const json& root, std::vector<std::string>& warnings) {
         Reader lv(top.get("leader_velocity"), "leader_velocity", warnings);
         sc.leaderVelocity.x = lv.string("x");
         sc.leaderVelocity.y = lv.string("y");
+        if (lv.has("bound")) {
+            const double b = lv.number("bound");
+            if (!(std::isfinite(b) && b >= 0.0 && b <= Limits::kMaxMagnitude))
+                throw InputError("leader_velocity.bound",
+                                 "must be a finite number in [0, 1e9] (a bound of ||d_1(t)||_inf), got " +
+                                     formatValue(b));
+            sc.leaderVelocity.bound = b;
+        }
         lv.warnUnknown();
     }
     {
@@ -394,6 +402,7 @@ std::string toJson(const Scenario& sc) {
     for (const Edge& e : sc.edges) edges.push_back({e.from + 1, e.to + 1});
     j["edges"] = edges;
     j["leader_velocity"] = {{"x", sc.leaderVelocity.x}, {"y", sc.leaderVelocity.y}};
+    if (sc.leaderVelocity.bound) j["leader_velocity"]["bound"] = *sc.leaderVelocity.bound;  // only when declared
     j["controller"] = {{"law", lawOf(sc.controller).key()}};
     writeParameters(j["controller"], "controller.", sc);
     if (!paperRotation) j["controller"]["rotation_divisions"] = sc.controller.rotationDivisions;

@@ -111,6 +111,7 @@ py::object analyzePy(const py::handle& scenario, std::optional<long long> stepsO
     const Report report =
         translated(arg.file, [&] { return interruptible(cancel, {}, [&] { return analyze(arg.scenario, options); }); });
     if (!report.d1Note.empty()) warn("Lemma 1 does not apply: " + report.d1Note);
+    if (!report.d1Caution.empty()) warn(report.d1Caution);
     return jsonLoads(reportToJson(report));
 }
 

@@ -108,9 +108,9 @@ TEST(Analyze, ReportsEveryFigure) {
     const Report r = analyze(paperExample());
     EXPECT_TRUE(r.c1.holds);
     EXPECT_TRUE(r.c2.holds);
-    double d1 = 0.02;  // max over t = 0..10 N - 1 (Lemma 1 needs every t >= 0)
-    for (int t = 0; t < 1200; ++t) d1 = std::max(d1, 0.03 * std::fabs(std::sin(0.05 * t)));
-    EXPECT_EQ(r.d1Horizon, 1200);
+    double d1 = 0.02;  // max over t = 0..max(10 N, 20000) - 1 (Lemma 1 needs every t >= 0)
+    for (int t = 0; t < 20000; ++t) d1 = std::max(d1, 0.03 * std::fabs(std::sin(0.05 * t)));
+    EXPECT_EQ(r.d1Horizon, 20000);
     EXPECT_NEAR(r.d1Bar, d1, 1e-15);
     ASSERT_TRUE(r.theorem1Bound);
     EXPECT_NEAR(*r.theorem1Bound, 1.26597, 1e-4);

@@ -2,6 +2,7 @@
 // Lemma 1 and Theorem 1 when their premises fail, d-bar_1 over a longer
 // horizon, and Theorem 1 near kappa_max (docs/analysis.md).
 #include "formation/analysis.h"
+#include "formation/error.h"
 #include "formation/theorem1_reference.h"
 #include "test_support.h"
 
@@ -151,18 +152,70 @@ TEST(Premises, C2FailsOrSatActs) {
     EXPECT_NE(reportToJson(r).find("\"theorem1_guaranteed\": true"), std::string::npos);
 }
 
-TEST(LeaderVelocity, BoundOverTenTimesTheHorizon) {
+TEST(LeaderVelocity, BoundOverTheLongerHorizon) {
     const Scenario sc = paperExample();  // d_1 = (0.02, 0.03 sin(0.05 t)), N = 120
     const LeaderVelocityBound b = leaderVelocityBoundOver(sc.leaderVelocity, sc.steps);
-    EXPECT_EQ(b.horizon, 1200);
+    EXPECT_EQ(b.horizon, 20000);  // max(10 N, 20000)
     EXPECT_TRUE(b.bounded) << b.note;
     double m = 0.02;
-    for (int t = 0; t < 1200; ++t) m = std::max(m, std::fabs(0.03 * std::sin(0.05 * t)));
+    for (int t = 0; t < 20000; ++t) m = std::max(m, std::fabs(0.03 * std::sin(0.05 * t)));
     EXPECT_EQ(b.bar, m);
-    EXPECT_GT(b.bar, 0.03 * std::fabs(std::sin(0.05 * 94)));  // more than the max over t = 0..119
     const Report r = analyze(sc);
     EXPECT_EQ(r.d1Bar, m);
-    EXPECT_EQ(r.d1Horizon, 1200);
+    EXPECT_EQ(r.d1Horizon, 20000);
+    EXPECT_EQ(leaderVelocityHorizon(sc.leaderVelocity, 5000), 50000);
+}
+
+TEST(LeaderVelocity, PaperVelocitiesAreBoundedAtEveryHorizon) {
+    // fig07, fig09, fig10 at every N in 50..1500: bounded, no caution (the old
+    // last-tenth rule called the sampled sine "still growing" at 21 of 146 horizons).
+    for (const LeaderVelocity& v : {LeaderVelocity{"0.02", "0.03*sin(0.05*t)"}, LeaderVelocity{"0.01", "0.02"},
+                                    LeaderVelocity{"0.025", "-0.02*sin(0.04*t)"}})
+        for (int n = 50; n <= 1500; ++n) {
+            const LeaderVelocityBound b = leaderVelocityBoundOver(v, n);
+            ASSERT_TRUE(b.bounded) << v.y << " N = " << n << ": " << b.note;
+            ASSERT_TRUE(b.warning.empty()) << v.y << " N = " << n << ": " << b.warning;
+        }
+}
+
+TEST(LeaderVelocity, UnboundedAndLateValuesAreCaught) {
+    for (const char* x : {"0.01*t", "0.1*exp(-t) + 0.00005*t"})
+        for (int n : {50, 120, 1500}) {
+            const LeaderVelocityBound b = leaderVelocityBoundOver({x, "0"}, n);
+            EXPECT_FALSE(b.bounded) << x << " N = " << n;
+            EXPECT_NE(b.note.find("still grows"), std::string::npos) << b.note;
+        }
+    // A step at t = 1200 (sup 0.1): the horizon of 20000 samples sees it at every N.
+    for (int n : {50, 100, 1500}) {
+        const LeaderVelocityBound b = leaderVelocityBoundOver({"0.02*(t<1200 ? 1 : 5)", "0"}, n);
+        EXPECT_TRUE(b.bounded);
+        EXPECT_EQ(b.bar, 0.1) << n;
+    }
+    // Approaching its sup 0.02 from below: the sampled max understates it, so a caution says so.
+    const LeaderVelocityBound c = leaderVelocityBoundOver({"0.02*(1 - 1/(t+1))", "0"}, 120);
+    EXPECT_TRUE(c.bounded);
+    EXPECT_LT(c.bar, 0.02);
+    EXPECT_NE(c.warning.find("could be understated"), std::string::npos) << c.warning;
+}
+
+TEST(LeaderVelocity, DeclaredBoundIsUsedAndChecked) {
+    Scenario sc = paperExample();
+    sc.leaderVelocity.bound = 0.03;
+    const Report r = analyze(sc);
+    EXPECT_EQ(r.d1Bar, 0.03);
+    EXPECT_TRUE(r.d1Declared);
+    EXPECT_NE(reportToJson(r).find("\"d1_bar_declared\": true"), std::string::npos);
+    sc.leaderVelocity = {"0.01*t", "0", 5.0};  // 0.01 t exceeds 5 at t = 501 (within 20000 samples)
+    EXPECT_TRUE(checkDeclaredBound(sc.leaderVelocity, sc.steps).find("exceeds the declared bound 5") !=
+                std::string::npos);
+    try {
+        analyze(sc);
+        ADD_FAILURE() << "a d_1 sample above the declared bound was accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("leader_velocity.bound"), std::string::npos) << e.what();
+    }
+    sc.leaderVelocity = {"0.02*(t<1200 ? 1 : 5)", "0", 0.03};  // sup 0.1 > 0.03: refused
+    EXPECT_FALSE(checkDeclaredBound(sc.leaderVelocity, sc.steps).empty());
 }
 
 TEST(LeaderVelocity, GrowingExpressionGivesNoLemma1Bound) {

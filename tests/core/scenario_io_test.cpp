@@ -90,3 +90,28 @@ TEST(ScenarioIo, FileErrorsNameTheFile) {
         EXPECT_EQ(what.rfind("/nonexistent/dir/x.json: cannot open", 0), 0u) << what;
     }
 }
+
+TEST(ScenarioIo, LeaderVelocityBoundIsOptional) {
+    // Absent: loads unchanged and writes back without the key.
+    const std::string plain = toJson(paperExample());
+    EXPECT_EQ(plain.find("\"bound\""), std::string::npos);
+    EXPECT_FALSE(parseScenario(plain).scenario.leaderVelocity.bound);
+    EXPECT_EQ(toJson(parseScenario(plain).scenario), plain);
+    // Declared: read, written back, equal.
+    Scenario s = paperExample();
+    s.leaderVelocity.bound = 0.035;
+    const std::string text = toJson(s);
+    EXPECT_NE(text.find("\"bound\": 0.035"), std::string::npos) << text;
+    const LoadedScenario back = parseScenario(text);
+    EXPECT_EQ(back.scenario, s);
+    EXPECT_EQ(toJson(back.scenario), text);
+    // A sample of d_1 above it, or a bad value: refused with the field named.
+    s.leaderVelocity.bound = 0.025;  // 0.03 sin(0.05 t) reaches 0.03
+    const std::string above = errorOf(toJson(s));
+    EXPECT_NE(above.find("leader_velocity.bound"), std::string::npos) << above;
+    EXPECT_NE(above.find("exceeds the declared bound 0.025"), std::string::npos) << above;
+    EXPECT_EQ(above.find('\n'), std::string::npos);
+    const std::string negative =
+        errorOf(withReplaced("\"y\": \"0.03*sin(0.05*t)\"", "\"y\": \"0.03*sin(0.05*t)\", \"bound\": -1"));
+    EXPECT_NE(negative.find("leader_velocity.bound"), std::string::npos) << negative;
+}

@@ -83,13 +83,25 @@ struct LeaderVelocityBound {
     double bar = 0.0;  ///< max ||d_1(t)||_inf over the finite samples
     int horizon = 0;  ///< samples t = 0..horizon-1
     bool bounded = true;  ///< false: d_1 is not finite somewhere, or still grows at the end
+    bool declared = false;  ///< bar is leader_velocity.bound
     std::string note;  ///< why not bounded
+    std::string warning;  ///< bounded, but the sampled max could understate the sup
 };
-/// 10 N samples, capped at kMaxLeaderVelocityHorizon and by the expression work
-/// limit, never fewer than N (docs/analysis.md).
+/// max(10 N, kMinLeaderVelocityHorizon) samples, capped at kMaxLeaderVelocityHorizon
+/// and by the expression work limit, never fewer than N (docs/analysis.md).
 int leaderVelocityHorizon(const LeaderVelocity& velocity, int steps);
 inline constexpr int kMaxLeaderVelocityHorizon = 2000000;
-/// "Still grows": the max over the last tenth of the horizon exceeds the max
+inline constexpr int kMinLeaderVelocityHorizon = 20000;
+/// The declared leader_velocity.bound against every sample t = 0..H-1 of d_1
+/// (H = leaderVelocityHorizon): empty when respected, else the one-line reason.
+std::string checkDeclaredBound(const LeaderVelocity& velocity, int steps);
+/// Without a declared bound: "still grows" when the max over the second half
+/// of the horizon exceeds the max over the first half by more than 1e-3
+/// (relative); bounded but "could be understated" (a warning) when it exceeds
+/// it by more than 1e-6 (docs/analysis.md, "d-bar_1"). With a declared bound:
+/// bar = the bound, after checkDeclaredBound (throws InputError naming
+/// leader_velocity.bound when a sample exceeds it).
+/// Old rule, replaced: "Still grows": the max over the last tenth of the horizon exceeds the max
 /// before it (relative 1e-9). Never throws for values past N.
 LeaderVelocityBound leaderVelocityBoundOver(const LeaderVelocity& velocity, int steps);
 
@@ -156,6 +168,8 @@ struct Report {
     double d1Bar = 0.0;
     int d1Horizon = 0;  ///< d1Bar is the max over t = 0..d1Horizon-1
     std::string d1Note;  ///< non-empty when d_1 is not bounded over that horizon
+    bool d1Declared = false;  ///< d1Bar is the file's leader_velocity.bound
+    std::string d1Caution;  ///< bounded, but the sampled d1Bar could be understated
     std::optional<double> lemma1Bound;  ///< null when a premise of Lemma 1 fails (lemma1Note says which)
     std::string lemma1Note;
     double quantizationErrorBound = 0.0;

@@ -6,6 +6,7 @@
 #include "formation/laws.h"
 #include "formation/types.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -64,6 +65,9 @@ struct AvoidanceParams {
 struct LeaderVelocity {
     std::string x = "0";  ///< expression in t for d_11(t)
     std::string y = "0";  ///< expression in t for d_12(t)
+    /// Declared d-bar_1 >= max_t ||d_1(t)||_inf (optional, docs/scenario-format.md):
+    /// Lemma 1 uses it; every sample of d_1 must respect it (validate()).
+    std::optional<double> bound{};
     friend bool operator==(const LeaderVelocity&, const LeaderVelocity&) = default;
 };
 
