@@ -84,6 +84,11 @@ add_test(NAME cli.design
                  ${PROJECT_SOURCE_DIR}/examples ${out_dir}/design)
 set_tests_properties(cli.design PROPERTIES TIMEOUT 300)
 
+# d-bar_1: the rule without a declared bound, and leader_velocity.bound (docs/analysis.md, "d-bar_1").
+add_test(NAME cli.leader_velocity
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/leader_velocity.py $<TARGET_FILE:formation-cli>
+                 ${PROJECT_SOURCE_DIR}/examples ${out_dir}/leader_velocity)
+
 # --threads 1 bounds the nested parallel parts (the Theorem 1 rows): CPU <= 1.2x wall.
 add_test(NAME cli.threads
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/threads.py $<TARGET_FILE:formation-cli> ${out_dir}/threads)
