@@ -125,6 +125,7 @@ py::object analyzePy(const py::handle& scenario, std::optional<long long> stepsO
         });
     });
     if (!report.d1Note.empty()) warn("Lemma 1 does not apply: " + report.d1Note);
+    if (!report.d1Caution.empty()) warn(report.d1Caution);
     return jsonLoads(reportToJson(report));
 }
 

@@ -57,6 +57,23 @@ std::optional<double> trackingSpectralRadius(const Scenario& scenario, const C2R
 /// ceil(ln 0.01 / ln rho), at least 1 (rho = 0 gives 1); null for rho >= 1 or not finite.
 std::optional<int> settlingStepsOf(std::optional<double> rho);
 
+/// The certified worst-case settling of the twin's tracking error
+/// (docs/analysis.md, "Settling"): with T = M of (12) for (9) (I - k L_ff for
+/// (5)), steps = the first t after which ||T^t||_inf <= 0.01 for every later t,
+/// and peak = max_t ||T^t||_inf (the transient from the worst start, >= 1).
+struct WorstSettling {
+    bool computed = false;  ///< false: note says why (never settles, or not certified)
+    std::optional<int> steps;
+    std::optional<double> peak;
+    int horizon = 0;  ///< ||T^t|| computed for t <= horizon (the certificate's window ends there)
+    std::string note;
+};
+/// ||T^t|| row by row up to a horizon, and a certificate for every later t:
+/// once ||T^m|| <= 1 and the last m norms are <= 0.01, all later ones are.
+/// `rho` >= 1 gives "never settles" at once; `workLimit` bounds the
+/// multiply-adds (at least 1000 and at most 2e6 steps).
+WorstSettling worstCaseSettling(const Scenario& scenario, std::optional<double> rho, double workLimit = 2e8);
+
 /// d-bar_1 = max_t ||d_1(t)||_inf over the samples (Lemma 1).
 double leaderVelocityBound(const std::vector<Vec2>& d1);
 
@@ -66,13 +83,25 @@ struct LeaderVelocityBound {
     double bar = 0.0;  ///< max ||d_1(t)||_inf over the finite samples
     int horizon = 0;  ///< samples t = 0..horizon-1
     bool bounded = true;  ///< false: d_1 is not finite somewhere, or still grows at the end
+    bool declared = false;  ///< bar is leader_velocity.bound
     std::string note;  ///< why not bounded
+    std::string warning;  ///< bounded, but the sampled max could understate the sup
 };
-/// 10 N samples, capped at kMaxLeaderVelocityHorizon and by the expression work
-/// limit, never fewer than N (docs/analysis.md).
+/// max(10 N, kMinLeaderVelocityHorizon) samples, capped at kMaxLeaderVelocityHorizon
+/// and by the expression work limit, never fewer than N (docs/analysis.md).
 int leaderVelocityHorizon(const LeaderVelocity& velocity, int steps);
 inline constexpr int kMaxLeaderVelocityHorizon = 2000000;
-/// "Still grows": the max over the last tenth of the horizon exceeds the max
+inline constexpr int kMinLeaderVelocityHorizon = 20000;
+/// The declared leader_velocity.bound against every sample t = 0..H-1 of d_1
+/// (H = leaderVelocityHorizon): empty when respected, else the one-line reason.
+std::string checkDeclaredBound(const LeaderVelocity& velocity, int steps);
+/// Without a declared bound: "still grows" when the max over the second half
+/// of the horizon exceeds the max over the first half by more than 1e-3
+/// (relative); bounded but "could be understated" (a warning) when it exceeds
+/// it by more than 1e-6 (docs/analysis.md, "d-bar_1"). With a declared bound:
+/// bar = the bound, after checkDeclaredBound (throws InputError naming
+/// leader_velocity.bound when a sample exceeds it).
+/// Old rule, replaced: "Still grows": the max over the last tenth of the horizon exceeds the max
 /// before it (relative 1e-9). Never throws for values past N.
 LeaderVelocityBound leaderVelocityBoundOver(const LeaderVelocity& velocity, int steps);
 
@@ -139,6 +168,8 @@ struct Report {
     double d1Bar = 0.0;
     int d1Horizon = 0;  ///< d1Bar is the max over t = 0..d1Horizon-1
     std::string d1Note;  ///< non-empty when d_1 is not bounded over that horizon
+    bool d1Declared = false;  ///< d1Bar is the file's leader_velocity.bound
+    std::string d1Caution;  ///< bounded, but the sampled d1Bar could be understated
     std::optional<double> lemma1Bound;  ///< null when a premise of Lemma 1 fails (lemma1Note says which)
     std::string lemma1Note;
     double quantizationErrorBound = 0.0;
@@ -146,8 +177,14 @@ struct Report {
     /// (9), I - k L_ff for (5); null when (C2)'s eigenvalues were not computed.
     std::optional<double> rhoM;
     /// ceil(ln 0.01 / ln rho(M)) (at least 1): steps for the twin's tracking error
-    /// to shrink 100-fold asymptotically; null when rho(M) >= 1 or unknown.
+    /// to shrink 100-fold at the asymptotic rate; null when rho(M) >= 1 or unknown.
+    std::optional<int> rateSteps;
+    /// The certified worst case (worstCaseSettling): the first t after which
+    /// ||T^t||_inf <= 0.01 for all later t; null when it never settles or is
+    /// not certified (settlingNote says why).
     std::optional<int> settlingSteps;
+    std::optional<double> transientPeak;  ///< max_t ||T^t||_inf
+    std::string settlingNote;
     Theorem1Result theorem1;
     std::optional<double> theorem1Bound;  ///< (1 + sum) * e-bar, when finite
     /// The premises of Theorem 1 hold: (C1), (C2), sat never acted in the run,
