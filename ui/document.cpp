@@ -14,7 +14,9 @@
 #include "commands/rotaterobot.h"
 #include "commands/setavoidance.h"
 #include "commands/setlaw.h"
+#include "commands/setvelocitybound.h"
 
+#include "formation/analysis.h"
 #include "formation/rules.h"
 #include "formation/scenario_io.h"
 
@@ -23,6 +25,7 @@
 #include <QSaveFile>
 #include <QUndoStack>
 
+#include <cmath>
 #include <exception>
 #include <iterator>
 #include <string_view>
@@ -211,6 +214,24 @@ void Document::setExpression(int axis, const QString& text) {
     const std::string t = text.toStdString();
     if ((axis == 0 ? scenario_.leaderVelocity.x : scenario_.leaderVelocity.y) == t) return;
     undoStack_->push(new ChangeExpression(this, axis, t));
+}
+
+bool Document::setVelocityBound(std::optional<double> bound, QString* why) {
+    if (scenario_.leaderVelocity.bound == bound) return true;
+    std::string bad;
+    if (bound && !(std::isfinite(*bound) && *bound >= 0.0 && *bound <= formation::Limits::kMaxMagnitude))
+        bad = "must be a finite number in [0, 1e9]";
+    if (bad.empty() && bound) {
+        formation::LeaderVelocity v = scenario_.leaderVelocity;
+        v.bound = bound;
+        bad = formation::checkDeclaredBound(v, scenario_.steps);
+    }
+    if (!bad.empty()) {
+        if (why) *why = QStringLiteral("leader_velocity.bound: ") + QString::fromStdString(bad);
+        return false;
+    }
+    undoStack_->push(new SetVelocityBound(this, bound));
+    return true;
 }
 
 void Document::setLaw(formation::Law law) {

@@ -79,6 +79,9 @@ public:
     void setParameter(Param p, double value);
     /// axis 0 = d_11(t), 1 = d_12(t). The text must already be valid.
     void setExpression(int axis, const QString& text);
+    /// Declares leader_velocity.bound (nullopt clears it). Refused (false, *why: one line naming the
+    /// field) when it is negative or not finite, or a sample of d_1 exceeds it.
+    bool setVelocityBound(std::optional<double> bound, QString* why = nullptr);
     void setLaw(formation::Law law);
     void setAvoidance(bool enabled);
     void setName(const QString& name);

@@ -50,8 +50,8 @@ check sat 'j["saturated"] is True and j["lemma1_bound"] is None and "sat acted" 
     'sat acts: Theorem 1 shown but not guaranteed'
 
 make growing 's["leader_velocity"]["x"] = "0.01*t"'
-check growing '"still grows" in j["d1_warning"] and j["lemma1_bound"] is None and "still grows" in j["lemma1_note"] and j["d1_bar_horizon"] == 400' \
-    'd_1 = 0.01 t: warning, no Lemma 1 bound, d1_bar over 10 N samples'
+check growing '"still grows" in j["d1_warning"] and j["lemma1_bound"] is None and "still grows" in j["lemma1_note"] and j["d1_bar_horizon"] == 20000' \
+    'd_1 = 0.01 t: warning, no Lemma 1 bound, d1_bar over max(10 N, 20000) samples'
 
 if grep -q "^warning: Lemma 1 does not apply: ||d_1(t)|| still grows" "$out/growing.err"; then
     echo "ok   growing: a warning line on standard error"

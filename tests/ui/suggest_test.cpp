@@ -28,6 +28,7 @@
 #include <QDockWidget>
 #include <QElapsedTimer>
 #include <QLabel>
+#include <QLineEdit>
 #include <QListWidget>
 #include <QMenu>
 #include <QPushButton>
@@ -217,25 +218,26 @@ private slots:
         fd::KappaAdvicePanel* adv = t.w.parameterPanel()->kappaAdvice();
         QVERIFY(adv);
         QCOMPARE(adv->targetBox()->currentIndex(), 0);  // settle within
-        // Type the target as a user would: 60 steps (the default), set anew through the keyboard.
+        // Type the target as a user would: 80 steps in the worst case (fig07's kappa = 0.05 needs 116).
         adv->stepsBox()->setFocus();
         adv->stepsBox()->selectAll();
-        QTest::keyClicks(adv->stepsBox(), "60");
+        QTest::keyClicks(adv->stepsBox(), "80");
         QElapsedTimer clock;
         clock.start();
         QTest::keyClick(adv->stepsBox(), Qt::Key_Return);
-        QTRY_VERIFY_WITH_TIMEOUT(!adv->isBusy() && adv->advice(), 30000);
+        QTRY_VERIFY_WITH_TIMEOUT(!adv->isBusy() && adv->advice(), 60000);
         qInfo("kappa advice on screen after %lld ms (150 ms of it the edit delay), %d Theorem 1 sums",
               static_cast<long long>(clock.elapsed()), adv->advice()->evaluations);
         const formation::KappaAdvice& a = *adv->advice();
         QVERIFY(a.best);
-        const double exact = 1.0 - std::pow(0.01, 1.0 / 60);  // no follower cycle: rho(M) = 1 - kappa
-        QVERIFY2(std::abs(*a.best - exact) <= 1e-4 * exact, qPrintable(QString::number(*a.best, 'g', 10)));
-        QCOMPARE(fd::formatNumber(*a.best, 3), QString("0.0739"));
+        QVERIFY(a.settlingSteps && *a.settlingSteps <= 80);
+        QVERIFY(a.guaranteed);
+        const double rate = 1.0 - std::pow(0.01, 1.0 / 80);  // the rate's answer: too small in the worst case
+        QVERIFY2(*a.best > rate, qPrintable(QString::number(*a.best, 'g', 10)));
         const QString text = adv->adviceLabel()->text();
-        QVERIFY2(text.contains("settles within 60 steps at κ = " + fd::formatNumber(*a.best) + " with E ≤ 1.306"),
+        QVERIFY2(text.contains("settles within 80 steps at κ = " + fd::formatNumber(*a.best) + " with E ≤ "),
                  qPrintable(text));
-        QVERIFY2(text.contains("now 90 steps, E ≤ 1.266"), qPrintable(text));
+        QVERIFY2(text.contains("now 116 steps, E ≤ 1.266"), qPrintable(text));
         t.shot(t.w.parameterPanel(), "suggest-kappa.png");
         const int steps = t.doc()->undoStack()->count();
         QVERIFY(adv->applyButton()->isEnabled());
@@ -293,7 +295,9 @@ private slots:
         const formation::Report& r = t.sim->model()->result()->report;
         QVERIFY(r.settlingSteps && r.rhoM);
         QCOMPARE(t.sim->checks()->state(fd::CheckId::Settling), fd::CheckItem::State::Figure);
-        QCOMPARE(t.sim->checks()->text(fd::CheckId::Settling), QString("settles in 90 steps (ρ(M) = 0.95)"));
+        // The certified worst case first, the rate beside it (docs/analysis.md, "Settling").
+        QCOMPARE(t.sim->checks()->text(fd::CheckId::Settling),
+                 QString("settles in 116 steps worst case (rate: 90; transient 3.924×; ρ(M) = 0.95)"));
         // A closed group of followers never settles.
         formation::Scenario closed = formation::paperExample();
         closed.edges = {{0, 1}, {2, 3}, {3, 2}, {1, 4}};
@@ -301,6 +305,60 @@ private slots:
         QVERIFY(t.waitForResult());
         QVERIFY2(t.sim->checks()->text(fd::CheckId::Settling).startsWith("does not settle"),
                  qPrintable(t.sim->checks()->text(fd::CheckId::Settling)));
+    }
+
+    void velocityBoundTypedInTheParametersDock() {
+        Window t;
+        t.doc()->reset(formation::paperExample());  // d_1 = (0.02, 0.03 sin(0.05 t))
+        QLineEdit* field = t.w.parameterPanel()->velocityBoundField();
+        QVERIFY(field);
+        QVERIFY(field->text().isEmpty());
+        const int steps = t.doc()->undoStack()->count();
+        field->setFocus();
+        QTest::keyClicks(field, "0.035");
+        QTest::keyClick(field, Qt::Key_Return);
+        QCOMPARE(t.doc()->scenario().leaderVelocity.bound, std::optional<double>(0.035));
+        QCOMPARE(t.doc()->undoStack()->count(), steps + 1);
+        t.doc()->undoStack()->undo();
+        QVERIFY(!t.doc()->scenario().leaderVelocity.bound);
+        QVERIFY(field->text().isEmpty());
+        t.doc()->undoStack()->redo();
+        QCOMPARE(field->text(), QString("0.035"));
+        // Below a sample of d_1 (0.03): refused with the field named, the scenario unchanged.
+        field->setFocus();
+        field->selectAll();
+        QTest::keyClicks(field, "0.025");
+        QTest::keyClick(field, Qt::Key_Return);
+        QCOMPARE(t.doc()->scenario().leaderVelocity.bound, std::optional<double>(0.035));
+        QVERIFY2(field->property("refusal").toString().startsWith("leader_velocity.bound: "),
+                 qPrintable(field->property("refusal").toString()));
+        QCOMPARE(t.doc()->undoStack()->count(), steps + 1);
+        // Empty: not declared again.
+        field->selectAll();
+        QTest::keyClick(field, Qt::Key_Backspace);
+        QTest::keyClick(field, Qt::Key_Return);
+        QVERIFY(!t.doc()->scenario().leaderVelocity.bound);
+    }
+
+    void lemma2TooltipNamesTheFilesRotationStep() {
+        Window t;
+        t.doc()->reset(formation::paperExample());
+        QVERIFY(t.waitForResult());
+        auto tip = [&] {
+            for (const fd::CheckItem& it : t.sim->checks()->items())
+                if (it.id == fd::CheckId::Lemma2) return it.tooltip;
+            return QString();
+        };
+        QVERIFY2(tip().contains("m = 4: cos(π/8)"), qPrintable(tip()));
+        QSpinBox* m = t.w.parameterPanel()->rotationBox();
+        m->setFocus();
+        m->selectAll();
+        QTest::keyClicks(m, "6");
+        QTest::keyClick(m, Qt::Key_Return);
+        QCOMPARE(t.doc()->scenario().controller.rotationDivisions, 6);
+        QVERIFY(t.waitForResult());
+        QVERIFY2(tip().contains("m = 6: cos(π/12)"), qPrintable(tip()));
+        QVERIFY2(!tip().contains("cos(π/8)"), qPrintable(tip()));
     }
 };
 

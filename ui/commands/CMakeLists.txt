@@ -11,6 +11,7 @@ target_sources(formation_ui PRIVATE
   disconnectrobots.h disconnectrobots.cpp
   changeparameter.h changeparameter.cpp
   changeexpression.h changeexpression.cpp
+  setvelocitybound.h setvelocitybound.cpp
   setlaw.h setlaw.cpp
   setavoidance.h setavoidance.cpp
   setleader.h setleader.cpp

@@ -298,7 +298,7 @@ void SweepPlot::buildTradeOff() {
         legend->setVisible(false);
         return;
     }
-    xAxis->setLabel(tr("settling steps \u2308ln 0.01 / ln \u03c1(M)\u2309 (log)"));
+    xAxis->setLabel(tr("settling steps, certified worst case (log)"));
     yAxis->setLabel(tr("bound / error (log)"));
     for (QCPAxis* a : {xAxis, yAxis}) {
         a->setScaleType(QCPAxis::stLogarithmic);

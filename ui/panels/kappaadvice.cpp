@@ -57,8 +57,9 @@ KappaAdvicePanel::KappaAdvicePanel(Document* doc, QWidget* parent) : QWidget(par
     steps_->setValue(60);
     steps_->setSuffix(tr(" steps"));
     steps_->setKeyboardTracking(false);
-    steps_->setToolTip(tr("T: the twin's tracking error should shrink 100-fold within T steps "
-                          "(settling steps = \u2308ln 0.01 / ln \u03c1(M)\u2309)"));
+    steps_->setToolTip(tr("T: from the worst start the twin's tracking error stays 100-fold smaller after T "
+                          "steps (the certified worst case, not the rate \u2308ln 0.01 / ln \u03c1(M)\u2309); "
+                          "only \u03ba where Theorem 1 is guaranteed (sat never acts) are advised"));
     bound_ = new QDoubleSpinBox(this);
     bound_->setRange(0.001, 1e6);
     bound_->setDecimals(3);
@@ -202,7 +203,8 @@ void KappaAdvicePanel::show(std::uint64_t generation, const std::optional<format
         QString line;
         if (!a->best) {
             line = symbols(a->note);
-            if (a->kappaMax && *a->kappaMax > 0)
+            // "... has Theorem 1 guaranteed": the target is met, but only where sat acts; say so.
+            if (a->kappaMax && *a->kappaMax > 0 && a->note.find("guaranteed") == std::string::npos)
                 line = t.maxSettling ? tr("no \u03ba in (0, \u03ba_max = %1) settles within %2 steps")
                                            .arg(formatNumber(*a->kappaMax))
                                            .arg(*t.maxSettling)

@@ -46,6 +46,34 @@ ParameterPanel::ParameterPanel(Document* doc, QWidget* parent) : QWidget(parent)
                                       "Press Enter to apply."));
     vf->addRow(tr("d\u2081\u2081(t) ="), exprX_);
     vf->addRow(tr("d\u2081\u2082(t) ="), exprY_);
+    // The declared d-bar_1 of Lemma 1 (leader_velocity.bound, optional): every sample must respect it.
+    bound_ = new QLineEdit(vel);
+    bound_->setObjectName(QStringLiteral("velocityBound"));
+    bound_->setPlaceholderText(tr("not declared: from the samples"));
+    const QString boundTip = tr("Declared d\u0304\u2081 \u2265 \u2016d\u2081(t)\u2016\u221e for every t "
+                                "(leader_velocity.bound). Lemma 1 uses it; every sample of d\u2081 must respect "
+                                "it. Empty: d\u0304\u2081 is the max of the samples (docs/analysis.md). "
+                                "Press Enter to apply.");
+    bound_->setToolTip(boundTip);
+    vf->addRow(tr("d\u0304\u2081 \u2264"), bound_);
+    connect(bound_, &QLineEdit::returnPressed, this, [this, boundTip] {
+        const QString t = bound_->text().trimmed();
+        bool ok = true;
+        const double v = t.toDouble(&ok);
+        QString why;
+        if (t.isEmpty())
+            ok = doc_->setVelocityBound(std::nullopt, &why);
+        else if (!ok)
+            why = tr("leader_velocity.bound: not a number: %1").arg(t);
+        else
+            ok = doc_->setVelocityBound(v, &why);
+        bound_->setToolTip(ok ? boundTip : why + QStringLiteral("\n\n") + boundTip);
+        bound_->setStyleSheet(ok ? QString() : QStringLiteral("QLineEdit { background: #fbe3e1; }"));
+        if (!ok)
+            bound_->setProperty("refusal", why);
+        else
+            bound_->setProperty("refusal", QString());
+    });
     plot_ = new QCustomPlot(vel);
     plot_->setMinimumHeight(130);
     plot_->setToolTip(
@@ -207,6 +235,8 @@ void ParameterPanel::syncWithModel(Document::Changes what) {
     if (what & Document::LeaderVelocity) {
         exprX_->setDocumentValue(QString::fromStdString(s.leaderVelocity.x));
         exprY_->setDocumentValue(QString::fromStdString(s.leaderVelocity.y));
+        if (!bound_->hasFocus() || bound_->property("refusal").toString().isEmpty())
+            bound_->setText(s.leaderVelocity.bound ? QString::number(*s.leaderVelocity.bound, 'g', QLocale::FloatingPointShortest) : QString());
     }
     if (what & (Document::LeaderVelocity | Document::Parameters)) updatePreview();
 }

@@ -34,6 +34,8 @@ public:
     QComboBox* lawBox() const { return law_; }
     QCheckBox* avoidanceBox() const { return avoidance_; }
     QCustomPlot* previewPlot() const { return plot_; }
+    /// leader_velocity.bound: empty = not declared (d-bar_1 from the samples).
+    QLineEdit* velocityBoundField() const { return bound_; }
     KappaAdvicePanel* kappaAdvice() const { return advice_; }
 
 public slots:
@@ -46,6 +48,7 @@ private:
     QLineEdit* name_;
     ExpressionField* exprX_;
     ExpressionField* exprY_;
+    QLineEdit* bound_;
     QCustomPlot* plot_;
     QComboBox* law_;
     QCheckBox* avoidance_;

@@ -105,8 +105,11 @@ QString checksHtml(const SimResult& r) {
     }
     const formation::Report& rep = r.report;
     h += "<p><b>Settling</b> \u2014 \u03c1(M) of (12) = " + (rep.rhoM ? num(*rep.rhoM) : QString("not computed")) +
-         "; the twin's tracking error shrinks 100-fold in " +
-         (rep.settlingSteps ? QString::number(*rep.settlingSteps) + " steps" : QString("never (\u03c1(M) \u2265 1)")) +
+         "; from the worst start the twin's tracking error stays 100-fold smaller after " +
+         (rep.settlingSteps ? QString::number(*rep.settlingSteps) + " steps" : QString("no certified time")) +
+         " (certified: \u2016M<sup>t</sup>\u2016\u221e \u2264 0.01 for every later t; transient peak " +
+         (rep.transientPeak ? num(*rep.transientPeak) : QString("\u2013")) + "); rate " +
+         (rep.rateSteps ? QString::number(*rep.rateSteps) + " steps" : QString("never (\u03c1(M) \u2265 1)")) +
          " (\u2308ln 0.01 / ln \u03c1(M)\u2309).</p>";
     if (rep.simulated)
         h += "<p><b>Measured</b> \u2014 performance index (19) max\u209c \u2016x \u2212 x*\u2016\u221e = " +

@@ -108,17 +108,26 @@ CheckItem c2Item(const formation::Scenario& sc, const formation::Report& r) {
 
 CheckItem settlingItem(const formation::Report& r) {
     CheckItem it{CheckId::Settling, State::Figure, QStringLiteral("Settling"), {}, {}, {}, {}};
-    it.tooltip = QStringLiteral("The unquantized twin's tracking error obeys eq. (12), ξ(t+1) = M ξ(t) + …:\n"
-                                "it shrinks 100-fold in about ⌈ln 0.01 / ln ρ(M)⌉ steps, ρ(M) the spectral radius "
-                                "of M\n(I − κ L_ff for the existing law (5)). A larger κ settles faster and "
-                                "raises the Theorem 1 bound.");
+    it.tooltip = QStringLiteral("The unquantized twin's tracking error obeys eq. (12), ξ(t+1) = M ξ(t) + …\n"
+                                "(M is I − k L_ff for the existing law (5)). Worst case (certified): the first t after "
+                                "which ‖M^t‖∞ ≤ 0.01 for all later t,\nfrom any start; rate: ⌈ln 0.01 / ln ρ(M)⌉, "
+                                "the asymptotic speed only. Transient: max_t ‖M^t‖∞.\n"
+                                "A larger κ settles faster and raises the Theorem 1 bound.");
     if (!r.rhoM) {
         it.state = State::NotApplicable;
         it.text = QStringLiteral("not computed: ρ(M) needs the eigenvalues of (C2)");
     } else if (r.settlingSteps) {
-        it.text = QStringLiteral("settles in %1 step%2 (ρ(M) = %3)")
+        it.text = QStringLiteral("settles in %1 step%2 worst case (rate: %3; transient %4×; ρ(M) = %5)")
                       .arg(*r.settlingSteps)
                       .arg(*r.settlingSteps == 1 ? "" : "s")
+                      .arg(r.rateSteps ? QString::number(*r.rateSteps) : QStringLiteral("–"))
+                      .arg(r.transientPeak ? formatNumber(*r.transientPeak) : QStringLiteral("–"))
+                      .arg(formatNumber(*r.rhoM));
+    } else if (*r.rhoM < 1.0) {
+        it.state = State::NotApplicable;
+        it.text = QStringLiteral("worst case not certified: %1 (rate: %2 steps, ρ(M) = %3)")
+                      .arg(QString::fromStdString(r.settlingNote))
+                      .arg(r.rateSteps ? QString::number(*r.rateSteps) : QStringLiteral("–"))
                       .arg(formatNumber(*r.rhoM));
     } else {
         it.text = QStringLiteral("does not settle (ρ(M) = %1 ≥ 1)").arg(formatNumber(*r.rhoM));
@@ -163,8 +172,13 @@ CheckItem lemma1Item(const SimResult& res) {
 CheckItem lemma2Item(const SimResult& res) {
     const formation::Report& r = res.report;
     CheckItem it{CheckId::Lemma2, State::Unknown, QStringLiteral("Lemma 2 bound ē"), {}, {}, {}, {}};
-    it.tooltip = QStringLiteral("Lemma 2, eq. (20): ‖e_i(t)‖ ≤ ē = sqrt((s/2)² + (1 − cos(π/8))(4 v̄² + √2 s v̄)),\n"
-                                "e_i(t) = g(θ_i(t), u_i(t)) − v_i(t), the quantization error.");
+    const int divisions = res.scenario.controller.rotationDivisions;
+    it.tooltip = QStringLiteral("Lemma 2, eq. (20) for the rotation step π/m (docs/rotation-step.md):\n"
+                                "‖e_i(t)‖ ≤ ē = sqrt((s/2)² + (1 − cos(π/(2m)))(4 v̄² + √2 s v̄)), "
+                                "here m = %1: cos(π/%2),\n"
+                                "e_i(t) = g(θ_i(t), u_i(t)) − v_i(t), the quantization error.")
+                     .arg(divisions)
+                     .arg(2 * divisions);
     const QString bound = QStringLiteral("ē = %1").arg(formatNumber(r.quantizationErrorBound));
     if (res.simulating) {
         it.text = bound + QStringLiteral("; the measured max is being computed…");
