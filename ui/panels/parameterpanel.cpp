@@ -236,7 +236,9 @@ void ParameterPanel::syncWithModel(Document::Changes what) {
         exprX_->setDocumentValue(QString::fromStdString(s.leaderVelocity.x));
         exprY_->setDocumentValue(QString::fromStdString(s.leaderVelocity.y));
         if (!bound_->hasFocus() || bound_->property("refusal").toString().isEmpty())
-            bound_->setText(s.leaderVelocity.bound ? QString::number(*s.leaderVelocity.bound, 'g', QLocale::FloatingPointShortest) : QString());
+            bound_->setText(s.leaderVelocity.bound
+                                ? QString::number(*s.leaderVelocity.bound, 'g', QLocale::FloatingPointShortest)
+                                : QString());
     }
     if (what & (Document::LeaderVelocity | Document::Parameters)) updatePreview();
 }
