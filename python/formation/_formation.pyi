@@ -21,6 +21,7 @@ class Scenario:
     formation: np.ndarray
     edges: list[tuple[int, int]]
     leader_velocity: tuple[str, str]
+    leader_velocity_bound: Optional[float]
     avoidance: bool
     kappa: float
     k: float

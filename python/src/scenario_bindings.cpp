@@ -5,6 +5,7 @@
 #include "bindings.h"
 #include "common.h"
 
+#include "formation/analysis.h"
 #include "formation/expression.h"
 #include "formation/laws.h"
 #include "formation/rules.h"
@@ -170,7 +171,26 @@ void setLeaderVelocity(Scenario& sc, const py::handle& value) {
         const std::string bad = checkExpression(names[c], text[c], sc.steps);
         if (!bad.empty()) raiseValueError(bad);
     }
-    sc.leaderVelocity = {text[0], text[1]};
+    sc.leaderVelocity.x = text[0];  // a declared bound stays (checked when the scenario is used)
+    sc.leaderVelocity.y = text[1];
+}
+
+/// leader_velocity.bound: None (not declared) or a number every sample of d_1 respects.
+void setLeaderVelocityBound(Scenario& sc, const py::handle& value) {
+    if (value.is_none()) {
+        sc.leaderVelocity.bound.reset();
+        return;
+    }
+    if (py::isinstance<py::bool_>(value) || !(py::isinstance<py::float_>(value) || py::isinstance<py::int_>(value)))
+        raiseValueError("leader_velocity.bound: expected a number or None, got " + typeName(value));
+    const double b = value.cast<double>();
+    if (!(std::isfinite(b) && b >= 0.0 && b <= Limits::kMaxMagnitude))
+        raiseValueError("leader_velocity.bound: must be a finite number in [0, 1e9], got " + formatValue(b));
+    LeaderVelocity v = sc.leaderVelocity;
+    v.bound = b;
+    const std::string bad = checkDeclaredBound(v, sc.steps);
+    if (!bad.empty()) raiseValueError("leader_velocity.bound: " + bad);
+    sc.leaderVelocity.bound = b;
 }
 
 std::string lawKeys() {
@@ -257,6 +277,13 @@ void bindScenario(py::module_& m) {
             "leader_velocity",
             [](const Scenario& sc) { return py::make_tuple(sc.leaderVelocity.x, sc.leaderVelocity.y); },
             &setLeaderVelocity, "d_1(t) of (9): the pair of expressions in t (x, y), muparser syntax.")
+        .def_property(
+            "leader_velocity_bound",
+            [](const Scenario& sc) -> py::object {
+                return sc.leaderVelocity.bound ? py::object(py::float_(*sc.leaderVelocity.bound)) : py::none();
+            },
+            &setLeaderVelocityBound,
+            "leader_velocity.bound: a declared d-bar_1 (Lemma 1) every sample of d_1 respects, or None.")
         .def_property(
             "avoidance", [](const Scenario& sc) { return sc.avoidance.enabled; },
             [](Scenario& sc, const py::handle& v) {

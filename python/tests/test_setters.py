@@ -147,3 +147,21 @@ def test_json_and_file_round_trip(tmp_path):
     assert pickle.loads(pickle.dumps(sc)) == sc
     with pytest.raises(OSError):
         formation.save(sc, str(tmp_path / "no" / "dir" / "out.json"))
+
+
+def test_leader_velocity_bound_and_worst_case_settling():
+    """leader_velocity.bound: None by default, set and written like the file, refused below a sample of d_1;
+    analyze gives the certified worst-case settling beside the rate (fig07: 116 against 90)."""
+    sc = formation.load(next(e for e in EXAMPLES if e.endswith("fig07-proposed.json")))
+    assert sc.leader_velocity_bound is None
+    a = formation.analyze(sc, steps=60)
+    assert (a["settling_steps"], a["rate_steps"], round(a["transient_peak"], 5)) == (116, 90, 3.92375)
+    assert a["d1_bar_declared"] is False
+    sc.leader_velocity_bound = 0.035
+    assert json.loads(sc.to_json())["leader_velocity"]["bound"] == 0.035
+    assert formation.analyze(sc, steps=60)["d1_bar"] == 0.035
+    with pytest.raises(ValueError, match=r"^leader_velocity\.bound: .*exceeds the declared bound 0\.025"):
+        sc.leader_velocity_bound = 0.025
+    assert sc.leader_velocity_bound == 0.035
+    sc.leader_velocity_bound = None
+    assert "bound" not in json.loads(sc.to_json())["leader_velocity"]
