@@ -71,7 +71,7 @@ private slots:
         QVERIFY(computeAndWait(m, formation::paperExample()));
         QCOMPARE(panel.state(CheckId::Lemma1), State::Pass);
         QCOMPARE(panel.state(CheckId::Theorem1), State::Pass);
-        QVERIFY2(panel.text(CheckId::Lemma1).contains("over t = 0..1199"), qPrintable(panel.text(CheckId::Lemma1)));
+        QVERIFY2(panel.text(CheckId::Lemma1).contains("over t = 0..19999"), qPrintable(panel.text(CheckId::Lemma1)));
         QVERIFY(markOf(panel, CheckId::Theorem1).contains("✔"));
     }
 
