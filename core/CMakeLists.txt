@@ -38,6 +38,9 @@ add_library(formation_core STATIC
   src/theorem1_rows.cpp
   src/theorem1_reference.cpp
   src/theorem1_series.cpp
+  src/theorem1_sharp.cpp
+  src/lemma1_certified.cpp
+  src/quantization_inf.cpp
   src/report_json.cpp
   src/generate.cpp
   src/estimate.cpp

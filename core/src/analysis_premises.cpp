@@ -95,8 +95,10 @@ LeaderVelocityBound leaderVelocityBoundOver(const LeaderVelocity& v, int steps) 
     return b;
 }
 
-void applyLemma1(const Scenario& sc, Report& r) {
+void applyLemma1(const Scenario& sc, Report& r, const Theorem1Options& options) {
     r.lemma1Bound.reset();
+    r.lemma1Paper.reset();
+    r.lemma1Sum = 0.0;
     r.lemma1Note.clear();
     if (const Applicability a = lawOf(sc.controller).lemma1(); !a.applies) {
         r.lemma1Note = std::string("not applicable: ") + a.reason;
@@ -109,8 +111,14 @@ void applyLemma1(const Scenario& sc, Report& r) {
         r.lemma1Note = "not applicable: " + why;
         return;
     }
-    r.lemma1Bound = lemma1Bound(sc, r.d1Bar);
-    if (!r.lemma1Bound) r.lemma1Note = "not finite: I - M of (12) is singular";
+    r.lemma1Paper = lemma1Bound(sc, r.d1Bar);  // (13)
+    const Theorem1Result s = lemma1Series(sc, options);  // docs/analysis.md, "Lemma 1, certified"
+    if (!s.finite) {
+        r.lemma1Note = "not finite: " + s.reason;
+        return;
+    }
+    r.lemma1Sum = s.sum;
+    r.lemma1Bound = r.d1Bar * s.sum;
 }
 
 void applyTheorem1Premises(const Scenario& sc, Report& r) {

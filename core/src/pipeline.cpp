@@ -37,6 +37,8 @@ void quickStage(const Scenario& sc, int steps, Report& r) {
     r.d1Note = d1.note;
     r.quantizationErrorBound =
         quantizationErrorBound(sc.controller.step, sc.controller.vbar, sc.controller.rotationDivisions);
+    r.quantizationErrorInf =
+        quantizationErrorInf(sc.controller.step, sc.controller.vbar, sc.controller.rotationDivisions);
 }
 
 void runStage(const Scenario& sc, Report& r, const PipelineHooks& hooks) {
@@ -56,9 +58,13 @@ void runStage(const Scenario& sc, Report& r, const PipelineHooks& hooks) {
 
 void denseStage(const Scenario& sc, Report& r, const PipelineHooks& hooks, const Theorem1Options& theorem1) {
     if (hooks.cancel && hooks.cancel->load()) throw Cancelled();
-    applyLemma1(sc, r);  // with its premises (needs the run's figures when simulated)
     Theorem1Options t1 = theorem1;
     if (!t1.cancel) t1.cancel = hooks.cancel;
+    {
+        Theorem1Options l1;  // the certified Lemma 1: the same stop rule, no progress
+        l1.cancel = t1.cancel;
+        applyLemma1(sc, r, l1);  // with its premises (needs the run's figures when simulated)
+    }
     if (hooks.progress) {
         t1.progress = [&hooks, &theorem1, max = t1.maxTerms](int terms, double tail) {
             hooks.progress({Stage::Dense, terms, max, tail});
@@ -69,6 +75,9 @@ void denseStage(const Scenario& sc, Report& r, const PipelineHooks& hooks, const
     r.theorem1 = theorem1Sum(sc, t1);
     r.theorem1Bound.reset();
     if (r.theorem1.finite) r.theorem1Bound = (1.0 + r.theorem1.sum) * r.quantizationErrorBound;
+    r.theorem1SharpSeries = theorem1SharpSum(sc, t1);  // docs/analysis.md, "The sharp Theorem 1"
+    r.theorem1Sharp.reset();
+    if (r.theorem1SharpSeries.finite) r.theorem1Sharp = (1.0 + r.theorem1SharpSeries.sum) * r.quantizationErrorInf;
     applyTheorem1Premises(sc, r);
 }
 

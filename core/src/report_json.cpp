@@ -12,6 +12,13 @@ nlohmann::ordered_json numberOrNull(std::optional<double> v) {
     return *v;
 }
 nlohmann::ordered_json finiteOrNull(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nullptr; }
+/// What theorem1_sharp is, or why it is null / not a guarantee.
+std::string theorem1SharpNote(const Report& r) {
+    if (!r.theorem1SharpSeries.finite) return r.theorem1SharpSeries.reason;
+    std::string s = "(1 + S_B) e-bar_inf, the sharp Theorem 1 (docs/analysis.md)";
+    if (!r.theorem1Guaranteed) s += "; " + (r.theorem1Note.empty() ? std::string("not guaranteed") : r.theorem1Note);
+    return s;
+}
 }  // namespace
 
 nlohmann::ordered_json reportObject(const Report& r) {
@@ -42,6 +49,9 @@ nlohmann::ordered_json reportObject(const Report& r) {
     if (!r.d1Note.empty()) j["d1_warning"] = r.d1Note;
     j["lemma1_bound"] = numberOrNull(r.lemma1Bound);
     if (!r.lemma1Bound) j["lemma1_note"] = r.lemma1Note;
+    j["lemma1_paper"] = numberOrNull(r.lemma1Paper);
+    j["lemma1_paper_note"] = "the paper's (13), 2 d-bar_1 ||(I - M)^{-1}||: not a bound for every bounded d_1 "
+                             "(docs/paper-notes.md); lemma1_bound is";
     j["quantization_error_bound"] = r.quantizationErrorBound;
     j["theorem1_sum"] = r.theorem1.finite ? nlohmann::ordered_json(r.theorem1.sum) : nullptr;
     j["theorem1_bound"] = numberOrNull(r.theorem1Bound);
@@ -50,6 +60,11 @@ nlohmann::ordered_json reportObject(const Report& r) {
     j["theorem1_guaranteed"] = r.theorem1Guaranteed;
     if (!r.theorem1.finite) j["theorem1_reason"] = r.theorem1.reason;
     if (!r.theorem1Note.empty()) j["theorem1_note"] = r.theorem1Note;
+    j["quantization_error_inf"] = finiteOrNull(r.quantizationErrorInf);
+    j["theorem1_sharp"] = numberOrNull(r.theorem1Sharp);
+    j["theorem1_sharp_sum"] =
+        r.theorem1SharpSeries.finite ? nlohmann::ordered_json(r.theorem1SharpSeries.sum) : nullptr;
+    j["theorem1_sharp_note"] = theorem1SharpNote(r);
     if (r.simulated) {
         j["performance_index"] = r.run.performanceIndex;
         j["saturated"] = r.run.saturated;

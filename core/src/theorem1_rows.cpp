@@ -36,6 +36,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace formation {
@@ -92,6 +93,13 @@ void ancestors(const Topology& topo, int i, std::vector<int>& mark, std::vector<
             }
 }
 
+/// ||c||_1 over the first m entries.
+inline double cNorm(const double* c, int m) {
+    double s = 0.0;
+    for (int q = 0; q < m; ++q) s += std::fabs(c[q]);
+    return s;
+}
+
 /// Per-thread scratch: local pattern of one row.
 struct Scratch {
     std::vector<int> mark, members, start, col;
@@ -117,9 +125,18 @@ int nextPass(const std::vector<double>& terms, const Theorem1Result& res, double
     return std::min(2 * pass, 4096);
 }
 
+/// Neumaier's compensated sum: s + c is the sum of the added values with an
+/// error of at most 2u |s| + O(count u^2) sum |x| (docs/analysis.md).
+inline void neumaier(double& s, double& c, double x) {
+    const double t = s + x;
+    c += std::fabs(s) >= std::fabs(x) ? (s - t) + x : (x - t) + s;
+    s = t;
+}
+
 }  // namespace
 
-Theorem1Result theorem1Sum(const Scenario& sc, const Theorem1Options& opt) {
+Theorem1Result detail::rowSeries(const Scenario& sc, const Theorem1Options& opt, RowMode mode) {
+    const bool sharp = mode != RowMode::Paper, lemma = mode == RowMode::Lemma1;
     Theorem1Result res;
     const int n = sc.robotCount();
     const Topology topo = Topology::fromEdges(n, sc.edges);
@@ -154,10 +171,19 @@ Theorem1Result theorem1Sum(const Scenario& sc, const Theorem1Options& opt) {
     }
     std::vector<double> aState(plan.total, 0.0), cState(plan.total, 0.0);  // a_l, c_{l-1}
     for (std::size_t r = 0; r < plan.rows.size(); ++r) aState[plan.offset[r]] = 1.0;  // a_0 = e_i (local 0)
+    // Sharp mode (theorem1_sharp.cpp): per row, sum_l ||a_{l+1} - a_l||_1, compensated.
+    // Lemma 1 mode (lemma1_certified.cpp): per row, sum_l |h(l) - h(l-1)| with
+    // h(l) = the sum of a_l over the followers and h(-1) = 0, h(0) = 1.
+    std::vector<double> rowSum(sharp ? plan.rows.size() : 0, lemma ? 1.0 : 0.0), rowComp(rowSum.size(), 0.0);
+    std::vector<double> hPrev(lemma ? plan.rows.size() : 0, 1.0);
+    std::vector<double> rowMass(hPrev.size(), 0.0);  // sum_l sum_followers |a_l|: the rounding of h
 
     // E_0 = I - Pi: ||U_0|| = 2 (rows i >= 1: e_i - e_1), ||U_{-1}|| = 2 ([0 I] - 1 e_1^T), ||U_0 - U_{-1}|| = 2.
     const double norm0 = n >= 2 ? 2.0 : 0.0;
-    double prevNorm = norm0, prevTopDiff = proposed ? 2.0 : 0.0;
+    // Bottom rows of P_0 = G - I: [I, -I], so ||U_0 - U_{-1}|| = 2 and, on the
+    // columns of B = [I; 0] only (sharp mode), 1.
+    // Lemma 1 mode: |h(0) - h(-1)| = 1.
+    double prevNorm = norm0, prevTopDiff = proposed ? (sharp ? 1.0 : 2.0) : 0.0;
     detail::SeriesStopRule rule(opt, proposed ? 2.0 : norm0);
 
     // Per-thread state of a pass: the scratch of one row and the maxima of
@@ -172,6 +198,7 @@ Theorem1Result theorem1Sum(const Scenario& sc, const Theorem1Options& opt) {
     // Few rows run on the calling thread (the parallel loop would cost more than it saves).
     const bool parallel = plan.rows.size() >= kParallelRows;
 
+    bool finished = false;
     int done = 0;  // terms computed so far
     int pass = 64;
     int passNo = 0;
@@ -236,6 +263,24 @@ Theorem1Result theorem1Sum(const Scenario& sc, const Theorem1Options& opt) {
                     norm += std::fabs(q == leader ? an - 1.0 : an);
                     a[q] = an;
                 }
+                if (lemma) {  // h(l+1) = the sum of a_{l+1} over the followers
+                    double h = 0.0, mass = 0.0;
+                    for (int q = 0; q < m; ++q)
+                        if (q != leader) {
+                            h += a[q];
+                            mass += std::fabs(a[q]);
+                        }
+                    rowMass[r] += mass;
+                    diff = std::fabs(h - hPrev[r]);
+                    hPrev[r] = h;
+                }
+                if (sharp) {  // only the columns of B = [I; 0]: ||a_{l+1} - a_l||_1 (or |h(l+1) - h(l)|)
+                    neumaier(rowSum[r], rowComp[r], diff);
+                    dmax[l] = std::max(dmax[l], diff);
+                    nmax[l] = std::max(nmax[l], proposed ? norm + cNorm(c, m) : norm);
+                    if (proposed) std::copy_n(c, m, cPrev);
+                    continue;
+                }
                 if (proposed)
                     for (int q = 0; q < m; ++q) {
                         diff += std::fabs(c[q] - cPrev[q]);
@@ -286,13 +331,44 @@ Theorem1Result theorem1Sum(const Scenario& sc, const Theorem1Options& opt) {
             prevNorm = nextNorm;
             terms[static_cast<std::size_t>(t)] = term;
             if (opt.cancel && opt.cancel->load(std::memory_order_relaxed)) throw Cancelled();
-            if (rule.add(done + t, term, en, res) == detail::SeriesStopRule::Verdict::Done) return res;
+            if (rule.add(done + t, term, en, res) == detail::SeriesStopRule::Verdict::Done) {
+                if (!sharp) return res;
+                finished = true;
+                break;
+            }
         }
         done += count;
+        if (finished) break;
         pass = nextPass(terms, res, opt.tolerance, pass);
     }
-    rule.giveUp(maxTerms, res);
+    if (!finished) rule.giveUp(maxTerms, res);
+    if (sharp && res.finite) {
+        // The rows' sums run to the end of the pass, past the term the tail
+        // was certified after: a larger partial sum, still an upper bound.
+        double best = 0.0, mass = 0.0;
+        for (std::size_t r = 0; r < rowSum.size(); ++r) best = std::max(best, rowSum[r] + rowComp[r]);
+        for (double v : rowMass) mass = std::max(mass, v);
+        // Rounding of the sums (docs/analysis.md): Neumaier's sum is within
+        // 2u S + 2 N u^2 S of the sum of its terms, each term (a sum of at most
+        // `widest` + 1 magnitudes) within (widest + 2) u of its value, and h
+        // within widest u of the followers' |a_l| (rowMass; Lemma 1 mode), counted
+        // for h(l) and h(l-1). Added to the certified tail.
+        std::size_t widest = 1;
+        for (std::size_t r = 0; r + 1 < plan.offset.size(); ++r)
+            widest = std::max(widest, plan.offset[r + 1] - plan.offset[r]);
+        if (!plan.offset.empty()) widest = std::max(widest, plan.total - plan.offset.back());
+        const double u = std::numeric_limits<double>::epsilon() / 2.0, w = static_cast<double>(widest);
+        const double rounding =
+            u * ((2.0 + 2.0 * (res.terms + 4096.0) * u + w + 2.0) * best + 2.0 * w * mass) * (1.0 + 4.0 * u);
+        res.partialSum = best;
+        res.tailBound += rounding;
+        res.sum = best + res.tailBound;
+    }
     return res;
+}
+
+Theorem1Result theorem1Sum(const Scenario& sc, const Theorem1Options& opt) {
+    return detail::rowSeries(sc, opt, detail::RowMode::Paper);
 }
 
 }  // namespace formation

@@ -40,6 +40,14 @@ bool tooLarge(const Scenario& scenario, Theorem1Result& result);
 /// every l and no tail can be certified (docs/analysis.md).
 bool uncertifiable(const Scenario& scenario, const Topology& topology, Theorem1Result& result);
 
+/// What the row iteration of theorem1_rows.cpp sums.
+enum class RowMode {
+    Paper,  ///< the series of (21), sum_l max_i ||row_i(P_l)||_1 (theorem1Sum)
+    Sharp,  ///< max_i sum_l ||row_i(P_l B)||_1, B = [I_n; 0] (theorem1SharpSum)
+    Lemma1  ///< max_i sum_l |h_i(l) - h_i(l-1)|, h_i(l) = row_i(M^l) [1; 0] (lemma1Certified)
+};
+Theorem1Result rowSeries(const Scenario& scenario, const Theorem1Options& options, RowMode mode);
+
 /// Sums ||P_l|| term by term and decides when to stop.
 class SeriesStopRule {
 public:

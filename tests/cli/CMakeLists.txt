@@ -58,6 +58,16 @@ add_test(NAME cli.estimate
                  ${PROJECT_SOURCE_DIR}/examples/fig07-proposed.json ${out_dir}/estimate)
 set_tests_properties(cli.estimate PROPERTIES TIMEOUT 300)
 
+add_test(NAME cli.lemma1_counterexample
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/lemma1_counterexample.py $<TARGET_FILE:formation-cli>
+                 ${PROJECT_SOURCE_DIR}/tests/data/cases/lemma1-counterexample-3cycle.json ${out_dir}/lemma1_counterexample)
+set_tests_properties(cli.lemma1_counterexample PROPERTIES TIMEOUT 300)
+
+add_test(NAME cli.sharp_bound
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sharp_bound.sh $<TARGET_FILE:formation-cli>
+                 ${PROJECT_SOURCE_DIR}/examples/fig07-proposed.json ${out_dir}/sharp_bound)
+set_tests_properties(cli.sharp_bound PROPERTIES TIMEOUT 300)
+
 # commands: the replay through model (1) equals simulate --csv bit for bit; readings; bad input.
 add_test(NAME cli.commands
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/commands_replay.py $<TARGET_FILE:formation-cli>

@@ -8,6 +8,9 @@ add_executable(core_tests
   h5_writer_test.cpp
   analysis_test.cpp
   theorem1_test.cpp
+  theorem1_sharp_test.cpp
+  quantization_inf_test.cpp
+  lemma1_certified_test.cpp
   premises_test.cpp
   scenario_io_test.cpp
   expression_test.cpp
@@ -21,4 +24,5 @@ add_executable(core_tests
   atomic_file_test.cpp
 )
 target_link_libraries(core_tests PRIVATE formation_core GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(core_tests PRIVATE FD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)

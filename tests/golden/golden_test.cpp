@@ -103,8 +103,13 @@ TEST(Golden, AnalysisFigures) {
     const auto gold = nlohmann::json::parse(in);
     for (auto it = gold.begin(); it != gold.end(); ++it) {
         SCOPED_TRACE(it.key());
-        ASSERT_TRUE(mine.contains(it.key()));
-        const auto& a = mine[it.key()];
+        // The golden lemma1_bound is the paper's (13), 2 d-bar_1 ||(I - M)^{-1}||.
+        // This program reports (13) as lemma1_paper; its lemma1_bound is the
+        // certified Lemma 1 (docs/analysis.md), because (13) is not a bound for
+        // every bounded d_1 (docs/paper-notes.md). So (13) is compared with (13).
+        const std::string key = it.key() == "lemma1_bound" ? "lemma1_paper" : it.key();
+        ASSERT_TRUE(mine.contains(key));
+        const auto& a = mine[key];
         const auto& b = it.value();
         if (b.is_boolean())
             EXPECT_EQ(a, b);

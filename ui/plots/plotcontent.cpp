@@ -128,7 +128,7 @@ PlotContent formationError(const SimResult& r, const HistorySeries& hs, int) {
     const formation::Report* rep = hs.valid() && r.hasReport ? &r.report : nullptr;
     if (rep && rep->lemma1Bound && r.complete) {
         c.curves << level("lemma1",
-                          tr("Lemma 1 bound (13) on the twin = %1 (d̄_1 over t = 0..%2)")
+                          tr("Lemma 1 bound (certified) on the twin = %1 (d̄_1 over t = 0..%2)")
                               .arg(formatNumber(*rep->lemma1Bound))
                               .arg(rep->d1Horizon - 1),
                           *rep->lemma1Bound, hs.steps(), QPen(QColor(200, 0, 0), 1.5, Qt::DashLine));

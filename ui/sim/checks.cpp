@@ -133,11 +133,15 @@ QString horizonText(const formation::Report& r) {
 CheckItem lemma1Item(const SimResult& res) {
     const formation::Report& r = res.report;
     CheckItem it{CheckId::Lemma1, State::Unknown, QStringLiteral("Lemma 1 bound"), {}, {}, {}, {}};
-    it.tooltip = QStringLiteral("Lemma 1, eqs. (12)–(13): for the unquantized system (the twin x*), under (C1), (C2),\n"
-                                "sat never acting and ‖d_1(t)‖ ≤ d̄_1 for all t ≥ 0,\n"
-                                "‖x*_i(t) − x*_1(t) − r_i1‖ ≤ 2 d̄_1 ‖(I_{2(n−1)} − M)^{-1}‖ as t → ∞, M of eq. (12).\n"
-                                "d̄_1 is the max over t = 0..%1 (10 N samples).")
-                     .arg(r.d1Horizon - 1);
+    it.tooltip =
+        QStringLiteral(
+            "Lemma 1, certified (docs/analysis.md): for the unquantized system (the twin x*), under\n"
+            "(C1), (C2), sat never acting and ‖d_1(t)‖ ≤ d̄_1 for all t ≥ 0, as t → ∞\n"
+            "‖x*_i(t) − x*_1(t) − r_i1‖ ≤ d̄_1 Σ_{ℓ≥0} |h_i(ℓ) − h_i(ℓ−1)|, h_i(ℓ) = row_i(M^ℓ)[1; 0], M of eq. (12).\n"
+            "The paper's (13), 2 d̄_1 ‖(I_{2(n−1)} − M)^{-1}‖, is shown beside it: it is not a bound\n"
+            "when the impulse response h oscillates (docs/paper-notes.md).\n"
+            "d̄_1 is the max over t = 0..%1 (10 N samples).")
+            .arg(r.d1Horizon - 1);
     if (!res.complete) {
         it.text = QStringLiteral("being computed…");
         return it;
@@ -149,8 +153,9 @@ CheckItem lemma1Item(const SimResult& res) {
         return it;
     }
     it.state = State::Pass;
-    QString text =
-        QStringLiteral("twin ‖x*_i − x*_1 − r_i1‖ → ≤ %1 (%2)").arg(formatNumber(*r.lemma1Bound), horizonText(r));
+    QString text = QStringLiteral("twin ‖x*_i − x*_1 − r_i1‖ → ≤ %1 (certified; the paper's (13): %2; %3)")
+                       .arg(formatNumber(*r.lemma1Bound),
+                            r.lemma1Paper ? formatNumber(*r.lemma1Paper) : QStringLiteral("—"), horizonText(r));
     if (!res.series.maxTwinFormationError.empty())
         text +=
             QStringLiteral("; twin at t = %1: %2, quantized: %3")
@@ -219,6 +224,38 @@ CheckItem theorem1Item(const SimResult& res) {
         return it;
     }
     it.state = r.run.performanceIndex <= *r.theorem1Bound ? State::Pass : State::Fail;
+    it.text = text;
+    return it;
+}
+
+/// The sharp Theorem 1 (docs/analysis.md): E <= (1 + S_B) e-bar_inf, with (21) beside it.
+CheckItem theorem1SharpItem(const SimResult& res) {
+    const formation::Report& r = res.report;
+    CheckItem it{CheckId::Theorem1Sharp, State::Fail, QStringLiteral("Theorem 1, sharp"), {}, {}, {}, {}};
+    it.tooltip = QStringLiteral("The sharp form of Theorem 1 (same premises):\n"
+                                "E ≤ (1 + S_B) · ē∞, S_B = max_r Σ_{ℓ≥1} ‖row_r((G^ℓ − G^{ℓ−1}) B)‖₁, B = [I; 0],\n"
+                                "ē∞ = sup ‖g − v‖∞ over the quantizer's errors (docs/analysis.md).");
+    if (!res.complete) {
+        it.state = State::Unknown;
+        it.text = QStringLiteral("being computed…");
+        return it;
+    }
+    if (!r.theorem1Sharp) {
+        it.state = State::NotApplicable;
+        it.text = QString::fromStdString(r.theorem1SharpSeries.reason);
+        return it;
+    }
+    QString text = QStringLiteral("E ≤ %1 (sharp; (21): %2)")
+                       .arg(formatNumber(*r.theorem1Sharp, 3),
+                            r.theorem1Bound ? formatNumber(*r.theorem1Bound, 3) : QStringLiteral("—"));
+    text += QStringLiteral(", ē∞ = %1").arg(formatNumber(r.quantizationErrorInf));
+    if (r.simulated) text += QStringLiteral("; measured %1").arg(formatNumber(r.run.performanceIndex));
+    if (!r.theorem1Guaranteed) {  // never green without its premises
+        it.state = State::NotApplicable;
+        it.text = QString::fromStdString(r.theorem1Note) + QStringLiteral("; ") + text;
+        return it;
+    }
+    it.state = r.run.performanceIndex <= *r.theorem1Sharp ? State::Pass : State::Fail;
     it.text = text;
     return it;
 }
@@ -302,7 +339,7 @@ QVector<CheckItem> buildChecks(const SimResult& res) {
     }
     const formation::Report& r = res.report;
     items << c1Item(r) << c2Item(res.scenario, r) << settlingItem(r) << lemma1Item(res) << lemma2Item(res)
-          << theorem1Item(res) << saturationItem(res) << collisionItem(res);
+          << theorem1Item(res) << theorem1SharpItem(res) << saturationItem(res) << collisionItem(res);
     if (!res.simError.isEmpty())
         items.push_front({CheckId::Input,
                           State::Fail,

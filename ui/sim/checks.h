@@ -11,7 +11,8 @@
 namespace fd {
 
 /// Settling is last so that the values of the others (compareRowId) stay; it is shown after (C2).
-enum class CheckId { Input, C1, C2, Lemma1, Lemma2, Theorem1, Saturation, Collisions, Settling };
+/// Theorem1Sharp (the sharp bound, docs/analysis.md) is shown right after Theorem1.
+enum class CheckId { Input, C1, C2, Lemma1, Lemma2, Theorem1, Saturation, Collisions, Settling, Theorem1Sharp };
 
 struct CheckItem {
     /// Pass: holds (green). Fail: fails (red). NotApplicable: the theory does

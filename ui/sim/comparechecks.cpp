@@ -15,7 +15,8 @@ formation::Applicability applicability(CheckId id, const formation::ControlLaw& 
     switch (id) {
     case CheckId::C2: return law.c2();
     case CheckId::Lemma1: return law.lemma1();
-    case CheckId::Theorem1: return law.theorem1();
+    case CheckId::Theorem1:
+    case CheckId::Theorem1Sharp: return law.theorem1();
     default: return {};
     }
 }

@@ -76,7 +76,7 @@ inline constexpr int kMaxLeaderVelocityHorizon = 2000000;
 /// before it (relative 1e-9). Never throws for values past N.
 LeaderVelocityBound leaderVelocityBoundOver(const LeaderVelocity& velocity, int steps);
 
-/// Lemma 1, eq. (13): 2 d-bar_1 ||(I_{2(n-1)} - M)^{-1}||_inf with M of (12).
+/// Lemma 1, the paper's eq. (13) (`lemma1_paper`; not a bound in general, docs/paper-notes.md): 2 d-bar_1 ||(I_{2(n-1)} - M)^{-1}||_inf with M of (12).
 /// nullopt when I - M is singular or for the existing law. Uses
 /// (I - M)^{-1} = [[R/k, -(R - I)/k], [R/k, I - (R - I)/k]], R = (I - D_f A_f)^{-1},
 /// with the rows of R from a sparse LU of (I - D_f A_f)^T, 256 at a time.
@@ -88,6 +88,12 @@ std::optional<double> lemma1NormDirect(const Scenario& scenario);
 /// and for a rotation step pi/m (docs/rotation-step.md)
 /// e-bar(m) = sqrt((s/2)^2 + (1 - cos(pi/(2m))) (4 vbar^2 + sqrt(2) s vbar)); m = 4 is (20).
 double quantizationErrorBound(double step, double vbar, int rotationDivisions = 4);
+
+/// e-bar_inf: the sup of ||g - v||_inf over the quantization error set of (8)
+/// (every v in [-vbar, vbar]^2, every heading, step s, rotation step pi/m);
+/// certified from above to 1e-10 vbar (core/src/quantization_inf.cpp,
+/// docs/analysis.md). NaN for s <= 0, vbar <= 0 or m < 1.
+double quantizationErrorInf(double step, double vbar, int rotationDivisions = 4);
 
 struct Theorem1Options {
     double tolerance = 1e-12;  ///< stop when the certified tail is below tolerance * max(1, sum)
@@ -125,6 +131,19 @@ inline constexpr double kTheorem1MaxStateBytes = 2e9;
 /// Throws Cancelled when cancelled.
 Theorem1Result theorem1Sum(const Scenario& scenario, const Theorem1Options& options = {});
 
+/// The sharp Theorem 1 (docs/analysis.md): S_B = max over the n position rows r
+/// of sum_{l>=1} ||row_r((G^l - G^{l-1}) B)||_1, B = [I_n; 0] (proposed law,
+/// G of (22)) or B = I_n (existing law, G = I - k L), with the same certified
+/// tail as theorem1Sum; E <= (1 + S_B) e-bar_inf. `sum` is S_B.
+Theorem1Result theorem1SharpSum(const Scenario& scenario, const Theorem1Options& options = {});
+
+/// Lemma 1, certified (docs/analysis.md): S_L = max over the followers i of
+/// sum_{l>=0} |h_i(l) - h_i(l-1)|, h_i(l) = row_i(M^l) [1; 0] the impulse
+/// response of the twin's error recursion (12), h_i(-1) = 0, with the
+/// certified tail of theorem1Sum; the bound is d-bar_1 S_L for every d_1 with
+/// ||d_1(t)||_inf <= d-bar_1 (core/src/lemma1_certified.cpp). `sum` is S_L. Law (9) only.
+Theorem1Result lemma1Series(const Scenario& scenario, const Theorem1Options& options = {});
+
 struct AnalysisOptions {
     int steps = -1;  ///< horizon override (-1: scenario.steps)
     bool simulate = true;  ///< run the simulation for the measured figures
@@ -139,8 +158,14 @@ struct Report {
     double d1Bar = 0.0;
     int d1Horizon = 0;  ///< d1Bar is the max over t = 0..d1Horizon-1
     std::string d1Note;  ///< non-empty when d_1 is not bounded over that horizon
-    std::optional<double> lemma1Bound;  ///< null when a premise of Lemma 1 fails (lemma1Note says which)
+    /// d-bar_1 S_L, the certified Lemma 1 (lemma1Series); null when a premise
+    /// of Lemma 1 fails or S_L is not finite (lemma1Note says which).
+    std::optional<double> lemma1Bound;
     std::string lemma1Note;
+    /// The paper's (13), 2 d-bar_1 ||(I - M)^{-1}||: not a bound in general
+    /// (docs/paper-notes.md); null under the same premises as lemma1Bound.
+    std::optional<double> lemma1Paper;
+    double lemma1Sum = 0.0;  ///< S_L (with its certified tail) when lemma1Bound is set
     double quantizationErrorBound = 0.0;
     /// rho(M): the spectral radius of the twin's tracking matrix, M of (12) for
     /// (9), I - k L_ff for (5); null when (C2)'s eigenvalues were not computed.
@@ -155,13 +180,19 @@ struct Report {
     /// only a number, not a guarantee.
     bool theorem1Guaranteed = false;
     std::string theorem1Note;
+    /// e-bar_inf = quantizationErrorInf(s, vbar, m).
+    double quantizationErrorInf = 0.0;
+    Theorem1Result theorem1SharpSeries;  ///< S_B (theorem1SharpSum)
+    /// (1 + S_B) e-bar_inf, when S_B is finite; its premises are Theorem 1's
+    /// (theorem1Guaranteed, theorem1Note).
+    std::optional<double> theorem1Sharp;
     bool simulated = false;
     RunFigures run;
 };
 
 /// Lemma 1 with its premises: sets lemma1Bound (null when a premise fails or
 /// I - M is singular) and lemma1Note. Needs c1, c2, d1*, and run when simulated.
-void applyLemma1(const Scenario& scenario, Report& report);
+void applyLemma1(const Scenario& scenario, Report& report, const Theorem1Options& options = {});
 /// Sets theorem1Guaranteed and theorem1Note from c1, c2, run and the scenario.
 void applyTheorem1Premises(const Scenario& scenario, Report& report);
 
