@@ -93,17 +93,49 @@ void ancestors(const Topology& topo, int i, std::vector<int>& mark, std::vector<
             }
 }
 
-/// ||c||_1 over the first m entries.
-inline double cNorm(const double* c, int m) {
+/// ||c||_1 over the first m entries (those with root[q] == 0 when root is given).
+inline double cNorm(const double* c, int m, const char* root) {
     double s = 0.0;
-    for (int q = 0; q < m; ++q) s += std::fabs(c[q]);
+    for (int q = 0; q < m; ++q) s += root && root[q] ? 0.0 : std::fabs(c[q]);
     return s;
+}
+
+/// (C1) fails only through followers without in-neighbours: every robot is
+/// reachable from the roots (robot 1 and those followers), and some follower
+/// is not reachable from robot 1. Then a root's rows of G are e_root, the rows
+/// of P_l there are zero, P_l = J P_l with J zeroing the roots' rows (both
+/// blocks), and P_{l+m} = G^m J P_l: ||G^m J|| (G^m without the roots'
+/// columns) replaces ||G^m - Pi|| in the stop rule (docs/analysis.md).
+bool rootsReachAll(const Topology& topo, int n, std::vector<char>& isRoot) {
+    isRoot.assign(static_cast<std::size_t>(n), 0);
+    std::vector<std::vector<int>> out(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i)
+        for (int j : topo.in(i)) out[static_cast<std::size_t>(j)].push_back(i);
+    auto reach = [&](std::vector<int> queue) {
+        std::vector<char> seen(static_cast<std::size_t>(n), 0);
+        for (int q : queue) seen[static_cast<std::size_t>(q)] = 1;
+        for (std::size_t q = 0; q < queue.size(); ++q)
+            for (int i : out[static_cast<std::size_t>(queue[q])])
+                if (!seen[static_cast<std::size_t>(i)]) {
+                    seen[static_cast<std::size_t>(i)] = 1;
+                    queue.push_back(i);
+                }
+        return queue.size();
+    };
+    std::vector<int> roots{0};
+    for (int i = 1; i < n; ++i)
+        if (topo.degree(i) == 0) roots.push_back(i);
+    if (roots.size() < 2 || reach({0}) == static_cast<std::size_t>(n)) return false;
+    if (reach(roots) != static_cast<std::size_t>(n)) return false;
+    for (int r : roots) isRoot[static_cast<std::size_t>(r)] = 1;
+    return true;
 }
 
 /// Per-thread scratch: local pattern of one row.
 struct Scratch {
     std::vector<int> mark, members, start, col;
     std::vector<double> vb, vc, next, c;
+    std::vector<char> root;  ///< local: the robot is a root (rootsReachAll)
     explicit Scratch(int n) : mark(static_cast<std::size_t>(n), -1) {}
 };
 
@@ -140,7 +172,9 @@ Theorem1Result detail::rowSeries(const Scenario& sc, const Theorem1Options& opt,
     Theorem1Result res;
     const int n = sc.robotCount();
     const Topology topo = Topology::fromEdges(n, sc.edges);
-    if (detail::uncertifiable(sc, topo, res)) return res;
+    std::vector<char> isRoot;
+    const bool multi = rootsReachAll(topo, n, isRoot);  // (C1) fails only through followers without in-neighbours
+    if (!multi && detail::uncertifiable(sc, topo, res)) return res;
     const detail::Recurrence rec = detail::buildRecurrence(sc, topo);
     const int maxTerms = detail::termLimit(sc, opt);
     const bool proposed = rec.proposed;
@@ -183,7 +217,8 @@ Theorem1Result detail::rowSeries(const Scenario& sc, const Theorem1Options& opt,
     // Bottom rows of P_0 = G - I: [I, -I], so ||U_0 - U_{-1}|| = 2 and, on the
     // columns of B = [I; 0] only (sharp mode), 1.
     // Lemma 1 mode: |h(0) - h(-1)| = 1.
-    double prevNorm = norm0, prevTopDiff = proposed ? (sharp ? 1.0 : 2.0) : 0.0;
+    // Roots (multi): ||U_0 J|| = 1 ([I 0] without the roots' columns).
+    double prevNorm = multi ? 1.0 : norm0, prevTopDiff = proposed ? (sharp ? 1.0 : 2.0) : 0.0;
     detail::SeriesStopRule rule(opt, proposed ? 2.0 : norm0);
 
     // Per-thread state of a pass: the scratch of one row and the maxima of
@@ -231,6 +266,12 @@ Theorem1Result detail::rowSeries(const Scenario& sc, const Theorem1Options& opt,
                 s.start[static_cast<std::size_t>(p) + 1] = static_cast<int>(s.col.size());
             }
             for (int k : s.members) s.mark[static_cast<std::size_t>(k)] = -1;
+            s.root.assign(static_cast<std::size_t>(m), 0);
+            if (multi)
+                for (int p = 0; p < m; ++p)
+                    s.root[static_cast<std::size_t>(p)] =
+                        isRoot[static_cast<std::size_t>(s.members[static_cast<std::size_t>(p)])];
+            const char* rt = multi ? s.root.data() : nullptr;
             double* a = aState.data() + plan.offset[r];
             double* cPrev = cState.data() + plan.offset[r];
             s.next.assign(static_cast<std::size_t>(m), 0.0);
@@ -256,11 +297,11 @@ Theorem1Result detail::rowSeries(const Scenario& sc, const Theorem1Options& opt,
                     else
                         for (int e = st[p]; e < st[p + 1]; ++e) next[cl[e]] += ap * vb[e];
                 }
-                double diff = 0.0, norm = leaderOutside;
+                double diff = 0.0, norm = multi ? 0.0 : leaderOutside;
                 for (int q = 0; q < m; ++q) {
                     const double an = proposed ? next[q] - cPrev[q] : next[q];  // a_{l+1}
                     diff += std::fabs(an - a[q]);
-                    norm += std::fabs(q == leader ? an - 1.0 : an);
+                    norm += rt ? (rt[q] ? 0.0 : std::fabs(an)) : std::fabs(q == leader ? an - 1.0 : an);
                     a[q] = an;
                 }
                 if (lemma) {  // h(l+1) = the sum of a_{l+1} over the followers
@@ -277,14 +318,14 @@ Theorem1Result detail::rowSeries(const Scenario& sc, const Theorem1Options& opt,
                 if (sharp) {  // only the columns of B = [I; 0]: ||a_{l+1} - a_l||_1 (or |h(l+1) - h(l)|)
                     neumaier(rowSum[r], rowComp[r], diff);
                     dmax[l] = std::max(dmax[l], diff);
-                    nmax[l] = std::max(nmax[l], proposed ? norm + cNorm(c, m) : norm);
+                    nmax[l] = std::max(nmax[l], proposed ? norm + cNorm(c, m, rt) : norm);
                     if (proposed) std::copy_n(c, m, cPrev);
                     continue;
                 }
                 if (proposed)
                     for (int q = 0; q < m; ++q) {
                         diff += std::fabs(c[q] - cPrev[q]);
-                        norm += std::fabs(c[q]);
+                        norm += rt && rt[q] ? 0.0 : std::fabs(c[q]);
                         cPrev[q] = c[q];
                     }
                 dmax[l] = std::max(dmax[l], diff);

@@ -111,11 +111,18 @@ TEST(Premises, FollowerWithoutInNeighbours) {
     EXPECT_FALSE(r.lemma1Bound);
     EXPECT_NE(r.lemma1Note.find("follower 5 has no in-neighbours"), std::string::npos) << r.lemma1Note;
     EXPECT_FALSE(r.theorem1Guaranteed);
-    // Row 5 of F*^l never involves the leader: ||F*^l - Pi|| >= 1, no tail can be
-    // certified, and the sum says so at once instead of iterating to its term limit.
-    EXPECT_FALSE(r.theorem1.finite);
-    EXPECT_EQ(r.theorem1.terms, 0);
-    EXPECT_NE(r.theorem1.reason.find("cannot reach robot 5"), std::string::npos) << r.theorem1.reason;
+    // Row 5 of F*^l never involves the leader, but robot 5 (no in-neighbours) is
+    // a fixed root: row 5 of every term is zero and the series is finite, with
+    // the tail certified by ||G^m J|| (docs/analysis.md); it is the series
+    // without robot 5, and only a number, not a guarantee.
+    ASSERT_TRUE(r.theorem1.finite) << r.theorem1.reason;
+    EXPECT_GT(r.theorem1.sum, 0.0);  // against the dense F*^l: Theorem1.FollowersWithoutInNeighbours…
+    EXPECT_NE(r.theorem1Note.find("follower 5 has no in-neighbours"), std::string::npos) << r.theorem1Note;
+    // A follower the roots cannot reach (a closed group) still gives no finite sum, at once.
+    const Report closed = analyze(fiveRobots({{1, 2}, {1, 3}, {4, 5}, {5, 4}}));
+    EXPECT_FALSE(closed.theorem1.finite);
+    EXPECT_EQ(closed.theorem1.terms, 0);
+    EXPECT_NE(closed.theorem1.reason.find("cannot reach robot 4"), std::string::npos) << closed.theorem1.reason;
 }
 
 TEST(Premises, C2FailsOrSatActs) {

@@ -128,3 +128,27 @@ TEST(Theorem1, CancelAndProgress) {
     EXPECT_THROW(theorem1Sum(s, p), Cancelled);
     EXPECT_EQ(calls, 2);
 }
+
+TEST(Theorem1, FollowersWithoutInNeighboursGiveAFiniteSeries) {
+    // fig07 without 3 -> 5: robot 5 has no in-neighbours, (C1) fails only
+    // through it. F*^l still converges (robot 5 is a second fixed root): the
+    // series is finite and certified with ||G^m J|| (docs/analysis.md), but the
+    // bound is not guaranteed.
+    const Scenario s = fiveRobots({{1, 2}, {1, 3}, {2, 4}, {5, 4}});
+    const Theorem1Result r = theorem1Sum(s);
+    ASSERT_TRUE(r.finite) << r.reason;
+    EXPECT_NEAR(r.sum, bruteForceSum(s, 4000), 1e-9 * r.sum);
+    EXPECT_NEAR(r.sum, 8.35, 0.01);
+    const Report rep = analyze(s);
+    ASSERT_TRUE(rep.theorem1Bound);
+    EXPECT_NEAR(*rep.theorem1Bound, 0.851, 1e-3);
+    EXPECT_FALSE(rep.theorem1Guaranteed);
+    EXPECT_NE(rep.theorem1Note.find("no in-neighbours"), std::string::npos) << rep.theorem1Note;
+    const Theorem1Result sharp = theorem1SharpSum(s);
+    ASSERT_TRUE(sharp.finite) << sharp.reason;
+    EXPECT_LE(sharp.sum, r.sum);
+    // A robot the roots cannot reach (a closed group 3 <-> 4) is still refused.
+    const Theorem1Result closed = theorem1Sum(fiveRobots({{1, 2}, {3, 4}, {4, 3}, {2, 5}}));
+    EXPECT_FALSE(closed.finite);
+    EXPECT_NE(closed.reason.find("not certified"), std::string::npos) << closed.reason;
+}
