@@ -117,9 +117,12 @@ void SeriesStopRule::giveUp(int maxTerms, Theorem1Result& res) const {
         res.sum = res.partialSum + res.tailBound;
         return;
     }
-    res.reason = "F*^l did not converge to its leader-following limit within " + std::to_string(maxTerms) +
-                 " terms (||F*^l - Pi|| = " + formatValue(eNorm_.back()) +
-                 "); the bound is not finite or not certified";
+    // Not "diverges": the series may converge more slowly than the budget
+    // allows (||F*^l - Pi|| still >= 1 at the last term), so say only what is known.
+    res.reason = "not certified within " + std::to_string(maxTerms) +
+                 " terms: ||F*^l - Pi|| = " + formatValue(eNorm_.back()) +
+                 " at the last term, so no tail bound yet (F*^l may still converge, more slowly than the "
+                 "term budget allows, or not at all: check (C1) and (C2))";
 }
 
 }  // namespace formation::detail

@@ -63,6 +63,11 @@ add_test(NAME cli.lemma1_counterexample
                  ${PROJECT_SOURCE_DIR}/tests/data/cases/lemma1-counterexample-3cycle.json ${out_dir}/lemma1_counterexample)
 set_tests_properties(cli.lemma1_counterexample PROPERTIES TIMEOUT 300)
 
+add_test(NAME cli.near_kmax_note
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/near_kmax_note.sh $<TARGET_FILE:formation-cli>
+                 ${PROJECT_SOURCE_DIR}/tests/data/cases/cycle-0.999999kmax.json)
+set_tests_properties(cli.near_kmax_note PROPERTIES TIMEOUT 300)
+
 add_test(NAME cli.sharp_bound
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sharp_bound.sh $<TARGET_FILE:formation-cli>
                  ${PROJECT_SOURCE_DIR}/examples/fig07-proposed.json ${out_dir}/sharp_bound)

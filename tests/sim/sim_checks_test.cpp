@@ -21,10 +21,12 @@ using State = CheckItem::State;
 
 namespace {
 
+/// The dense stage sums three series ((21), the sharp Theorem 1 and the
+/// certified Lemma 1): a 2100-robot design takes about 25 s of CPU, so allow 180 s.
 bool computeAndWait(SimModel& m, const formation::Scenario& sc) {
     QSignalSpy spy(m.worker(), &SimWorker::finished);
     m.setScenario(sc);
-    return spy.wait(60000) && m.result() && m.result()->complete;
+    return spy.wait(180000) && m.result() && m.result()->complete;
 }
 
 formation::Scenario example(const char* name) {
