@@ -8,6 +8,7 @@
 #include "panels/expressionfield.h"
 #include "panels/parameterpanel.h"
 #include "simdocks.h"
+#include "window_fixture.h"
 
 #include <QAction>
 #include <QApplication>
@@ -26,19 +27,7 @@ using fd::MainWindow;
 
 namespace {
 
-struct Window {
-    MainWindow w{false};
-    fd::SimDocks* sim = new fd::SimDocks(&w);
-    Window() {
-        w.files()->setQuiet(true);
-        w.resize(1300, 900);
-        w.show();
-        QApplication::setActiveWindow(&w);
-        w.activateWindow();
-        QVERIFY(QTest::qWaitForWindowActive(&w));
-    }
-    fd::Document* doc() { return w.document(); }
-};
+using Window = fdtest::Window;
 
 /// Every action reachable from the window, with the window's own and its menus' actions.
 QList<QAction*> allActions(QWidget* w) {

@@ -22,8 +22,19 @@ ExpressionField::ExpressionField(const QString& name, QWidget* parent)
     connect(edit_, &QLineEdit::textEdited, this, &ExpressionField::validate);
     connect(edit_, &QLineEdit::editingFinished, this, [this] {
         validate();
-        if (isValid() && text() != documentValue_) emit committed(text());
+        if (!isValid() || text() == documentValue_) return;
+        emit committed(text());
+        // The document's undo stack owns the committed text now. Left in the field's own history,
+        // Ctrl+Z would undo the typing there (the shortcut filter leaves a field its own undo) and
+        // commit the old text as a new edit instead of undoing the document's.
+        clearHistory();
     });
+}
+
+void ExpressionField::clearHistory() {
+    const int cursor = edit_->cursorPosition();
+    edit_->setText(edit_->text());  // QLineEdit::setText clears the undo/redo history
+    edit_->setCursorPosition(cursor);
 }
 
 QString ExpressionField::text() const { return edit_->text().trimmed(); }

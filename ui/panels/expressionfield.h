@@ -1,7 +1,8 @@
 #pragma once
 // A line edit for one component of d_1(t), validated as you type with
 // formation::checkExpression: an invalid text turns the field red and shows
-// the error below it; the document keeps the last valid expression.
+// the error below it; the document keeps the last valid expression. A committed
+// text leaves the field's own undo history: Ctrl+Z then undoes the document.
 
 #include <QWidget>
 
@@ -31,6 +32,7 @@ signals:
 
 private:
     void validate();
+    void clearHistory();
     QString name_;
     QLineEdit* edit_;
     QLabel* errorLabel_;
