@@ -46,15 +46,17 @@ Document::Document(QObject* parent) : QObject(parent), scenario_(emptyScenario()
 Document::~Document() = default;
 
 QString Document::displayName() const {
-    return fileName_.isEmpty() ? tr("untitled.json") : QFileInfo(fileName_).fileName();
+    if (!fileName_.isEmpty()) return QFileInfo(fileName_).fileName();
+    return untitledName_.isEmpty() ? tr("untitled.json") : untitledName_;
 }
 
 bool Document::isModified() const { return !undoStack_->isClean(); }
 
-void Document::reset(const Scenario& scenario, const QString& fileName) {
+void Document::reset(const Scenario& scenario, const QString& fileName, const QString& untitledName) {
     undoStack_->clear();
     scenario_ = scenario;
     fileName_ = fileName;
+    untitledName_ = fileName.isEmpty() ? untitledName : QString();
     undoStack_->setClean();
     emit fileNameChanged(fileName_);
     emit changed(Everything);
@@ -62,12 +64,15 @@ void Document::reset(const Scenario& scenario, const QString& fileName) {
     emit modifiedChanged(false);
 }
 
-bool Document::load(const QString& path, QString* error, QStringList* warnings) {
+bool Document::load(const QString& path, QString* error, QStringList* warnings, bool asCopy) {
     try {
         formation::LoadedScenario loaded = formation::loadScenarioFile(QFile::encodeName(path).toStdString());
         if (warnings)
             for (const auto& w : loaded.warnings) warnings->push_back(QString::fromStdString(w));
-        reset(loaded.scenario, QFileInfo(path).absoluteFilePath());
+        if (asCopy)
+            reset(loaded.scenario, QString(), QFileInfo(path).completeBaseName() + tr("-copy.json"));
+        else
+            reset(loaded.scenario, QFileInfo(path).absoluteFilePath());
         return true;
     } catch (const std::exception& e) {
         if (error) *error = QString::fromStdString(e.what());
@@ -95,6 +100,7 @@ bool Document::save(const QString& path, QString* error) {
         return false;
     }
     fileName_ = QFileInfo(path).absoluteFilePath();
+    untitledName_.clear();
     undoStack_->setClean();
     emit fileNameChanged(fileName_);
     return true;

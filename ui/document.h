@@ -44,15 +44,18 @@ public:
     const formation::Scenario& scenario() const { return scenario_; }
     QUndoStack* undoStack() const { return undoStack_; }
     QString fileName() const { return fileName_; }
-    /// File name for the title bar ("untitled.json" when never saved).
+    /// File name for the title bar: the file's, else the untitled name given to reset() (an example's
+    /// copy, a worst start), else "untitled.json". Save As offers it.
     QString displayName() const;
     bool isModified() const;
 
-    /// Replaces everything (new document / opened file); clears undo history.
-    void reset(const formation::Scenario& scenario, const QString& fileName = {});
+    /// Replaces everything (new document / opened file); clears undo history. Without a file name,
+    /// `untitledName` names the untitled document (displayName()).
+    void reset(const formation::Scenario& scenario, const QString& fileName = {}, const QString& untitledName = {});
     /// Opens a scenario file. On error returns false, sets *error to the
-    /// core's message and leaves the document untouched.
-    bool load(const QString& path, QString* error, QStringList* warnings = nullptr);
+    /// core's message and leaves the document untouched. `asCopy`: an untitled
+    /// copy named NAME-copy.json (an example: Save asks for a file, never writes the example).
+    bool load(const QString& path, QString* error, QStringList* warnings = nullptr, bool asCopy = false);
     /// Writes scenario format v1 through QSaveFile; marks the stack clean.
     bool save(const QString& path, QString* error);
 
@@ -109,6 +112,7 @@ signals:
 private:
     formation::Scenario scenario_;
     QString fileName_;
+    QString untitledName_;
     QUndoStack* undoStack_;
 };
 

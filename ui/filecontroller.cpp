@@ -98,20 +98,20 @@ void FileController::open() {
     if (!path.isEmpty()) openPath(path);
 }
 
-bool FileController::openPath(const QString& path) {
+bool FileController::openPath(const QString& path, bool asCopy) {
     if (!maybeSave()) return false;
     QString err;
     QStringList warnings;
-    if (!doc_->load(path, &err, &warnings)) {
+    if (!doc_->load(path, &err, &warnings, asCopy)) {
         error(tr("Cannot open scenario"), err);
         return false;
     }
-    addRecent(doc_->fileName());
-    emit message(
-        warnings.isEmpty()
-            ? tr("Opened %1").arg(doc_->fileName())
-            : tr("Opened %1 (%2 warnings: %3)").arg(doc_->fileName()).arg(warnings.size()).arg(warnings.join("; ")),
-        8000);
+    if (!asCopy) addRecent(doc_->fileName());
+    const QString opened = asCopy ? tr("a copy of %1 (untitled: Save asks where)").arg(path) : doc_->fileName();
+    emit message(warnings.isEmpty()
+                     ? tr("Opened %1").arg(opened)
+                     : tr("Opened %1 (%2 warnings: %3)").arg(opened).arg(warnings.size()).arg(warnings.join("; ")),
+                 8000);
     return true;
 }
 
@@ -134,7 +134,7 @@ bool FileController::save() {
 bool FileController::saveAs() {
     QString path = QFileDialog::getSaveFileName(
         window_, tr("Save scenario as"),
-        doc_->fileName().isEmpty() ? QDir::homePath() + "/untitled.json" : doc_->fileName(), kFilter);
+        doc_->fileName().isEmpty() ? QDir::homePath() + "/" + doc_->displayName() : doc_->fileName(), kFilter);
     if (path.isEmpty()) return false;
     if (QFileInfo(path).suffix().isEmpty()) path += ".json";
     return saveTo(path);
@@ -153,7 +153,7 @@ void FileController::rebuildRecent() {
     recent_->clear();
     const QStringList list = QSettings().value(kRecentKey).toStringList();
     for (const QString& path : list) {
-        QAction* a = recent_->addAction(QFileInfo(path).fileName(), this, [this, path] { openPath(path); });
+        QAction* a = recent_->addAction(QFileInfo(path).fileName(), this, [this, path] { openPath(path, true); });
         a->setToolTip(path);
         a->setStatusTip(path);
     }
@@ -183,8 +183,9 @@ void FileController::rebuildExamples() {
             if (seen.contains(f.fileName())) continue;  // the installed copy wins
             seen.push_back(f.fileName());
             const QString path = f.absoluteFilePath();
-            QAction* a = examples_->addAction(f.completeBaseName(), this, [this, path] { openPath(path); });
-            a->setStatusTip(path);
+            // An untitled copy: Save (or a stray key in a save prompt) never writes over the shipped file.
+            QAction* a = examples_->addAction(f.completeBaseName(), this, [this, path] { openPath(path, true); });
+            a->setStatusTip(tr("Open a copy of %1 (untitled)").arg(path));
         }
     if (seen.isEmpty()) examples_->addAction(tr("(no examples found)"))->setEnabled(false);
 }

@@ -33,10 +33,12 @@ public:
 
     /// No dialogs (screenshots, tests): errors go to lastError() and stderr.
     void setQuiet(bool quiet) { quiet_ = quiet; }
+    bool isQuiet() const { return quiet_; }
     QString lastError() const { return lastError_; }
 
-    /// Opens `path` (after the unsaved-changes prompt); false keeps the document.
-    bool openPath(const QString& path);
+    /// Opens `path` (after the unsaved-changes prompt); false keeps the document. `asCopy`: as an
+    /// untitled copy (File > Examples), not added to Open Recent.
+    bool openPath(const QString& path, bool asCopy = false);
     bool saveTo(const QString& path);
     /// Asks to save unsaved changes; false means the user cancelled.
     bool maybeSave();

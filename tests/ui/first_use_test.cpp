@@ -65,6 +65,45 @@ private slots:
         QCOMPARE(d11->text(), QString("0.03"));
         QCOMPARE(stack->index(), 1);
     }
+
+    void anExampleOpensAsAnUntitledCopy() {
+        Window t;
+        const QString example = QStringLiteral(FD_EXAMPLES_DIR "/fig09-proposed.json");
+        QFile f(example);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QByteArray before = f.readAll();
+        f.close();
+        // File > Examples > fig09-proposed, clicked.
+        QMenu* examples = t.w.files()->examplesMenu();
+        examples->popup(t.w.mapToGlobal(QPoint(40, 40)));
+        QTRY_VERIFY(examples->isVisible());
+        QAction* fig09 = nullptr;
+        for (QAction* a : examples->actions())
+            if (a->text() == "fig09-proposed") fig09 = a;
+        QVERIFY(fig09);
+        QTest::mouseClick(examples, Qt::LeftButton, {}, examples->actionGeometry(fig09).center());
+        QTRY_COMPARE(t.doc()->scenario().robotCount(), 5);
+        QVERIFY(t.doc()->fileName().isEmpty());  // untitled: autosave's recovery never names the example
+        QCOMPARE(t.doc()->displayName(), QString("fig09-proposed-copy.json"));
+        QVERIFY(!t.doc()->isModified());
+        QVERIFY(t.w.windowTitle().startsWith("fig09-proposed-copy.json"));
+        // Ctrl+S asks for a file name (Save As) rather than writing over the example.
+        QString offered;
+        QTimer::singleShot(500, [&] {
+            if (auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget())) {
+                offered = dialog->selectedFiles().value(0);
+                dialog->reject();
+            }
+        });
+        t.w.view()->setFocus();
+        QTest::keyClick(&t.w, Qt::Key_S, Qt::ControlModifier);
+        QTRY_VERIFY_WITH_TIMEOUT(!offered.isEmpty(), 5000);
+        QVERIFY2(!offered.startsWith(QStringLiteral(FD_EXAMPLES_DIR)), qPrintable(offered));
+        QVERIFY(offered.endsWith("fig09-proposed-copy.json"));
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QCOMPARE(f.readAll(), before);
+        QVERIFY(t.doc()->fileName().isEmpty());
+    }
 };
 
 QTEST_MAIN(FirstUseTest)
