@@ -4,8 +4,7 @@
 // formation-designer --report OUT.pdf FILE
 #include "batch.h"
 #include "canvas/canvasview.h"
-#include "design/designdock.h"
-#include "exportactions.h"
+#include "designerwindow.h"
 #include "filecontroller.h"
 #include "mainwindow.h"
 #include "recovery/recoverysetup.h"
@@ -60,9 +59,7 @@ int main(int argc, char** argv) {
     }
 
     fd::MainWindow window(!screenshot);
-    auto* simulation = new fd::SimDocks(&window);
-    fd::installDesignDock(&window);
-    fd::installExportActions(&window, simulation);
+    fd::SimDocks* simulation = fd::assembleWindow(&window);
     if (screenshot) window.files()->setQuiet(true);
     if (screenshot && parser.isSet(compareOpt)) simulation->compareAction()->setChecked(true);
     if (!args.isEmpty() && !window.openFile(args.front()) && screenshot) return 2;

@@ -20,6 +20,7 @@ add_library(formation_ui STATIC
   exportactions.h exportactions.cpp
   batch.h batch.cpp
   suggestions.h suggestions.cpp
+  designerwindow.h designerwindow.cpp
 )
 add_subdirectory(commands)  # one QUndoCommand per file pair
 add_subdirectory(canvas)    # the design canvas: scene, items, tools

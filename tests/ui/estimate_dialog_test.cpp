@@ -1,6 +1,6 @@
 // Analysis > Estimate E...: the dialog runs the estimate off the UI thread
 // (real clicks), shows what the core computes, cancels, and opens the worst
-// start as a new document whose index is the estimate.
+// start in a new window as an untitled document whose index is the estimate.
 #include "document.h"
 #include "estimate/estimatedialog.h"
 #include "filecontroller.h"
@@ -11,6 +11,9 @@
 #include "formation/scenario_io.h"
 
 #include <QAction>
+#include <QCheckBox>
+#include <QApplication>
+#include <QFileInfo>
 #include <QDoubleSpinBox>
 #include <QProgressBar>
 #include <QPushButton>
@@ -62,6 +65,17 @@ private slots:
         auto* local = qobject_cast<QCPBars*>(dialog->plot()->plottable(1));
         for (auto it = local->data()->constBegin(); it != local->data()->constEnd(); ++it) shown += it->value;
         QCOMPARE(static_cast<long long>(shown), core.valid());
+        // The bars take the axis by default (the bound is off it), the legend keeps off them, Unicode label.
+        QCustomPlot* plot = dialog->plot();
+        const formation::EstimateHistogram h = formation::estimateHistogram(core);
+        QVERIFY(plot->xAxis->range().upper <= 1.06 * std::max(h.edges.back(), core.fileIndex));
+        plot->replot();
+        QVERIFY(!plot->axisRect()->outerRect().intersects(plot->legend->outerRect()));
+        QCOMPARE(plot->xAxis->label(), QString("maxₜ ‖x(t) − x*(t)‖∞"));
+        auto* toBound = dialog->findChild<QCheckBox*>();
+        QVERIFY(toBound && !toBound->isChecked());
+        QTest::mouseClick(toBound, Qt::LeftButton);
+        QCOMPARE(plot->xAxis->range().upper, 1.05 * std::max({h.edges.back(), core.fileIndex, *core.theorem1Bound}));
 
         QVERIFY(dialog->openWorstButton()->isEnabled());
         const QString shots = qEnvironmentVariable("FD_SHOTS_DIR");  // optional: where to save what was shown
@@ -71,17 +85,30 @@ private slots:
             dialog->grab().save(shots + "/estimate-dialog.png");
         }
         QTest::mouseClick(dialog->openWorstButton(), Qt::LeftButton);
+        // In a new window: the document that was open stays as it was.
+        fd::MainWindow* other = nullptr;
+        for (QWidget* top : QApplication::topLevelWidgets())
+            if (auto* m = qobject_cast<fd::MainWindow*>(top); m && m != &window) other = m;
+        QVERIFY(other);
+        QVERIFY(other->isVisible());
         if (!shots.isEmpty()) {
-            window.resize(1440, 900);
+            other->resize(1440, 900);
             QTest::qWait(100);
-            window.grab().save(shots + "/worst-start-opened.png");
+            other->grab().save(shots + "/worst-start-opened.png");
         }
-        const formation::Scenario& opened = window.document()->scenario();
+        QCOMPARE(window.document()->fileName(), QFileInfo(FD_EXAMPLES_DIR "/fig07-proposed.json").absoluteFilePath());
+        QVERIFY(!window.document()->isModified());
+        QVERIFY(dialog->isCurrent());  // still the estimate of the open document
+        const formation::Scenario& opened = other->document()->scenario();
         QCOMPARE(opened.robots, core.start);
-        QVERIFY(window.document()->isModified());  // a new, unsaved document
-        QVERIFY(window.document()->fileName().isEmpty());
+        QVERIFY(other->document()->isModified());  // a new, unsaved document named after the estimate
+        QVERIFY(other->document()->fileName().isEmpty());
+        QCOMPARE(other->document()->displayName(), QString("fig07-proposed-worst-start.json"));
+        QVERIFY(other->windowTitle().startsWith("fig07-proposed-worst-start.json"));
         const formation::Report again = formation::analyze(opened);
         QCOMPARE(again.run.performanceIndex, *core.estimate);
+        other->close();  // asks nothing (quiet) and deletes itself
+        QTRY_VERIFY(!QApplication::topLevelWidgets().contains(other));
     }
 
     void cancelStopsTheRun() {

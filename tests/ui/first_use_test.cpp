@@ -104,6 +104,51 @@ private slots:
         QCOMPARE(f.readAll(), before);
         QVERIFY(t.doc()->fileName().isEmpty());
     }
+
+    void resultsOfAnotherDesignAreLeftOut() {
+        Window t;
+        QVERIFY(t.open("fig07-proposed.json"));
+        QAction* estimate = t.w.findChild<QAction*>("estimateAction");
+        QVERIFY(estimate);
+        estimate->trigger();
+        auto* dialog = t.w.findChild<fd::EstimateDialog*>();
+        QVERIFY(dialog);
+        dialog->samplesBox()->setValue(200);
+        QSignalSpy finished(dialog, &fd::EstimateDialog::finished);
+        QTest::mouseClick(dialog->runButton(), Qt::LeftButton);
+        QVERIFY(finished.wait(60000));
+        QVERIFY(dialog->isCurrent());
+        auto* stale = dialog->findChild<QLabel*>("estimateStale");
+        QVERIFY(stale);
+        QVERIFY(!stale->isVisible());
+        const QString dir = QDir::tempPath();
+        const QString mine = dir + "/fd-first-use-fig07.pdf", other = dir + "/fd-first-use-fig09.pdf";
+        QString error;
+        QVERIFY2(fd::writeReport(&t.w, t.sim, mine, &error), qPrintable(error));
+        // Another document in the same window: the estimate is not its own.
+        QVERIFY(t.open("fig09-proposed.json"));
+        QVERIFY(!dialog->isCurrent());
+        QVERIFY(stale->isVisible());
+        QVERIFY(stale->text().contains("Stale"));
+        QVERIFY2(fd::writeReport(&t.w, t.sim, other, &error), qPrintable(error));
+        const QString pdftotext = QStandardPaths::findExecutable("pdftotext");
+        if (pdftotext.isEmpty()) QSKIP("pdftotext (poppler) is not installed");
+        auto text = [&](const QString& pdf) {
+            QProcess p;
+            p.start(pdftotext, {pdf, "-"});
+            p.waitForFinished(30000);
+            return QString::fromUtf8(p.readAllStandardOutput()).simplified();
+        };
+        const QString a = text(mine), b = text(other);
+        QVERIFY2(a.contains("Estimate of E") && a.contains("Worst start"), qPrintable(a.right(400)));
+        QVERIFY2(!b.contains("Estimate of E") && !b.contains("Worst start"), qPrintable(b.right(400)));
+        QVERIFY2(b.contains("Not included: the estimate of E"), qPrintable(b.right(400)));
+        QVERIFY(b.contains("Seed: none"));
+        // The same design again: the estimate is the document's again.
+        QVERIFY(t.open("fig07-proposed.json"));
+        QVERIFY(dialog->isCurrent());
+        QVERIFY(!stale->isVisible());
+    }
 };
 
 QTEST_MAIN(FirstUseTest)

@@ -264,6 +264,12 @@ void DesignDock::documentChanged() {
     stale_ = true;
 }
 
+bool DesignDock::isCurrent() const {
+    const SweepOutcome& out = runner_->outcome();
+    return !runner_->isRunning() && out.result && plot_->result() == out.result.get() &&
+           sameScenario(withSwept(doc_->scenario(), out.scenario, shownParameters_), out.scenario);
+}
+
 void DesignDock::setStatus(const QString& text) { status_->setText(text); }
 QString DesignDock::statusText() const { return status_->text(); }
 

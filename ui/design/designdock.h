@@ -56,6 +56,9 @@ public:
     SweepRunner* runner() const { return runner_; }
     QString statusText() const;
     bool isStale() const { return stale_; }
+    /// The shown sweep is of the document as it is now (up to the swept parameters): another
+    /// document or any other edit since the run makes it stale (the report then leaves it out).
+    bool isCurrent() const;
 
 public slots:
     void start();

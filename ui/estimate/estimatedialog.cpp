@@ -1,13 +1,16 @@
 #include "estimate/estimatedialog.h"
 
+#include "designerwindow.h"
 #include "document.h"
 #include "filecontroller.h"
+#include "mainwindow.h"
 
 #include "formation/error.h"
 
 #include <QCheckBox>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
+#include <QFileInfo>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -90,10 +93,11 @@ EstimateDialog::EstimateDialog(Document* doc, FileController* files, QWidget* pa
     cancel_->setToolTip(tr("Stop the running estimate (nothing is kept)"));
     cancel_->setEnabled(false);
     openWorst_ = new QPushButton(tr("&Open Worst Start"));
-    openWorst_->setToolTip(tr("Open the design with the worst valid start as a new, unsaved document"));
+    openWorst_->setToolTip(tr("Open the design with the worst valid start in a new window, as an untitled "
+                              "document (the current one stays open)"));
     openWorst_->setEnabled(false);
     toBound_ = new QCheckBox(tr("Axis up to the &bound"));
-    toBound_->setChecked(true);
+    toBound_->setChecked(false);  // the bound is often far above the samples: the bars would be a sliver
     toBound_->setToolTip(tr("Show the horizontal axis up to the Theorem 1 bound (off: up to the samples only)"));
     progress_ = new QProgressBar;
     progress_->setRange(0, 1000);
@@ -107,12 +111,18 @@ EstimateDialog::EstimateDialog(Document* doc, FileController* files, QWidget* pa
     status_ = new QLabel;
     status_->setWordWrap(true);
     status_->setToolTip(tr("State of the last run"));
+    stale_ = new QLabel;
+    stale_->setObjectName("estimateStale");
+    stale_->setWordWrap(true);
+    stale_->setStyleSheet(QStringLiteral("color: #b3261e"));
+    stale_->setToolTip(tr("An estimate belongs to the design it was run on"));
+    stale_->hide();
 
     plot_ = new QCustomPlot;
     plot_->setMinimumSize(520, 280);
-    plot_->setToolTip(tr("Histogram of the index max ||x - x*|| over the valid runs; blue: random starts, "
+    plot_->setToolTip(tr("Histogram of the index maxₜ ‖x − x*‖∞ over the valid runs; blue: random starts, "
                          "orange: local search; red line: Theorem 1 bound; green line: the design's own start"));
-    plot_->xAxis->setLabel(tr("max_t ||x(t) - x*(t)||_inf"));
+    plot_->xAxis->setLabel(tr("maxₜ ‖x(t) − x*(t)‖∞"));
     plot_->yAxis->setLabel(tr("runs"));
     randomBars_ = new QCPBars(plot_->xAxis, plot_->yAxis);
     randomBars_->setName(tr("random starts"));
@@ -126,9 +136,14 @@ EstimateDialog::EstimateDialog(Document* doc, FileController* files, QWidget* pa
     marker(plot_, QColor(200, 30, 30), "bound", tr("Theorem 1 bound"), 3, true);
     marker(plot_, QColor(30, 150, 60), "file", tr("this start"), 1);
     marker(plot_, QColor(90, 90, 90), "estimate", tr("estimate"), 2);
+    // The legend in a row of its own below the axes: never over the bars.
     plot_->legend->setVisible(true);
-    plot_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignHCenter | Qt::AlignTop);
-    plot_->legend->setBrush(QColor(255, 255, 255, 220));
+    plot_->axisRect()->insetLayout()->take(plot_->legend);
+    plot_->plotLayout()->addElement(1, 0, plot_->legend);
+    plot_->plotLayout()->setRowStretchFactor(1, 0.001);
+    plot_->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
+    plot_->legend->setBorderPen(Qt::NoPen);
+    plot_->legend->setMargins(QMargins(4, 0, 4, 2));
 
     auto* form = new QFormLayout;
     form->addRow(tr("&Samples:"), samples_);
@@ -149,6 +164,7 @@ EstimateDialog::EstimateDialog(Document* doc, FileController* files, QWidget* pa
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(form);
     layout->addLayout(buttons);
+    layout->addWidget(stale_);
     layout->addWidget(summary_);
     layout->addWidget(plot_, 1);
     layout->addWidget(status_);
@@ -168,6 +184,26 @@ EstimateDialog::EstimateDialog(Document* doc, FileController* files, QWidget* pa
     });
     connect(&watcher_, &QFutureWatcherBase::finished, this, &EstimateDialog::done);
     connect(this, &QDialog::rejected, this, &EstimateDialog::cancel);
+    connect(doc_, &Document::changed, this, &EstimateDialog::documentChanged);
+    connect(doc_, &Document::replaced, this, &EstimateDialog::documentChanged);
+}
+
+bool EstimateDialog::isCurrent() const {
+    if (!result_) return false;
+    formation::Scenario now = doc_->scenario(), then = scenario_;
+    now.name.clear();
+    then.name.clear();
+    return now == then;
+}
+
+void EstimateDialog::documentChanged() {
+    const bool stale = result_ && !running_ && !isCurrent();
+    stale_->setVisible(stale);
+    if (stale)
+        stale_->setText(tr("<b>Stale:</b> this estimate is of “%1” as it was when Run was pressed, not of "
+                           "the design now open (%2). Run again to estimate this one.")
+                            .arg(scenario_.name.empty() ? tr("untitled") : QString::fromStdString(scenario_.name),
+                                 doc_->displayName()));
 }
 
 EstimateDialog::~EstimateDialog() {
@@ -180,6 +216,7 @@ QString EstimateDialog::statusText() const { return status_->text(); }
 void EstimateDialog::start() {
     if (running_) return;
     scenario_ = doc_->scenario();
+    runFile_ = doc_->displayName();
     formation::EstimateOptions o;
     o.samples = samples_->value();
     o.spread = spread_->value();
@@ -236,6 +273,7 @@ void EstimateDialog::done() {
     result_ = out.result;
     progress_->setValue(1000);
     showResult();
+    documentChanged();  // an edit while it ran: the result is of the snapshot, marked stale
     emit finished(true);
 }
 
@@ -308,13 +346,15 @@ void EstimateDialog::updatePlotRange() {
 }
 
 bool EstimateDialog::openWorstStart() {
-    if (!result_ || !result_->estimate) return false;
-    if (files_ && !files_->maybeSave()) return false;
+    auto* window = qobject_cast<MainWindow*>(parentWidget());
+    if (!window || !result_ || !result_->estimate) return false;
     const QString name = QString::fromStdString(scenario_.name);
-    doc_->reset(formation::withStart(scenario_, result_->start), QString());
+    // Named after the document the estimate was run on, whatever is open now.
+    MainWindow* w = openInNewWindow(window, formation::withStart(scenario_, result_->start),
+                                    tr("%1-worst-start.json").arg(QFileInfo(runFile_).completeBaseName()));
     // A named change makes the new document "modified", so closing it asks to save.
-    doc_->setName(tr("%1 — worst start of the estimate of E (%2)")
-                      .arg(name.isEmpty() ? tr("untitled") : name, number(*result_->estimate)));
+    w->document()->setName(tr("%1 — worst start of the estimate of E (%2)")
+                               .arg(name.isEmpty() ? tr("untitled") : name, number(*result_->estimate)));
     return true;
 }
 

@@ -2,8 +2,9 @@
 // Analysis > Estimate E...: runs formation::estimateE (docs/estimate.md) on a
 // snapshot of the document off the UI thread, with progress and Cancel; shows
 // the histogram of the valid indices with the Theorem 1 bound and the file's
-// own index marked, the estimate and the ratio, and opens the worst start as
-// a new (unsaved) document.
+// own index marked, the estimate and the ratio, and opens the worst start in
+// a new window as an untitled document. An edit or another document marks the
+// shown estimate stale (isCurrent()).
 
 #include "formation/estimate.h"
 
@@ -46,12 +47,16 @@ public:
     bool isRunning() const { return running_; }
     /// The last finished estimate (null before the first or after an error).
     const formation::EstimateResult* result() const { return result_.get(); }
+    /// The last estimate is of the document as it is now (the same scenario up to its name): another
+    /// document or an edit since the run makes it stale, marked so in the dialog and left out of the report.
+    bool isCurrent() const;
     QString statusText() const;
 
 public slots:
     void start();
     void cancel();
-    /// Replaces the document with the scenario at the worst start (after the unsaved-changes prompt).
+    /// Opens the scenario at the worst start in a new window, as an untitled document named after the
+    /// estimate; the current document is left as it is.
     bool openWorstStart();
 
 signals:
@@ -66,16 +71,18 @@ private:
     void done();
     void showResult();
     void updatePlotRange();
+    void documentChanged();
 
     Document* doc_;
     FileController* files_;
     formation::Scenario scenario_;  ///< the snapshot the last run used
+    QString runFile_;  ///< the document's name then (the worst start is named after it)
     QSpinBox *samples_, *seed_;
     QDoubleSpinBox* spread_;
     QPushButton *run_, *cancel_, *openWorst_;
     QCheckBox* toBound_;
     QProgressBar* progress_;
-    QLabel *summary_, *status_;
+    QLabel *summary_, *status_, *stale_;
     QCustomPlot* plot_;
     QCPBars *randomBars_, *localBars_;
     QTimer* poll_;

@@ -17,14 +17,12 @@ QString recoveryDirectory() {
     return env.isEmpty() ? AutoSaver::defaultDirectory() : env;
 }
 
-AutoSaver* installRecovery(MainWindow* window) {
+AutoSaver* installRecovery(MainWindow* window, bool prompt) {
     auto* saver = new AutoSaver(window->document(), window);
     saver->setDirectory(recoveryDirectory());
     QObject::connect(saver, &AutoSaver::message, window->statusBar(), &QStatusBar::showMessage);
     QObject::connect(qApp, &QCoreApplication::aboutToQuit, saver, &AutoSaver::closeCleanly);
-    const bool prompt =
-        qEnvironmentVariableIsEmpty("FD_NO_RECOVERY") && QSettings().value("recovery/prompt", true).toBool();
-    if (prompt) {
+    if (prompt && qEnvironmentVariableIsEmpty("FD_NO_RECOVERY") && QSettings().value("recovery/prompt", true).toBool()) {
         QPointer<MainWindow> w(window);
         QTimer::singleShot(0, window, [w, saver] {
             if (w) promptForRecovery(w, w->document(), saver, saver->directory());

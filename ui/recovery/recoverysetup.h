@@ -16,7 +16,8 @@ class MainWindow;
 QString recoveryDirectory();
 /// Creates the window's AutoSaver (a child of the window, status messages in
 /// its status bar, removed cleanly when the application quits normally) and,
-/// unless disabled, schedules the recovery prompt once the event loop runs.
-AutoSaver* installRecovery(MainWindow* window);
+/// unless disabled (or `prompt` is false: a second window), schedules the recovery prompt once the
+/// event loop runs.
+AutoSaver* installRecovery(MainWindow* window, bool prompt = true);
 
 }  // namespace fd

@@ -24,6 +24,7 @@
 #include <QGraphicsScene>
 #include <QPainter>
 #include <QPdfWriter>
+#include <QStringList>
 #include <QTextDocument>
 #include <QThread>
 #include <qcustomplot.h>
@@ -138,8 +139,8 @@ bool writeReport(MainWindow* window, SimDocks* sim, const QString& path, QString
     const auto* estimateDialog = window->findChild<EstimateDialog*>();
     const formation::Provenance provenance = formation::makeProvenance(
         sc, command, QThread::idealThreadCount(),
-        estimateDialog && estimateDialog->result() ? std::optional<std::uint64_t>(estimateDialog->result()->seed)
-                                                   : std::nullopt);
+        estimateDialog && estimateDialog->isCurrent() ? std::optional<std::uint64_t>(estimateDialog->result()->seed)
+                                                      : std::nullopt);
     pdf.setCreator(QStringLiteral("Formation Designer %1 (commit %2)")
                        .arg(QString::fromStdString(provenance.version), QString::fromStdString(provenance.commit)));
     QCPPainter p(&pdf);
@@ -200,17 +201,28 @@ bool writeReport(MainWindow* window, SimDocks* sim, const QString& path, QString
     // 4. The design assistant, when it has something to show.
     auto* design = window->findChild<DesignDock*>();
     auto* estimate = window->findChild<EstimateDialog*>();
-    const bool sweep = design && design->sweepPlot()->result();
-    if (sweep || (estimate && estimate->result())) {
+    // Results belong to the design they were computed for: one of another document or of an earlier
+    // version of this one is left out, with a line saying so.
+    const bool sweep = design && design->isCurrent();
+    const bool estimated = estimate && estimate->isCurrent();
+    QStringList left;
+    if (design && design->sweepPlot()->result() && !sweep) left << QStringLiteral("the sweep of the Design dock");
+    if (estimate && estimate->result() && !estimated) left << QStringLiteral("the estimate of E");
+    if (sweep || estimated || !left.isEmpty()) {
         pdf.newPage();
         double top = kMargin;
+        if (!left.isEmpty())
+            top += drawHtml(p,
+                            "<p><i>Not included: " + esc(left.join(" and ")) +
+                                ", computed for another design or an earlier version of this one.</i></p>",
+                            QRectF(kMargin, top, w, 60));
         if (sweep) {
             top += drawHtml(p, "<h2>Sweep</h2><p>" + esc(design->statusText()) + "</p>", QRectF(kMargin, top, w, 80));
             plotAt(design->sweepPlot(), QRectF(kMargin, top, w, 260));
             plotAt(design->tradeOffPlot(), QRectF(kMargin, top + 270, w, 220));
             top += 500;
         }
-        if (estimate && estimate->result()) {
+        if (estimated) {
             top += drawHtml(p, "<h2>Estimate of E</h2><p>" + esc(estimate->statusText()) + "</p>",
                             QRectF(kMargin, top, w, 80));
             plotAt(estimate->plot(), QRectF(kMargin, top, w, std::min(240.0, kPageH - top - kMargin)));
