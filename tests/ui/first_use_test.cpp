@@ -149,6 +149,30 @@ private slots:
         QVERIFY(dialog->isCurrent());
         QVERIFY(!stale->isVisible());
     }
+
+    void applyingTheKappaAdviceLeavesSpaceToPlay() {
+        Window t;
+        QVERIFY(t.open("fig07-proposed.json"));
+        auto* apply = t.w.findChild<QPushButton*>("kappaAdviceApply");
+        QVERIFY(apply);
+        QTRY_VERIFY_WITH_TIMEOUT(apply->isEnabled(), 60000);
+        QTest::mouseClick(t.w.view()->viewport(), Qt::LeftButton, {}, QPoint(8, 8));  // empty canvas
+        const double before = t.doc()->scenario().controller.kappa;
+        QTest::mouseClick(apply, Qt::LeftButton);
+        QVERIFY(t.doc()->scenario().controller.kappa != before);
+        QVERIFY(t.waitForResult());
+        QWidget* focus = QApplication::focusWidget();
+        QVERIFY(focus);
+        QVERIFY2(!qobject_cast<QAbstractSpinBox*>(focus) && !qobject_cast<QLineEdit*>(focus),
+                 focus->metaObject()->className());
+        QAction* play = t.w.findChild<fd::SimControls*>()->playAction();
+        QVERIFY(play->isEnabled());
+        QVERIFY(!play->isChecked());
+        QTest::keyClick(focus, Qt::Key_Space);
+        QVERIFY(play->isChecked());
+        QTest::keyClick(focus, Qt::Key_Space);
+        QVERIFY(!play->isChecked());
+    }
 };
 
 QTEST_MAIN(FirstUseTest)

@@ -71,6 +71,10 @@ KappaAdvicePanel::KappaAdvicePanel(Document* doc, QWidget* parent) : QWidget(par
     apply_->setObjectName("kappaAdviceApply");
     apply_->setEnabled(false);
     apply_->setToolTip(tr("Set \u03ba to the advised value (one undo step)"));
+    // A click applies without taking the focus: the button is disabled at once (the advice is recomputed),
+    // and Qt would then pass the focus on to the next field (Rotation step), where Space types instead of
+    // playing. Tab still reaches it.
+    apply_->setFocusPolicy(Qt::TabFocus);
     text_ = new QLabel(this);
     text_->setObjectName("kappaAdvice");
     text_->setWordWrap(true);
