@@ -16,6 +16,7 @@ add_library(formation_ui STATIC
   shortcutfilter.h shortcutfilter.cpp
   shortcutsdialog.h shortcutsdialog.cpp
   mainwindow.h mainwindow.cpp
+  docklayout.h docklayout.cpp
   simdocks.h simdocks.cpp
   exportactions.h exportactions.cpp
   batch.h batch.cpp

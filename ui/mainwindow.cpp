@@ -3,6 +3,7 @@
 #include "canvas/canvasview.h"
 #include "canvas/formationscene.h"
 #include "canvas/tool.h"
+#include "docklayout.h"
 #include "document.h"
 #include "estimate/estimatedialog.h"
 #include "filecontroller.h"
@@ -16,9 +17,12 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDockWidget>
+#include <QGuiApplication>
 #include <QLabel>
+#include <QLayout>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QScreen>
 #include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
@@ -27,6 +31,11 @@
 #include <QUndoView>
 
 namespace fd {
+
+namespace {
+/// The title bar and borders a window manager adds (the frame is not known before the window is shown).
+const QMargins kFrameGuess(4, 30, 4, 4);
+}  // namespace
 
 MainWindow::MainWindow(bool useSettings, QWidget* parent)
     : QMainWindow(parent), useSettings_(useSettings), doc_(new Document(this)) {
@@ -54,8 +63,16 @@ MainWindow::MainWindow(bool useSettings, QWidget* parent)
     });
     updateTitle();
     qApp->installEventFilter(new ShortcutFilter(this));  // window shortcuts also while a text field has focus
-    resize(1280, 820);
-    setTool(0);  // geometry and dock layout are restored when first shown (showEvent)
+    // Until the docks are arranged (setVisible), the layout does not impose its minimum size: that of the
+    // docks as the modules add them (side by side) would widen the window for good (1436 px at 1280).
+    layout()->setSizeConstraint(QLayout::SetNoConstraint);
+    // The default size on the screen it opens on (1440x900 at most); a saved geometry is read now, before
+    // the native window exists, so that it is placed once (restored later, it crept down by the title bar).
+    const QScreen* screen = this->screen() ? this->screen() : QGuiApplication::primaryScreen();
+    const QRect available = screen ? screen->availableGeometry() : QRect(0, 0, 1440, 900);
+    resize(fitToScreen(QRect(available.topLeft(), QSize(1440, 900)), available, kFrameGuess).size());
+    if (useSettings_) readGeometry();
+    setTool(0);  // the dock layout is restored or arranged when first shown (showEvent)
 }
 
 MainWindow::~MainWindow() = default;
@@ -179,6 +196,32 @@ void MainWindow::createMenus() {
     viewMenu_->addAction(snap_);
     viewMenu_->addSeparator();
     docksMenu_ = viewMenu_->addMenu(tr("&Docks"));
+    QMenu* layouts = viewMenu_->addMenu(tr("&Layout"));
+    layouts->setObjectName("layoutMenu");
+    layouts->setToolTipsVisible(true);
+    auto* group = new QActionGroup(this);
+    const struct {
+        DockLayout layout;
+        QString text, tip;
+    } kinds[] = {{DockLayout::Design, tr("&Design"),
+                  tr("The canvas first: checks and parameters at the sides, the plots as tabs of one low row")},
+                 {DockLayout::Analysis, tr("&Analysis"), tr("The Inputs and Analysis plots side by side, taller")}};
+    for (const auto& k : kinds) {
+        QAction* a = layouts->addAction(k.text);
+        a->setObjectName(layoutKey(k.layout) + "LayoutAction");
+        a->setCheckable(true);
+        a->setChecked(k.layout == layout_);
+        a->setStatusTip(k.tip + tr(" (each layout keeps its changes)"));
+        a->setToolTip(a->statusTip());
+        group->addAction(a);
+        const DockLayout l = k.layout;
+        connect(a, &QAction::triggered, this, [this, l] { switchLayout(l); });
+    }
+    layouts->addSeparator();
+    QAction* reset = layouts->addAction(tr("&Reset Layout"), this, [this] { arrangeDocks(this, layout_); });
+    reset->setObjectName("resetLayoutAction");
+    reset->setStatusTip(tr("Arrange the docks of the current layout as they first were"));
+    reset->setToolTip(reset->statusTip());
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     QAction* keys = help->addAction(tr("&Keyboard Shortcuts"), this, [this] {
@@ -267,7 +310,6 @@ void MainWindow::createDocks() {
     addDock(undoDock, Qt::RightDockWidgetArea);
     tabifyDockWidget(paramDock, undoDock);  // a tab behind the parameters: they get the whole column
     paramDock->raise();
-    resizeDocks({paramDock}, {340}, Qt::Horizontal);
 }
 
 void MainWindow::addDock(QDockWidget* dock, Qt::DockWidgetArea area) {
@@ -289,14 +331,33 @@ void MainWindow::updateTitle() {
     setWindowModified(doc_->isModified());
 }
 
-void MainWindow::showEvent(QShowEvent* e) {
-    // Restored here, not in the constructor, so that docks and tool bars other
-    // modules add after construction get their saved places too.
-    if (useSettings_ && !settingsRestored_) {
+void MainWindow::setVisible(bool visible) {
+    // The dock layout is restored (or arranged) here, not in the constructor, so that docks and tool bars
+    // other modules add after construction get their saved places too.
+    const bool first = visible && !settingsRestored_;
+    bool restored = false;
+    if (first) {
         settingsRestored_ = true;
-        readSettings();
+        if (useSettings_) restored = readSettings();
+        if (!restored) arrangeDocks(this, layout_);
     }
-    QMainWindow::showEvent(e);
+    QMainWindow::setVisible(visible);
+    if (!first) return;
+    if (!restored) arrangeDocks(this, layout_);  // the dock sizes, now that the window has its own
+    layout()->setSizeConstraint(QLayout::SetDefaultConstraint);  // the arranged docks' minimum from now on
+}
+
+DockLayout MainWindow::dockLayout() const { return layout_; }
+
+void MainWindow::switchLayout(DockLayout layout) {
+    if (auto* a = findChild<QAction*>(layoutKey(layout) + "LayoutAction")) a->setChecked(true);
+    if (layout == layout_) return;
+    QSettings s;
+    if (useSettings_) s.setValue("layout/" + layoutKey(layout_), saveState());
+    layout_ = layout;
+    const QString key = "layout/" + layoutKey(layout);
+    if (!useSettings_ || !s.contains(key) || !restoreState(s.value(key).toByteArray())) arrangeDocks(this, layout);
+    if (useSettings_) s.setValue("layout/current", layoutKey(layout));
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {
@@ -308,17 +369,40 @@ void MainWindow::closeEvent(QCloseEvent* e) {
     e->accept();
 }
 
-void MainWindow::readSettings() {
+void MainWindow::readGeometry() {
     QSettings s;
-    if (s.contains("window/geometry")) restoreGeometry(s.value("window/geometry").toByteArray());
-    if (s.contains("window/state")) restoreState(s.value("window/state").toByteArray());
+    QRect wanted;
+    if (s.contains("window/rect"))
+        wanted = s.value("window/rect").toRect();
+    else if (s.contains("window/geometry") && restoreGeometry(s.value("window/geometry").toByteArray()))
+        wanted = geometry();  // saved by an earlier version
+    if (!wanted.isValid()) return;
+    const QScreen* screen = QGuiApplication::screenAt(wanted.center());
+    if (!screen) screen = this->screen() ? this->screen() : QGuiApplication::primaryScreen();
+    // A geometry saved on a larger screen (or one no longer attached) is fitted to this one.
+    if (screen) wanted = fitToScreen(wanted, screen->availableGeometry(), kFrameGuess);
+    setGeometry(wanted);
+    if (s.value("window/maximized", false).toBool()) setWindowState(windowState() | Qt::WindowMaximized);
+}
+
+bool MainWindow::readSettings() {
+    QSettings s;
+    layout_ = s.value("layout/current").toString() == layoutKey(DockLayout::Analysis) ? DockLayout::Analysis
+                                                                                      : DockLayout::Design;
+    if (auto* a = findChild<QAction*>(layoutKey(layout_) + "LayoutAction")) a->setChecked(true);
     snap_->setChecked(s.value("canvas/snap", true).toBool());
+    return s.contains("window/state") && restoreState(s.value("window/state").toByteArray());
 }
 
 void MainWindow::writeSettings() {
     QSettings s;
-    s.setValue("window/geometry", saveGeometry());
+    // The client area, not saveGeometry()'s frame: restored with setGeometry() it round-trips exactly.
+    s.setValue("window/rect", isMaximized() || isFullScreen() ? normalGeometry() : geometry());
+    s.setValue("window/maximized", isMaximized());
+    s.remove("window/geometry");
     s.setValue("window/state", saveState());
+    s.setValue("layout/" + layoutKey(layout_), saveState());
+    s.setValue("layout/current", layoutKey(layout_));
     s.setValue("canvas/snap", snap_->isChecked());
 }
 

@@ -8,6 +8,8 @@
 // and view() give access to the model and the canvas (see canvas/canvas.h for
 // the z-order bands of overlay items).
 
+#include "docklayout.h"
+
 #include <QMainWindow>
 
 class QActionGroup;
@@ -53,10 +55,14 @@ public:
     /// Selects a tool: 0 = Select, 1 = Add robot, 2 = Connect.
     void setTool(int index);
     bool openFile(const QString& path);
+    /// View > Layout: the current dock layout; switching saves the current one's state (QSettings)
+    /// and restores the other's, or arranges it (arrangeDocks) the first time.
+    DockLayout dockLayout() const;
+    void switchLayout(DockLayout layout);
 
 protected:
     void closeEvent(QCloseEvent* e) override;
-    void showEvent(QShowEvent* e) override;
+    void setVisible(bool visible) override;
 
 private:
     void createActions();
@@ -65,11 +71,14 @@ private:
     void createDocks();
     void createStatusBar();
     void updateTitle();
-    void readSettings();
+    void readGeometry();
+    /// The layout, snapping and dock state; false if no dock state was restored.
+    bool readSettings();
     void writeSettings();
 
     bool useSettings_;
     bool settingsRestored_ = false;
+    DockLayout layout_ = DockLayout::Design;
     Document* doc_;
     canvas::FormationScene* scene_;
     canvas::CanvasView* view_;

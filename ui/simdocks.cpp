@@ -68,9 +68,7 @@ SimDocks::SimDocks(MainWindow* window) : QObject(window), window_(window) {
     auto* analysisDock = makeDock(window, tr("Analysis plots"), "analysisPlotsDock", analysis_);
     window->addDock(analysisDock, Qt::BottomDockWidgetArea);
     window->splitDockWidget(inputsDock, analysisDock, Qt::Horizontal);
-    window->resizeDocks({checksDock}, {330}, Qt::Horizontal);
-    window->resizeDocks({inputsDock, analysisDock}, {560, 560}, Qt::Horizontal);
-    window->resizeDocks({inputsDock}, {340}, Qt::Vertical);
+    // Their sizes and tabs: arrangeDocks (docklayout.h) when the window is first shown.
     follow_ = new QAction(tr("F&ollow the Robots"), this);
     follow_->setCheckable(true);
     follow_->setChecked(true);
@@ -80,6 +78,8 @@ SimDocks::SimDocks(MainWindow* window) : QObject(window), window_(window) {
     createCompare();
     createMenu();
 
+    // Fit to View (F, Ctrl+0, the tool button) frames the design and the trajectories.
+    window->view()->setFitContent([this] { return fitContent(); });
     new Suggestions(window, checks_);  // the (C1) repair and the edge suggestions (formation/suggest.h)
     connect(checks_, &ChecksPanel::highlightRobots, overlay_, &SimOverlay::setHighlightedRobots);
     connect(compare_, &CompareModel::resultChanged, this, [this](const SimResultPtr& r) {
@@ -177,14 +177,18 @@ void SimDocks::createMenu() {
     menu->addAction(tr("Export plot…"), analysis_, &PlotPanel::exportPlot);
 }
 
-void SimDocks::fitAll() {
+QRectF SimDocks::fitContent() const {
+    const formation::Scenario& now = window_->document()->scenario();
     QRectF r = window_->scene()->designRect();
-    if (const SimResultPtr res = model_->result()) r = r.united(trajectoryBounds(*res));
-    if (const SimResultPtr res = compare_->result()) r = r.united(trajectoryBounds(*res));
-    if (r.isEmpty()) return window_->view()->fitDesign();
-    const double margin = std::max(r.width(), r.height()) * 0.06 + 20;
-    window_->view()->fitInView(r.adjusted(-margin, -margin, margin, margin), Qt::KeepAspectRatio);
+    // Only runs of the design shown (just after an open, the previous document's run is still there).
+    if (const SimResultPtr res = model_->result(); res && res->scenario.robots == now.robots)
+        r = r.united(trajectoryBounds(*res, 0.0));
+    if (const SimResultPtr res = compare_->result(); res && res->scenario.robots == now.robots)
+        r = r.united(trajectoryBounds(*res, 0.0));
+    return r;
 }
+
+void SimDocks::fitAll() { window_->view()->fitDesign(); }
 
 void SimDocks::follow() {
     const SimResultPtr r = model_->result();

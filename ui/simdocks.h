@@ -6,6 +6,7 @@
 // the UI thread, the other law's run too while Compare laws is on.
 
 #include <QObject>
+#include <QRectF>
 
 class QAction;
 
@@ -37,6 +38,8 @@ public:
     bool showTime(int t, int timeoutMs = 60000);
     /// Fits the view to the design and the simulated trajectories.
     void fitAll();
+    /// The design and the simulated trajectories of both runs (scene coordinates): what Fit to View frames.
+    QRectF fitContent() const;
     /// "Follow the robots" (on by default): while playing the view keeps every robot in sight.
     QAction* followAction() const { return follow_; }
     /// "Compare laws" (checkable, remembered in QSettings; not a document edit): the other law's run too.

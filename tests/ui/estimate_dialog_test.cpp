@@ -11,10 +11,10 @@
 #include "formation/scenario_io.h"
 
 #include <QAction>
-#include <QCheckBox>
 #include <QApplication>
-#include <QFileInfo>
+#include <QCheckBox>
 #include <QDoubleSpinBox>
+#include <QFileInfo>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSignalSpy>

@@ -6,6 +6,8 @@
 #include "panels/expressionfield.h"
 #include "panels/parameterpanel.h"
 #include "playback/simcontrols.h"
+#include "plots/plotpanel.h"
+#include "plots/simplot.h"
 #include "report/reportwriter.h"
 #include "window_fixture.h"
 
@@ -14,15 +16,19 @@
 #include <QDir>
 #include <QFile>
 #include <QFileDialog>
-#include <QMenu>
-#include <QTimer>
+#include <QFileInfo>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMenu>
 #include <QProcess>
 #include <QPushButton>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QStandardPaths>
+#include <QTimer>
+#include <QToolButton>
+#include <qcustomplot.h>
 #include <QUndoStack>
 
 using Window = fdtest::Window;

@@ -3,6 +3,7 @@
 // MainWindow without saved settings, its simulation docks, quiet file
 // handling (errors to lastError(), no message boxes), shown and active.
 #include "canvas/canvasview.h"
+#include "designerwindow.h"
 #include "document.h"
 #include "filecontroller.h"
 #include "mainwindow.h"
@@ -20,7 +21,10 @@ struct Window {
     fd::MainWindow w;
     fd::SimDocks* sim;
     /// An invalid `size` keeps the window's own (the default, or the saved one with `settings`).
-    explicit Window(QSize size = QSize(1300, 900), bool settings = false) : w(settings), sim(new fd::SimDocks(&w)) {
+    /// `assembled`: the whole window of formation-designer (fd::assembleWindow: also the Design dock
+    /// and File > Export).
+    explicit Window(QSize size = QSize(1300, 900), bool settings = false, bool assembled = false)
+        : w(settings), sim(assembled ? fd::assembleWindow(&w) : new fd::SimDocks(&w)) {
         w.files()->setQuiet(true);
         if (size.isValid()) w.resize(size);
         w.show();
@@ -30,9 +34,7 @@ struct Window {
     }
     fd::Document* doc() { return w.document(); }
     /// Opens examples/NAME and waits for its complete analysis.
-    bool open(const QString& name) {
-        return w.openFile(QStringLiteral(FD_EXAMPLES_DIR "/") + name) && waitForResult();
-    }
+    bool open(const QString& name) { return w.openFile(QStringLiteral(FD_EXAMPLES_DIR "/") + name) && waitForResult(); }
     /// Waits for the analysis of the current design (also one queued by an edit this turn).
     bool waitForResult() { return sim->showTime(0) && sim->model()->result()->complete; }
 };

@@ -78,9 +78,11 @@ void CanvasView::zoomBy(double factor) {
 }
 
 void CanvasView::fitDesign() {
-    QRectF r = scene_->contentRect();  // the design and the simulated trajectories
+    // The design and what the docks add (the simulated trajectories), not every overlay item of the scene
+    // (contentRect): items drawn at a fixed size on screen have scene bounds that depend on the zoom.
+    QRectF r = fitContent_ ? fitContent_() : scene_->designRect();
     if (r.isEmpty()) r = QRectF(-100, -100, 200, 200);  // 2 m around the origin
-    const double margin = std::max(r.width(), r.height()) * 0.12 + 20;
+    const double margin = std::max(r.width(), r.height()) * 0.04 + 10;
     fitInView(r.adjusted(-margin, -margin, margin, margin), Qt::KeepAspectRatio);
     emit zoomChanged(zoom() * kUnitsPerMetre);
 }

@@ -7,6 +7,8 @@
 #include <QGraphicsView>
 #include <QList>
 
+#include <functional>
+
 class QAction;
 
 namespace fd::canvas {
@@ -37,11 +39,15 @@ public:
     /// Window actions the context menu offers too (its enabled ones, below a separator), e.g. suggestions.
     void addContextAction(QAction* action) { contextActions_.push_back(action); }
     const QList<QAction*>& contextActions() const { return contextActions_; }
+    /// What Fit to View frames (scene coordinates): by default the design (robots and targets);
+    /// the simulation docks add the simulated trajectories.
+    void setFitContent(std::function<QRectF()> content) { fitContent_ = std::move(content); }
 
 public slots:
     void zoomIn();
     void zoomOut();
     void zoomBy(double factor);
+    /// Fit to View (F, Ctrl+0): the fit content with a small margin.
     void fitDesign();
 
 signals:
@@ -66,6 +72,7 @@ private:
     double gridStepMetres() const;
     FormationScene* scene_;
     Tool* tool_ = nullptr;
+    std::function<QRectF()> fitContent_;
     bool snap_ = true;
     bool panning_ = false;
     QPoint panLast_;

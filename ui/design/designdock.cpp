@@ -15,6 +15,7 @@
 #include <QMenu>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSpinBox>
 #include <QTabWidget>
 #include <QUndoStack>
@@ -108,7 +109,12 @@ DesignDock::DesignDock(Document* doc, QWidget* parent) : QDockWidget(tr("Design"
     layout->addWidget(progress_);
     layout->addWidget(status_);
     layout->addWidget(tabs_, 1);
-    setWidget(body);
+    // Scrolled when the row below the canvas is low: the dock never takes the canvas's height.
+    auto* scroll = new QScrollArea;
+    scroll->setWidget(body);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    setWidget(scroll);
 
     runner_ = new SweepRunner(this);
     connect(run_, &QPushButton::clicked, this, &DesignDock::start);

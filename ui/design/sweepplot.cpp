@@ -87,7 +87,7 @@ SweepPlot::SweepPlot(View view, QWidget* parent) : QCustomPlot(parent), view_(vi
     axisRect()->insetLayout()->take(legend);  // below the axes: it never covers data
     plotLayout()->addElement(1, 0, legend);
     plotLayout()->setRowStretchFactor(1, 0.001);
-    setMinimumSize(320, 220);
+    setMinimumSize(240, 140);
     setToolTip(view == View::TradeOff
                    ? tr("Theorem 1 bound against the steps the twin needs to settle, one point per \u03ba of the "
                         "sweep; click a point to set \u03ba (one undo step)")

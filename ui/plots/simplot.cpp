@@ -56,7 +56,8 @@ SimPlot::SimPlot(Kind kind, QWidget* parent) : QCustomPlot(parent), kind_(kind) 
             if (a != b)
                 connect(a->axis(QCPAxis::atBottom), qOverload<const QCPRange&>(&QCPAxis::rangeChanged),
                         b->axis(QCPAxis::atBottom), qOverload<const QCPRange&>(&QCPAxis::setRange));
-    setMinimumHeight(def.rows > 1 ? 260 : 150);
+    // Small minimums: the plots share a row below the canvas, which keeps at least half of the window.
+    setMinimumHeight(def.rows > 1 ? 120 : 90);
     // The time cursors have a layer of their own with its own paint buffer:
     // a new t redraws that layer only, not the (possibly long) graphs.
     addLayer(QStringLiteral("cursor"), layer(QStringLiteral("main")), limAbove);

@@ -22,7 +22,8 @@ AutoSaver* installRecovery(MainWindow* window, bool prompt) {
     saver->setDirectory(recoveryDirectory());
     QObject::connect(saver, &AutoSaver::message, window->statusBar(), &QStatusBar::showMessage);
     QObject::connect(qApp, &QCoreApplication::aboutToQuit, saver, &AutoSaver::closeCleanly);
-    if (prompt && qEnvironmentVariableIsEmpty("FD_NO_RECOVERY") && QSettings().value("recovery/prompt", true).toBool()) {
+    if (prompt && qEnvironmentVariableIsEmpty("FD_NO_RECOVERY") &&
+        QSettings().value("recovery/prompt", true).toBool()) {
         QPointer<MainWindow> w(window);
         QTimer::singleShot(0, window, [w, saver] {
             if (w) promptForRecovery(w, w->document(), saver, saver->directory());
