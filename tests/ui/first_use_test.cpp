@@ -28,8 +28,8 @@
 #include <QStandardPaths>
 #include <QTimer>
 #include <QToolButton>
-#include <qcustomplot.h>
 #include <QUndoStack>
+#include <qcustomplot.h>
 
 using Window = fdtest::Window;
 
@@ -178,6 +178,22 @@ private slots:
         QVERIFY(play->isChecked());
         QTest::keyClick(focus, Qt::Key_Space);
         QVERIFY(!play->isChecked());
+    }
+
+    void theInputsPlotHasNoLogScale() {
+        Window t;
+        QVERIFY(t.open("fig07-proposed.json"));
+        fd::PlotPanel* inputs = t.sim->inputsPlot();
+        fd::SimPlot* plot = inputs->plot(fd::PlotKind::Inputs);
+        QVERIFY(plot);
+        QToolButton* log = inputs->logButton();
+        QVERIFY(!log->isEnabled());  // its panes hold u_21 < 0 and u_22, u_23 around 0
+        QTest::mouseClick(log, Qt::LeftButton);
+        QVERIFY(!plot->logScale());
+        for (int r = 0; r < 3; ++r)
+            QCOMPARE(plot->axisRectAt(r)->axis(QCPAxis::atLeft)->scaleType(), QCPAxis::stLinear);
+        // The others keep theirs.
+        QVERIFY(t.sim->analysisPlots()->logButton()->isEnabled());
     }
 };
 

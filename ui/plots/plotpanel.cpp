@@ -63,6 +63,7 @@ PlotPanel::PlotPanel(SimModel* model, const QList<SimPlot::Kind>& kinds, QWidget
     connect(exportButton, &QToolButton::clicked, this, &PlotPanel::exportPlot);
     connect(model_, &SimModel::resultChanged, this, &PlotPanel::onResult);
     if (model_->result()) onResult(model_->result());
+    syncLogButton();
 }
 
 void PlotPanel::setCompareModel(CompareModel* compare) {
@@ -95,6 +96,10 @@ void PlotPanel::syncLogButton() {
     const SimPlot* p = currentPlot();
     const QSignalBlocker block(log_);
     log_->setChecked(p && p->logScale());
+    log_->setEnabled(p && p->logScaleAllowed());
+    log_->setToolTip(!p || p->logScaleAllowed()
+                         ? tr("Logarithmic y axis for the plot shown (also in its context menu)")
+                         : tr("No log scale for the inputs: they take negative values and zero"));
 }
 
 void PlotPanel::onResult(const SimResultPtr& result) {

@@ -241,7 +241,7 @@ void SimPlot::applyYRanges() {
 }
 
 void SimPlot::setLogScale(bool on) {
-    if (on == log_) return;
+    if (on == log_ || (on && !logScaleAllowed())) return;
     log_ = on;
     applyYRanges();
     replot(rpQueuedReplot);
@@ -302,7 +302,9 @@ QMenu* SimPlot::createContextMenu() {
     QAction* log = menu->addAction(tr("&Log scale"));
     log->setCheckable(true);
     log->setChecked(log_);
-    log->setToolTip(tr("Logarithmic y axis: small measured values next to large bounds"));
+    log->setEnabled(logScaleAllowed());
+    log->setToolTip(logScaleAllowed() ? tr("Logarithmic y axis: small measured values next to large bounds")
+                                      : tr("Not for the inputs: they take negative values and zero"));
     connect(log, &QAction::toggled, this, &SimPlot::setLogScale);
     menu->addAction(tr("&Reset view"), this, &SimPlot::resetRange);
     menu->addSeparator();

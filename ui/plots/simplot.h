@@ -36,6 +36,9 @@ public:
     /// Saves PNG, SVG (vector) or PDF (vector) by the suffix, through QSaveFile.
     bool exportTo(const QString& fileName, QString* error = nullptr);
     bool logScale() const { return log_; }
+    /// False for the Inputs plot: its panes hold signed values (u_i1 < 0, u_i2 and u_i3 around 0) that a
+    /// log axis would hide, so the toggle is disabled there.
+    bool logScaleAllowed() const { return kind_ != Kind::Inputs; }
     /// The plotted series as CSV: t, then one column per curve on the time grid.
     QString csvText() const;
     /// The context menu (the caller owns it).
