@@ -152,8 +152,15 @@ void FileController::addRecent(const QString& path) {
 void FileController::rebuildRecent() {
     recent_->clear();
     const QStringList list = QSettings().value(kRecentKey).toStringList();
+    QStringList names;
+    for (const QString& path : list) names << QFileInfo(path).fileName();
     for (const QString& path : list) {
-        QAction* a = recent_->addAction(QFileInfo(path).fileName(), this, [this, path] { openPath(path, true); });
+        // Files of the same name are told apart by their folder.
+        const QFileInfo info(path);
+        const QString text = names.count(info.fileName()) > 1
+                                 ? tr("%1 — %2").arg(info.fileName(), QDir::toNativeSeparators(info.path()))
+                                 : info.fileName();
+        QAction* a = recent_->addAction(text, this, [this, path] { openPath(path); });
         a->setToolTip(path);
         a->setStatusTip(path);
     }

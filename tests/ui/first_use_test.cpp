@@ -195,6 +195,43 @@ private slots:
         // The others keep theirs.
         QVERIFY(t.sim->analysisPlots()->logButton()->isEnabled());
     }
+
+    void anOddRotationStepSaysWhy() {
+        Window t;
+        QVERIFY(t.open("fig07-proposed.json"));
+        QSpinBox* m = t.w.parameterPanel()->rotationBox();
+        auto* note = t.w.findChild<QLabel*>("rotationNote");
+        QVERIFY(note);
+        m->setFocus(Qt::TabFocusReason);
+        QTest::keyClick(m, Qt::Key_A, Qt::ControlModifier);
+        QTest::keyClicks(m, "5");
+        QTest::keyClick(m, Qt::Key_Return);
+        QCOMPARE(t.doc()->scenario().controller.rotationDivisions, 4);
+        QCOMPARE(m->value(), 4);
+        QVERIFY(note->isVisibleTo(t.w.parameterPanel()));
+        QVERIFY2(note->text().contains("even") && note->text().contains("kept \u03c0/4"), qPrintable(note->text()));
+        QTest::keyClick(m, Qt::Key_A, Qt::ControlModifier);
+        QTest::keyClicks(m, "6");
+        QTest::keyClick(m, Qt::Key_Return);
+        QCOMPARE(t.doc()->scenario().controller.rotationDivisions, 6);
+        QVERIFY(!note->isVisibleTo(t.w.parameterPanel()));
+    }
+
+    void openRecentTellsFilesApartAndOpensThemThemselves() {
+        const QString example = QFileInfo(FD_EXAMPLES_DIR "/fig07-proposed.json").absoluteFilePath();
+        QSettings().setValue("recentFiles", QStringList{example, "/elsewhere/fig07-proposed.json"});
+        Window t;
+        QMenu* recent = t.w.files()->recentMenu();
+        recent->popup(t.w.mapToGlobal(QPoint(40, 40)));
+        QTRY_VERIFY(recent->isVisible());
+        const QList<QAction*> items = recent->actions();
+        QVERIFY(items.size() >= 2);
+        QCOMPARE(items[0]->text(), "fig07-proposed.json \u2014 " + QDir::toNativeSeparators(QFileInfo(example).path()));
+        QCOMPARE(items[1]->text(), QString("fig07-proposed.json \u2014 /elsewhere"));
+        QTest::mouseClick(recent, Qt::LeftButton, {}, recent->actionGeometry(items[0]).center());
+        QTRY_COMPARE(t.doc()->fileName(), example);  // the file itself, not a copy
+        QSettings().remove("recentFiles");
+    }
 };
 
 QTEST_MAIN(FirstUseTest)

@@ -133,13 +133,27 @@ ParameterPanel::ParameterPanel(Document* doc, QWidget* parent) : QWidget(parent)
                              "moves along 2m directions. m = 4 is the paper's (8); an even m from 2 to %1. "
                              "Lemma 2's \u0113 and so the Theorem 1 bound shrink with m.")
                               .arg(formation::kMaxRotationDivisions));
+    rotationNote_ = new QLabel(ctl);
+    rotationNote_->setObjectName("rotationNote");
+    rotationNote_->setWordWrap(true);
+    rotationNote_->setStyleSheet("color: #b3261e; font-size: 11px;");
+    rotationNote_->hide();
     connect(rotation_, &QSpinBox::valueChanged, this, [this](int v) {
         doc_->setParameter(Param::RotationDivisions, v);
-        // An odd m is refused by the document: show what the scenario holds.
+        // An odd m is refused by the document: show what the scenario holds, and say why.
+        const int kept = doc_->scenario().controller.rotationDivisions;
+        rotationNote_->setVisible(kept != v);
+        if (kept != v)
+            rotationNote_->setText(tr("m = %1 is odd: the rotation step π/m needs an even m (2, 4, …, %2); "
+                                      "kept π/%3.")
+                                       .arg(v)
+                                       .arg(formation::kMaxRotationDivisions)
+                                       .arg(kept));
         const QSignalBlocker block(rotation_);
-        rotation_->setValue(doc_->scenario().controller.rotationDivisions);
+        rotation_->setValue(kept);
     });
     cf->addRow(tr("Rotation step"), rotation_);
+    cf->addRow(rotationNote_);
 
     auto* sim = new QGroupBox(tr("Simulation"), this);
     auto* sf = new QFormLayout(sim);

@@ -16,6 +16,7 @@ class QComboBox;
 class QCustomPlot;
 class QDoubleSpinBox;
 class QLineEdit;
+class QLabel;
 class QSpinBox;
 
 namespace fd {
@@ -51,6 +52,7 @@ private:
     QCheckBox* avoidance_;
     QSpinBox* steps_;
     QSpinBox* rotation_;  ///< m of the rotation step pi/m (docs/rotation-step.md)
+    QLabel* rotationNote_;  ///< why an odd m was not taken
     QMap<Param, QDoubleSpinBox*> spins_;
     KappaAdvicePanel* advice_ = nullptr;  ///< under the kappa field
 };
