@@ -1,6 +1,7 @@
 #include "docklayout.h"
 
 #include <QDockWidget>
+#include <QLayout>
 #include <QMainWindow>
 
 #include <algorithm>
@@ -29,6 +30,8 @@ QList<QDockWidget*> tabbed(QMainWindow* w, Qt::DockWidgetArea area, std::initial
 QString layoutKey(DockLayout layout) { return layout == DockLayout::Design ? "design" : "analysis"; }
 
 void arrangeDocks(QMainWindow* w, DockLayout layout) {
+    const QLayout::SizeConstraint constraint = w->layout()->sizeConstraint();
+    w->layout()->setSizeConstraint(QLayout::SetNoConstraint);
     const QList<QDockWidget*> right =
         tabbed(w, Qt::RightDockWidgetArea, {"parametersDock", "undoHistoryDock", "edgeSuggestionsDock"});
     const QList<QDockWidget*> left = tabbed(w, Qt::LeftDockWidgetArea, {"checksDock"});
@@ -60,15 +63,23 @@ void arrangeDocks(QMainWindow* w, DockLayout layout) {
         if (d->objectName() != "edgeSuggestionsDock") d->show();
     if (!right.isEmpty()) right.front()->raise();
     if (analysis) analysis->raise();
+    w->layout()->setSizeConstraint(constraint);
+    sizeDocks(w, layout);
+}
+
+void sizeDocks(QMainWindow* w, DockLayout layout) {
+    QDockWidget* left = dock(w, "checksDock");
+    QDockWidget* right = dock(w, "parametersDock");
+    QDockWidget* inputs = dock(w, "inputsPlotDock");
+    QDockWidget* analysis = dock(w, "analysisPlotsDock");
     const int width = w->width(), height = w->height();
-    if (!left.isEmpty()) w->resizeDocks({left.front()}, {std::clamp(width / 5, 300, 360)}, Qt::Horizontal);
-    if (!right.isEmpty()) w->resizeDocks({right.front()}, {std::clamp(width / 5, 300, 380)}, Qt::Horizontal);
+    if (left) w->resizeDocks({left}, {std::clamp(width / 5, 300, 360)}, Qt::Horizontal);
+    if (right) w->resizeDocks({right}, {std::clamp(width / 5, 300, 380)}, Qt::Horizontal);
     if (analysis) {
         const double share = layout == DockLayout::Design ? 0.3 : 0.5;
         w->resizeDocks({analysis}, {static_cast<int>(share * height)}, Qt::Vertical);
         if (layout == DockLayout::Analysis && inputs) {
-            const int row =
-                width - (left.isEmpty() ? 0 : left.front()->width()) - (right.isEmpty() ? 0 : right.front()->width());
+            const int row = width - (left ? left->width() : 0) - (right ? right->width() : 0);
             w->resizeDocks({inputs, analysis}, {row / 2, row / 2}, Qt::Horizontal);
         }
     }

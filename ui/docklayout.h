@@ -20,8 +20,13 @@ enum class DockLayout { Design, Analysis };
 
 /// "design" / "analysis": the key of a layout in QSettings and of its action.
 QString layoutKey(DockLayout layout);
-/// Arranges the docks of `window` (found by object name; missing ones are skipped) as `layout`.
+/// Arranges the docks of `window` (found by object name; missing ones are skipped) as `layout`, then
+/// sizes them (sizeDocks). The window's minimum size is held while the docks move, so that a passing
+/// arrangement (two docks side by side before they become tabs) never widens the window.
 void arrangeDocks(QMainWindow* window, DockLayout layout);
+/// The sizes of the arranged docks: side columns of a fifth of the width, the row below 30 % (Design)
+/// or half (Analysis) of the height.
+void sizeDocks(QMainWindow* window, DockLayout layout);
 /// `wanted` moved and shrunk into `available` (a screen's available geometry, minus `frame`:
 /// the title bar and borders a window manager adds around the client area).
 QRect fitToScreen(QRect wanted, const QRect& available, const QMargins& frame = {});

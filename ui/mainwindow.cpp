@@ -340,11 +340,13 @@ void MainWindow::setVisible(bool visible) {
         settingsRestored_ = true;
         if (useSettings_) restored = readSettings();
         if (!restored) arrangeDocks(this, layout_);
+        // The arranged docks' minimum from now on, set while the window is hidden (set on a shown window,
+        // it is one more request to the window system).
+        layout()->setSizeConstraint(QLayout::SetDefaultConstraint);
+        layout()->activate();
     }
     QMainWindow::setVisible(visible);
-    if (!first) return;
-    if (!restored) arrangeDocks(this, layout_);  // the dock sizes, now that the window has its own
-    layout()->setSizeConstraint(QLayout::SetDefaultConstraint);  // the arranged docks' minimum from now on
+    if (first && !restored) sizeDocks(this, layout_);  // now that the window has its own size
 }
 
 DockLayout MainWindow::dockLayout() const { return layout_; }
