@@ -1,5 +1,6 @@
 #include "designerwindow.h"
 
+#include "canvas/canvasview.h"
 #include "design/designdock.h"
 #include "document.h"
 #include "exportactions.h"
@@ -10,6 +11,8 @@
 #include "simdocks.h"
 
 #include "formation/scenario.h"
+
+#include <QTimer>
 
 namespace fd {
 
@@ -29,6 +32,7 @@ MainWindow* openInNewWindow(MainWindow* from, const formation::Scenario& scenari
     w->resize(from->size());
     w->move(from->pos() + QPoint(32, 32));
     w->show();
+    QTimer::singleShot(0, w->view(), &canvas::CanvasView::fitDesign);  // once the canvas has its size
     if (from->findChild<AutoSaver*>()) installRecovery(w, false);  // its own recovery file, no second prompt
     return w;
 }

@@ -32,9 +32,15 @@ QString layoutKey(DockLayout layout) { return layout == DockLayout::Design ? "de
 void arrangeDocks(QMainWindow* w, DockLayout layout) {
     const QLayout::SizeConstraint constraint = w->layout()->sizeConstraint();
     w->layout()->setSizeConstraint(QLayout::SetNoConstraint);
+    // Analysis: the Checks become a tab beside the Parameters, so that the two plots side by side still
+    // fit a 1280 px wide screen (their minimum widths are 349 and 449 px).
     const QList<QDockWidget*> right =
-        tabbed(w, Qt::RightDockWidgetArea, {"parametersDock", "undoHistoryDock", "edgeSuggestionsDock"});
-    const QList<QDockWidget*> left = tabbed(w, Qt::LeftDockWidgetArea, {"checksDock"});
+        layout == DockLayout::Design
+            ? tabbed(w, Qt::RightDockWidgetArea, {"parametersDock", "undoHistoryDock", "edgeSuggestionsDock"})
+            : tabbed(w, Qt::RightDockWidgetArea,
+                     {"parametersDock", "checksDock", "undoHistoryDock", "edgeSuggestionsDock"});
+    const QList<QDockWidget*> left =
+        layout == DockLayout::Design ? tabbed(w, Qt::LeftDockWidgetArea, {"checksDock"}) : QList<QDockWidget*>();
     QList<QDockWidget*> bottom;
     QDockWidget* inputs = dock(w, "inputsPlotDock");
     QDockWidget* analysis = dock(w, "analysisPlotsDock");

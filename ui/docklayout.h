@@ -3,7 +3,8 @@
 //   Design   — the canvas first: the Checks on the left, the Parameters (with
 //              the Undo History and Edge Suggestions as tabs) on the right, and
 //              the plots and the Design dock as tabs of one low row below;
-//   Analysis — the Inputs and Analysis plots side by side in a tall row below.
+//   Analysis — the Inputs and Analysis plots side by side in a tall row below,
+//              the Checks a tab beside the Parameters.
 // The side docks take the full height; the canvas keeps at least half of the
 // window's height in the Design layout.
 // fitToScreen() places a restored (or the default) window geometry on the

@@ -114,6 +114,12 @@ private slots:
             QVERIFY2(inWindow(dock, &t.w).contains(inWindow(c, &t.w).center()), qPrintable(c->toolTip().left(60)));
         }
         QVERIFY(controls >= 10);
+        // The Analysis layout fits too.
+        t.w.findChild<QAction*>("analysisLayoutAction")->trigger();
+        QApplication::processEvents();
+        QCOMPARE(t.w.size(), QSize(1280, 720));
+        QVERIFY(t.w.minimumSizeHint().width() <= 1280);
+        checkNothingOverlaps(&t.w);
     }
 
     void viewLayoutSwitchesDesignAndAnalysis() {

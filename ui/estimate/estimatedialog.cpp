@@ -135,7 +135,7 @@ EstimateDialog::EstimateDialog(Document* doc, FileController* files, QWidget* pa
     localBars_->moveAbove(randomBars_);
     marker(plot_, QColor(200, 30, 30), "bound", tr("Theorem 1 bound"), 3, true);
     marker(plot_, QColor(30, 150, 60), "file", tr("this start"), 1);
-    marker(plot_, QColor(90, 90, 90), "estimate", tr("estimate"), 2);
+    marker(plot_, QColor(90, 90, 90), "estimate", tr("estimate"), 2, true);  // the largest sample: text on its left
     // The legend in a row of its own below the axes: never over the bars.
     plot_->legend->setVisible(true);
     plot_->axisRect()->insetLayout()->take(plot_->legend);
