@@ -16,10 +16,12 @@ add_library(formation_ui STATIC
   shortcutfilter.h shortcutfilter.cpp
   shortcutsdialog.h shortcutsdialog.cpp
   mainwindow.h mainwindow.cpp
+  docklayout.h docklayout.cpp
   simdocks.h simdocks.cpp
   exportactions.h exportactions.cpp
   batch.h batch.cpp
   suggestions.h suggestions.cpp
+  designerwindow.h designerwindow.cpp
 )
 add_subdirectory(commands)  # one QUndoCommand per file pair
 add_subdirectory(canvas)    # the design canvas: scene, items, tools

@@ -56,7 +56,8 @@ SimPlot::SimPlot(Kind kind, QWidget* parent) : QCustomPlot(parent), kind_(kind) 
             if (a != b)
                 connect(a->axis(QCPAxis::atBottom), qOverload<const QCPRange&>(&QCPAxis::rangeChanged),
                         b->axis(QCPAxis::atBottom), qOverload<const QCPRange&>(&QCPAxis::setRange));
-    setMinimumHeight(def.rows > 1 ? 260 : 150);
+    // Small minimums: the plots share a row below the canvas, which keeps at least half of the window.
+    setMinimumHeight(def.rows > 1 ? 120 : 90);
     // The time cursors have a layer of their own with its own paint buffer:
     // a new t redraws that layer only, not the (possibly long) graphs.
     addLayer(QStringLiteral("cursor"), layer(QStringLiteral("main")), limAbove);
@@ -203,7 +204,7 @@ void SimPlot::rebuild() {
             for (double v : c.v)
                 if (std::isfinite(v)) peak = std::max(peak, v);
         }
-        const bool wanted = data > 0.0 && bound > kAutoLogRatio * data;
+        const bool wanted = logScaleAllowed() && data > 0.0 && bound > kAutoLogRatio * data;
         if (wanted != log_) {
             log_ = wanted;
             emit logScaleChanged(log_);
@@ -269,7 +270,7 @@ void SimPlot::setBoundsStale(bool stale) {
 
 void SimPlot::setLogScale(bool on) {
     userLog_ = true;
-    if (on == log_) return;
+    if (on == log_ || (on && !logScaleAllowed())) return;
     log_ = on;
     applyYRanges();
     replot(rpQueuedReplot);
@@ -330,7 +331,9 @@ QMenu* SimPlot::createContextMenu() {
     QAction* log = menu->addAction(tr("&Log scale"));
     log->setCheckable(true);
     log->setChecked(log_);
-    log->setToolTip(tr("Logarithmic y axis: small measured values next to large bounds"));
+    log->setEnabled(logScaleAllowed());
+    log->setToolTip(logScaleAllowed() ? tr("Logarithmic y axis: small measured values next to large bounds")
+                                      : tr("Not for the inputs: they take negative values and zero"));
     connect(log, &QAction::toggled, this, &SimPlot::setLogScale);
     menu->addAction(tr("&Reset view"), this, &SimPlot::resetRange);
     menu->addSeparator();

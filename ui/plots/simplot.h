@@ -43,6 +43,9 @@ public:
     static constexpr double kAutoLogRatio = 20.0;
     /// The bound lines belong to the previous design while it is recomputed: drawn grey, named so.
     bool boundsStale() const { return stale_; }
+    /// False for the Inputs plot: its panes hold signed values (u_i1 < 0, u_i2 and u_i3 around 0) that a
+    /// log axis would hide, so the toggle is disabled there.
+    bool logScaleAllowed() const { return kind_ != Kind::Inputs; }
     /// The plotted series as CSV: t, then one column per curve on the time grid.
     QString csvText() const;
     /// The context menu (the caller owns it).
