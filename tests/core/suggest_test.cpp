@@ -200,7 +200,9 @@ TEST(AdviseKappa, NotForTheExistingLawAndBadTargets) {
 
 TEST(RankEdges, WithoutABoundTheNoteNamesTheFailingPremise) {
     Scenario sc = paperExample();
-    sc.edges = {{0, 1}, {0, 2}, {1, 3}, {2, 3}};  // follower 5 observes no robot: (C1) fails
+    // Followers 3 and 4 observe only each other (a closed group) and follower 5 no robot: (C1) fails and
+    // no tail can be certified (a follower without in-neighbours alone would still give a finite series).
+    sc.edges = {{0, 1}, {3, 2}, {2, 3}};
     const EdgeRanking r = rankEdges(sc, 3);
     ASSERT_FALSE(r.theorem1Bound);
     EXPECT_NE(r.boundNote.find("(C1) fails"), std::string::npos) << r.boundNote;

@@ -111,6 +111,19 @@ TEST(Golden, AnalysisFigures) {
         ASSERT_TRUE(mine.contains(key));
         const auto& a = mine[key];
         const auto& b = it.value();
+        // The golden d-bar_1 is the max over 10 N samples of d_1 = [0.02, 0.03 sin(0.05 t)]; this
+        // program samples max(10 N, 20 000) (docs/analysis.md, "d-bar_1"), which can only come nearer
+        // the sup 0.03. (13) is proportional to d-bar_1: its factor 2 ||(I - M)^{-1}|| is compared.
+        if (key == "d1_bar") {
+            EXPECT_GE(a.get<double>(), b.get<double>());
+            EXPECT_LE(a.get<double>(), 0.03);
+            continue;
+        }
+        if (key == "lemma1_paper") {
+            EXPECT_NEAR(a.get<double>() / mine["d1_bar"].get<double>(), b.get<double>() / gold["d1_bar"].get<double>(),
+                        1e-9);
+            continue;
+        }
         if (b.is_boolean())
             EXPECT_EQ(a, b);
         else if (b.is_number())

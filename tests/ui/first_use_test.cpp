@@ -4,6 +4,7 @@
 // advice's Apply leaves the focus where it was (Space still plays).
 #include "estimate/estimatedialog.h"
 #include "panels/expressionfield.h"
+#include "panels/kappaadvice.h"
 #include "panels/parameterpanel.h"
 #include "playback/simcontrols.h"
 #include "plots/plotpanel.h"
@@ -161,6 +162,12 @@ private slots:
         QVERIFY(t.open("fig07-proposed.json"));
         auto* apply = t.w.findChild<QPushButton*>("kappaAdviceApply");
         QVERIFY(apply);
+        // 80 worst-case steps: a guaranteed kappa meets it on fig07 (60 are met only where sat acts).
+        fd::KappaAdvicePanel* adv = t.w.parameterPanel()->kappaAdvice();
+        adv->stepsBox()->setFocus();
+        adv->stepsBox()->selectAll();
+        QTest::keyClicks(adv->stepsBox(), "80");
+        QTest::keyClick(adv->stepsBox(), Qt::Key_Return);
         QTRY_VERIFY_WITH_TIMEOUT(apply->isEnabled(), 60000);
         QTest::mouseClick(t.w.view()->viewport(), Qt::LeftButton, {}, QPoint(8, 8));  // empty canvas
         const double before = t.doc()->scenario().controller.kappa;

@@ -12,6 +12,7 @@
 #include <QMenu>
 #include <QMessageBox>
 #include <QMouseEvent>
+#include <QRegularExpression>
 #include <QStringList>
 #include <QToolTip>
 
@@ -83,6 +84,7 @@ void verticalMark(QCustomPlot* plot, double x, const QColor& color, const QStrin
 
 SweepPlot::SweepPlot(View view, QWidget* parent) : QCustomPlot(parent), view_(view) {
     setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
+    setMouseTracking(true);  // hovers show the point's values
     setAutoAddPlottableToLegend(false);
     legend->setVisible(true);
     legend->setFont(QFont(font().family(), font().pointSize() - 1));
@@ -264,8 +266,9 @@ QString SweepPlot::pointText(int k) const {
     if (r.theorem1Bound && r.theorem1Guaranteed)
         lines << tr("Theorem 1: E \u2264 %1, guaranteed").arg(formatNumber(*r.theorem1Bound));
     else if (r.theorem1Bound)
-        lines << tr("Theorem 1 figure %1, not guaranteed (%2)")
-                     .arg(formatNumber(*r.theorem1Bound), QString::fromStdString(r.theorem1Note));
+        lines << tr("Theorem 1 figure %1, not guaranteed: %2")
+                     .arg(formatNumber(*r.theorem1Bound),
+                          QString::fromStdString(r.theorem1Note).remove(QRegularExpression("^not guaranteed: ")));
     else
         lines << tr("Theorem 1: no finite bound (%1)").arg(QString::fromStdString(r.theorem1.reason));
     lines << (r.lemma1Bound ? tr("Lemma 1: \u2264 %1").arg(formatNumber(*r.lemma1Bound))
@@ -279,8 +282,10 @@ QString SweepPlot::pointText(int k) const {
 void SweepPlot::mouseMoveEvent(QMouseEvent* e) {
     QCustomPlot::mouseMoveEvent(e);
     if (e->buttons() != Qt::NoButton) return;  // dragging pans
-    if (const auto k = pointAt(e->position()))
-        QToolTip::showText(e->globalPosition().toPoint(), pointText(*k), this);
+    const auto k = pointAt(e->position());
+    hover_ = k ? pointText(*k) : QString();
+    if (k)
+        QToolTip::showText(e->globalPosition().toPoint(), hover_, this);
     else
         QToolTip::hideText();
 }

@@ -46,6 +46,8 @@ public:
     /// What a hover over point k shows: its parameters, the Theorem 1 figure and whether it is
     /// guaranteed (or why not), Lemma 1, and the run's figures.
     QString pointText(int k) const;
+    /// The text of the last hover (what the tooltip shows; empty off the points).
+    QString hoverText() const { return hover_; }
 
 signals:
     void pointClicked(int index);
@@ -67,6 +69,7 @@ private:
     void exportDialog(const QString& suffix);
 
     View view_;
+    QString hover_;
     std::shared_ptr<const formation::SweepResult> result_;
     std::vector<double> current_;
     formation::Report currentReport_;
