@@ -217,7 +217,18 @@ private slots:
                 QVERIFY2(it->name.startsWith("proposed (9): "), qPrintable(it->name));
             }
         }
-        QCOMPARE(compared, 3);
+        // e_max, deviation, the other law's own Theorem 1 figure (Remark 1 for (5)), mindist, and its
+        // collision markers when it has collisions.
+        QCOMPARE(compared, 4 + (other->series.collisionTimes.empty() ? 0 : 1));
+        {
+            PlotContent c = plotDef(PlotKind::TwinDeviation).build(*main, HistorySeries(*main), 1);
+            addComparison(c, plotDef(PlotKind::TwinDeviation), *main, *other);
+            const auto t1 = std::find_if(c.curves.begin(), c.curves.end(),
+                                         [](const Curve& e) { return e.id == "compare_theorem1"; });
+            QVERIFY(t1 != c.curves.end());
+            QCOMPARE(t1->v.front(), *other->report.theorem1Bound);  // 0.39777 for law (5) on fig07
+            QVERIFY2(t1->name.startsWith("existing (5): Theorem 1"), qPrintable(t1->name));
+        }
         // A SimPlot shows them, in its CSV too, and drops them with the other run.
         SimPlot plot(PlotKind::TwinDeviation);
         plot.setResult(main);

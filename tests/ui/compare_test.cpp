@@ -161,6 +161,15 @@ private slots:
         QVERIFY(m);
         const QVector<double> mv = values(m);
         QCOMPARE(*std::min_element(mv.begin(), mv.end()), ref.run.minDistance);
+        // Law (5)'s collisions are marked on the Min distance plot (fig07: 0.0484 m < the body width).
+        QVERIFY(ref.run.minDistance < fd::kRobotBodyWidth);
+        const QCPGraph* hits = t.plot(fd::PlotKind::MinDistance)->graphNamed("compare_collisions");
+        QVERIFY(hits && hits->dataCount() > 0);
+        QCOMPARE(hits->lineStyle(), QCPGraph::lsNone);
+        // Law (5)'s own Theorem 1 figure (Remark 1) is drawn beside (9)'s.
+        const QCPGraph* t1 = t.plot(fd::PlotKind::TwinDeviation)->graphNamed("compare_theorem1");
+        QVERIFY(t1 && ref.theorem1Bound);
+        QCOMPARE(values(t1).front(), *ref.theorem1Bound);
 
         // Both laws' figures in the Checks dock; what the theory does not cover is never a pass.
         fd::ComparePanel* panel = t.sim->comparePanel();
@@ -170,6 +179,10 @@ private slots:
         QCOMPARE(cell("final_formation_error", 0).text, fd::formatNumber(mine.run.finalFormationError) + " m");
         QCOMPARE(cell("performance_index", 1).text, fd::formatNumber(ref.run.performanceIndex) + " m");
         QCOMPARE(cell("min_distance", 1).text, fd::formatNumber(ref.run.minDistance) + " m");
+        // Each law's settling figure names its own recursion: M of (12) for (9), I - k L_ff for (5).
+        QVERIFY2(cell("check_8", 0).text.contains("ρ(M)"), qPrintable(cell("check_8", 0).text));  // Settling
+        QVERIFY2(cell("check_8", 1).text.contains("ρ(I − k L_ff)") && !cell("check_8", 1).text.contains("ρ(M)"),
+                 qPrintable(cell("check_8", 1).text));
         const fd::CompareCell lemma1 = cell("check_3", 1);  // CheckId::Lemma1
         QCOMPARE(lemma1.state, fd::CheckItem::State::NotApplicable);
         QCOMPARE(lemma1.text,

@@ -210,14 +210,36 @@ QVector<Curve> formationErrorCompared(const SimResult&, const HistorySeries& hs)
     return {line("e_max", tr("max over followers"), hs.times(), hs.formationError(0), QPen(Qt::black, 1.6))};
 }
 
-QVector<Curve> twinDeviationCompared(const SimResult&, const HistorySeries& hs) {
+QVector<Curve> twinDeviationCompared(const SimResult& r, const HistorySeries& hs) {
     if (!hs.valid()) return {};
-    return {line("deviation", tr("‖x − x*‖∞"), hs.times(), hs.twinDeviation(), QPen(QColor(31, 119, 180), 1.6))};
+    QVector<Curve> out{
+        line("deviation", tr("‖x − x*‖∞"), hs.times(), hs.twinDeviation(), QPen(QColor(31, 119, 180), 1.6))};
+    // Each law's own Theorem 1 figure (for (5): Remark 1's), dashed; dotted where it is not guaranteed.
+    if (r.hasReport && r.complete && r.report.theorem1Bound)
+        out << level("theorem1",
+                     r.report.theorem1Guaranteed
+                         ? tr("Theorem 1 bound = %1").arg(formatNumber(*r.report.theorem1Bound))
+                         : tr("Theorem 1 figure = %1, not guaranteed").arg(formatNumber(*r.report.theorem1Bound)),
+                     *r.report.theorem1Bound, hs.steps(),
+                     QPen(QColor(200, 0, 0), 1.6, r.report.theorem1Guaranteed ? Qt::DashLine : Qt::DotLine));
+    return out;
 }
 
-QVector<Curve> minDistanceCompared(const SimResult&, const HistorySeries& hs) {
+QVector<Curve> minDistanceCompared(const SimResult& r, const HistorySeries& hs) {
     if (!hs.valid()) return {};
-    return {line("mindist", tr("min ‖x_i − x_j‖₂"), hs.times(), hs.minDistance(), QPen(QColor(31, 119, 180), 1.6))};
+    const QVector<double> d = hs.minDistance();
+    QVector<Curve> out{line("mindist", tr("min ‖x_i − x_j‖₂"), hs.times(), d, QPen(QColor(31, 119, 180), 1.6))};
+    QVector<double> ct, cd;  // each law's own collisions, marked as on its own plot
+    for (int k : r.series.collisionTimes) {
+        ct << k;
+        cd << d.value(k);
+    }
+    if (!ct.isEmpty()) {
+        Curve g = line("collisions", tr("collision"), ct, cd, QPen(Qt::red));
+        g.style = Curve::Style::Points;
+        out << g;
+    }
+    return out;
 }
 
 }  // namespace

@@ -67,7 +67,14 @@ CheckItem c1Item(const formation::Report& r) {
 
 CheckItem c2Item(const formation::Scenario& sc, const formation::Report& r) {
     const formation::C2Result& c = r.c2;
-    CheckItem it{CheckId::C2, State::Unknown, QStringLiteral("(C2) gain κ"), {}, {}, {}, {}};
+    const bool existing = sc.controller.law == formation::Law::Existing;
+    CheckItem it{CheckId::C2,
+                 State::Unknown,
+                 existing ? QStringLiteral("(C2), law (9) only") : QStringLiteral("(C2) gain κ"),
+                 {},
+                 {},
+                 {},
+                 {}};
     const double kappa = sc.controller.kappa;
     if (!c.closedGroups.empty()) {
         it.state = State::Fail;
@@ -102,35 +109,48 @@ CheckItem c2Item(const formation::Scenario& sc, const formation::Report& r) {
     it.tooltip = QStringLiteral("(C2), eq. (14): κ < κ_max = min{1, ε_1, …, ε_{n−1}},\n"
                                 "eq. (15): ε_i = 2|1−λ_i|² (2(1−Re λ_i) − |1−λ_i|²) / (|1−λ_i|⁴ + 4 Im(λ_i)²),\n"
                                 "λ_i the eigenvalues of D_f A_f.");
+    if (existing)
+        it.tooltip = QStringLiteral("The existing law (5) has the gain k and no κ: (C2) is a condition of the "
+                                    "proposed law (9).\nIts analogue, ρ(I − k L_ff) < 1, is shown for "
+                                    "information.\n\n") +
+                     it.tooltip;
     if (!it.details.isEmpty()) it.tooltip += QStringLiteral("\n\n") + it.details;
     return it;
 }
 
-CheckItem settlingItem(const formation::Report& r) {
+CheckItem settlingItem(const formation::Scenario& sc, const formation::Report& r) {
     CheckItem it{CheckId::Settling, State::Figure, QStringLiteral("Settling"), {}, {}, {}, {}};
-    it.tooltip = QStringLiteral("The unquantized twin's tracking error obeys eq. (12), ξ(t+1) = M ξ(t) + …\n"
-                                "(M is I − k L_ff for the existing law (5)). Worst case (certified): the first t after "
-                                "which ‖M^t‖∞ ≤ 0.01 for all later t,\nfrom any start; rate: ⌈ln 0.01 / ln ρ(M)⌉, "
-                                "the asymptotic speed only. Transient: max_t ‖M^t‖∞.\n"
-                                "A larger κ settles faster and raises the Theorem 1 bound.");
+    // The existing law (5) has no memory term: its error recursion is I − k L_ff, its gain k.
+    const bool existing = sc.controller.law == formation::Law::Existing;
+    const QString rho = existing ? QStringLiteral("ρ(I − k L_ff)") : QStringLiteral("ρ(M)");
+    it.tooltip = existing ? QStringLiteral("The existing law (5): the unquantized twin's tracking error obeys "
+                                           "ξ(t+1) = (I − k L_ff) ξ(t) + … (Remark 1). Worst case (certified): the "
+                                           "first t after which ‖(I − k L_ff)^t‖∞ ≤ 0.01 for all later t,\nfrom any "
+                                           "start; rate: ⌈ln 0.01 / ln ρ(I − k L_ff)⌉, the asymptotic speed only.\n"
+                                           "A larger k settles faster and raises the Theorem 1 bound.")
+                          : QStringLiteral("The unquantized twin's tracking error obeys eq. (12), ξ(t+1) = M ξ(t) + …\n"
+                                           "Worst case (certified): the first t after which ‖M^t‖∞ ≤ 0.01 for all "
+                                           "later t,\nfrom any start; rate: ⌈ln 0.01 / ln ρ(M)⌉, the asymptotic "
+                                           "speed only. Transient: max_t ‖M^t‖∞.\n"
+                                           "A larger κ settles faster and raises the Theorem 1 bound.");
     if (!r.rhoM) {
         it.state = State::NotApplicable;
-        it.text = QStringLiteral("not computed: ρ(M) needs the eigenvalues of (C2)");
+        it.text = QStringLiteral("not computed: %1 needs the eigenvalues of (C2)").arg(rho);
     } else if (r.settlingSteps) {
-        it.text = QStringLiteral("settles in %1 step%2 worst case (rate: %3; transient %4×; ρ(M) = %5)")
+        it.text = QStringLiteral("settles in %1 step%2 worst case (rate: %3; transient %4×; %5 = %6)")
                       .arg(*r.settlingSteps)
                       .arg(*r.settlingSteps == 1 ? "" : "s")
                       .arg(r.rateSteps ? QString::number(*r.rateSteps) : QStringLiteral("–"))
                       .arg(r.transientPeak ? formatNumber(*r.transientPeak) : QStringLiteral("–"))
-                      .arg(formatNumber(*r.rhoM));
+                      .arg(rho, formatNumber(*r.rhoM));
     } else if (*r.rhoM < 1.0) {
         it.state = State::NotApplicable;
-        it.text = QStringLiteral("worst case not certified: %1 (rate: %2 steps, ρ(M) = %3)")
+        it.text = QStringLiteral("worst case not certified: %1 (rate: %2 steps, %3 = %4)")
                       .arg(QString::fromStdString(r.settlingNote))
                       .arg(r.rateSteps ? QString::number(*r.rateSteps) : QStringLiteral("–"))
-                      .arg(formatNumber(*r.rhoM));
+                      .arg(rho, formatNumber(*r.rhoM));
     } else {
-        it.text = QStringLiteral("does not settle (ρ(M) = %1 ≥ 1)").arg(formatNumber(*r.rhoM));
+        it.text = QStringLiteral("does not settle (%1 = %2 ≥ 1)").arg(rho, formatNumber(*r.rhoM));
     }
     return it;
 }
@@ -352,7 +372,7 @@ QVector<CheckItem> buildChecks(const SimResult& res) {
         return items;
     }
     const formation::Report& r = res.report;
-    items << c1Item(r) << c2Item(res.scenario, r) << settlingItem(r) << lemma1Item(res) << lemma2Item(res)
+    items << c1Item(r) << c2Item(res.scenario, r) << settlingItem(res.scenario, r) << lemma1Item(res) << lemma2Item(res)
           << theorem1Item(res) << theorem1SharpItem(res) << saturationItem(res) << collisionItem(res);
     if (!res.simError.isEmpty())
         items.push_front({CheckId::Input,
