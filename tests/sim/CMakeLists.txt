@@ -14,3 +14,6 @@ fd_sim_test(sim_model_test)
 fd_sim_test(sim_views_test)
 fd_sim_test(plots_test)
 fd_sim_test(sim_checks_test)
+# largeScenarioGetsItsBounds sums three series (21), the sharp bound and the certified Lemma 1 at
+# n = 2100: about 27 s of CPU, more on a loaded machine.
+set_tests_properties(sim_checks_test PROPERTIES TIMEOUT 300)
