@@ -67,6 +67,17 @@ class CanvasTest : public QObject {
 private slots:
     void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
 
+    void theScaleBarSaysMetresFromOneMetreUp() {
+        Window t;
+        QCOMPARE(t.w.view()->scaleBarText(), QString("20 cm grid"));  // 2 px per cm
+        for (int k = 0; k < 30 && t.w.view()->gridStepMetres() < 1.0; ++k)
+            QTest::keyClick(t.w.view(), Qt::Key_Minus, Qt::ControlModifier);  // zoom out, as a user would
+        QVERIFY(t.w.view()->gridStepMetres() >= 1.0);
+        const QString label = t.w.view()->scaleBarText();
+        QVERIFY2(label.endsWith(" m grid") && !label.contains("cm"), qPrintable(label));
+        QCOMPARE(label, QString::number(t.w.view()->gridStepMetres(), 'g', 4) + " m grid");
+    }
+
     void clickAddsRobots() {
         Window t;
         t.w.setTool(1);

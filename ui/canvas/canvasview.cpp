@@ -180,6 +180,12 @@ void CanvasView::contextMenuEvent(QContextMenuEvent* e) {
     e->accept();
 }
 
+QString CanvasView::scaleBarText() const {
+    const double step = gridStepMetres();
+    return step >= 1.0 ? tr("%1 m grid").arg(QString::number(step, 'g', 4))
+                       : tr("%1 cm grid").arg(QString::number(step * 100.0, 'g', 4));
+}
+
 double CanvasView::gridStepMetres() const {
     const double pxPerMetre = zoom() * kUnitsPerMetre;
     for (double s : {0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0})
@@ -250,7 +256,7 @@ void CanvasView::drawForeground(QPainter* p, const QRectF&) {
     const int y0 = viewport()->height() - 14;
     p->setPen(QPen(QColor(0x3a, 0x44, 0x52), 2));
     p->drawLine(QPointF(12, y0), QPointF(12 + barPx, y0));
-    p->drawText(QPointF(16 + barPx, y0 + 4), QString::number(gridStepMetres() * 100, 'g', 4) + " cm grid");
+    p->drawText(QPointF(16 + barPx, y0 + 4), scaleBarText());
     p->restore();
 }
 

@@ -32,6 +32,10 @@ public:
     bool snapEnabled() const { return snap_; }
 
     double zoom() const;  ///< view pixels per scene unit
+    /// The grid step shown at this zoom, in metres.
+    double gridStepMetres() const;
+    /// The scale bar's label: "1 m grid", "2 m grid", "50 cm grid" (metres from 1 m up).
+    QString scaleBarText() const;
     /// The topmost robot under a viewport position, or nullptr.
     RobotItem* robotAt(QPoint viewportPos) const;
     /// Shows a message in the status bar (through the signal below).
@@ -69,7 +73,6 @@ protected:
     void scrollContentsBy(int dx, int dy) override;
 
 private:
-    double gridStepMetres() const;
     FormationScene* scene_;
     Tool* tool_ = nullptr;
     std::function<QRectF()> fitContent_;
