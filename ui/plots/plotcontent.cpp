@@ -8,6 +8,7 @@
 #include <QCoreApplication>
 #include <algorithm>
 #include <numeric>
+#include <optional>
 
 namespace fd {
 
@@ -174,6 +175,19 @@ PlotContent twinDeviation(const SimResult& r, const HistorySeries& hs, int) {
     return c;
 }
 
+/// The run's collisions as red crosses on its minimum-distance curve `d`, or none.
+std::optional<Curve> collisionMarks(const SimResult& r, const QVector<double>& d) {
+    QVector<double> ct, cd;
+    for (int k : r.series.collisionTimes) {
+        ct << k;
+        cd << d.value(k);
+    }
+    if (ct.isEmpty()) return std::nullopt;
+    Curve g = line("collisions", tr("collision"), ct, cd, QPen(Qt::red));
+    g.style = Curve::Style::Points;
+    return g;
+}
+
 PlotContent minDistance(const SimResult& r, const HistorySeries& hs, int) {
     PlotContent c;
     c.heading = plotDef(PlotKind::MinDistance).title;
@@ -188,16 +202,7 @@ PlotContent minDistance(const SimResult& r, const HistorySeries& hs, int) {
         c.curves << level("width", tr("body width %1 m").arg(formatNumber(kRobotBodyWidth)), kRobotBodyWidth,
                           hs.steps(), QPen(QColor(200, 0, 0), 1.4, Qt::DotLine));
         top = std::max(top, radius);
-        QVector<double> ct, cd;
-        for (int k : r.series.collisionTimes) {
-            ct << k;
-            cd << d.value(k);
-        }
-        if (!ct.isEmpty()) {
-            Curve g = line("collisions", tr("collision"), ct, cd, QPen(Qt::red));
-            g.style = Curve::Style::Points;
-            c.curves << g;
-        }
+        if (auto marks = collisionMarks(r, d)) c.curves << *marks;
     }
     c.yLabels << tr("distance (m)");
     c.yRanges << qMakePair(0.0, top * 1.1);
@@ -229,16 +234,7 @@ QVector<Curve> minDistanceCompared(const SimResult& r, const HistorySeries& hs) 
     if (!hs.valid()) return {};
     const QVector<double> d = hs.minDistance();
     QVector<Curve> out{line("mindist", tr("min ‖x_i − x_j‖₂"), hs.times(), d, QPen(QColor(31, 119, 180), 1.6))};
-    QVector<double> ct, cd;  // each law's own collisions, marked as on its own plot
-    for (int k : r.series.collisionTimes) {
-        ct << k;
-        cd << d.value(k);
-    }
-    if (!ct.isEmpty()) {
-        Curve g = line("collisions", tr("collision"), ct, cd, QPen(Qt::red));
-        g.style = Curve::Style::Points;
-        out << g;
-    }
+    if (auto marks = collisionMarks(r, d)) out << *marks;  // each law's own collisions
     return out;
 }
 
