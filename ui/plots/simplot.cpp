@@ -265,7 +265,11 @@ void SimPlot::applyYRanges() {
 void SimPlot::setBoundsStale(bool stale) {
     if (stale == stale_) return;
     stale_ = stale;
-    rebuild();
+    // Only plots that draw bound lines change; the others (inputs, min distance) are not rebuilt.
+    const bool bounds = std::any_of(content_.curves.begin(), content_.curves.end(), [](const Curve& c) {
+        return c.style == Curve::Style::Level && (c.id.startsWith("theorem1") || c.id.startsWith("lemma1"));
+    });
+    if (bounds) rebuild();
 }
 
 void SimPlot::setLogScale(bool on) {
